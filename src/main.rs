@@ -1,1 +1,2 @@
+//! The `ladder` command-line tool.
 fn main() {}
