@@ -19,9 +19,12 @@
 //! assert!((t as f64 - 205.0).abs() <= 0.02 * 205.0); // the paper reports 205
 //! ```
 
+pub mod cli;
 pub mod experiments;
 pub mod model;
 pub mod policy;
+pub mod render;
+pub mod reproduce;
 pub mod scenario;
 pub mod sim;
 pub mod world;

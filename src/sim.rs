@@ -349,7 +349,7 @@ pub fn step_robot(p: Point, v: Vector, goal: Point) -> Point {
 pub fn run(
     instance: &Instance,
     config: &SimConfig,
-    mut policies: [&mut dyn Policy; 2],
+    policies: [&mut dyn Policy; 2],
     observer: &mut dyn Observer,
 ) -> Result<RunSummary, SimError> {
     instance.validate()?;
@@ -395,7 +395,7 @@ pub fn run(
                 clamps[i] += 1;
             }
             let vmax = instance.pair.robots[i].max_speed;
-            if v.norm() > vmax * (1.0 + 1e-12) {
+            if v.norm() > vmax * (1.0 + crate::policy::CLAMP_SLACK) {
                 v *= vmax / v.norm();
                 clamps[i] += 1;
             }

@@ -119,7 +119,14 @@ impl<P: Policy + ?Sized> Policy for Box<P> {
     }
 }
 
-/// Scales `v` down to length `max` if it is longer (paper ALG2 Step 2, ALG3 Step 2).
+/// Relative slack of [`clamp_length`]: a vector at most this fraction longer
+/// than the limit is left alone, so that rounding in the norm of a command
+/// that is exactly at full speed does not perturb it (the simulator counts a
+/// clamp with the same slack).
+pub const CLAMP_SLACK: f64 = 1e-12;
+
+/// Scales `v` down to length `max` if it is longer (paper ALG2 Step 2, ALG3
+/// Step 2), up to a relative slack of [`CLAMP_SLACK`] for rounding.
 ///
 /// ```
 /// use ladder::policy::clamp_length;
@@ -129,5 +136,9 @@ impl<P: Policy + ?Sized> Policy for Box<P> {
 /// ```
 pub fn clamp_length(v: Vector, max: f64) -> Vector {
     let n = v.norm();
-    if n > max { v * (max / n) } else { v }
+    if n > max * (1.0 + CLAMP_SLACK) {
+        v * (max / n)
+    } else {
+        v
+    }
 }
