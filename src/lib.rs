@@ -28,3 +28,8 @@ pub mod reproduce;
 pub mod scenario;
 pub mod sim;
 pub mod world;
+
+/// The README's code blocks, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

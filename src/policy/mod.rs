@@ -131,7 +131,8 @@ pub const CLAMP_SLACK: f64 = 1e-12;
 /// ```
 /// use ladder::policy::clamp_length;
 /// use ladder::model::Vector;
-/// assert_eq!(clamp_length(Vector::new(3.0, 4.0), 1.0), Vector::new(0.6, 0.8));
+/// let v = clamp_length(Vector::new(3.0, 4.0), 1.0);
+/// assert!((v - Vector::new(0.6, 0.8)).norm() < 1e-15);
 /// assert_eq!(clamp_length(Vector::new(0.3, 0.4), 1.0), Vector::new(0.3, 0.4));
 /// ```
 pub fn clamp_length(v: Vector, max: f64) -> Vector {
