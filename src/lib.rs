@@ -19,6 +19,7 @@
 //! assert!((t as f64 - 205.0).abs() <= 0.02 * 205.0); // the paper reports 205
 //! ```
 
+pub mod corridor;
 pub mod experiments;
 pub mod model;
 pub mod policy;

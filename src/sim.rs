@@ -11,11 +11,12 @@
 //! is silent): a robot whose goal lies within its step (`0 < |goal - p| <= |v|`)
 //! lands exactly on the goal; a robot standing on its goal still obeys its
 //! policy; the run finishes at the first t at which both robots are within
-//! [`SimConfig::finish_tolerance`] of their goals.
+//! [`SimConfig::finish_tolerance`] of their goals, or both lie in the
+//! optional [`SimConfig::finish_region`].
 
 use crate::model::{ModelError, Pair, PairState, Point, Side, Vector};
 use crate::policy::{Observation, Policy};
-use crate::world::{Contact, World};
+use crate::world::{Bounds, Contact, World};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -62,6 +63,11 @@ pub struct SimConfig {
     pub step_limit: u64,
     /// Perturbations of the executed motion (default: none).
     pub perturbation: Perturbation,
+    /// If set, the run also finishes ([`Outcome::Reached`]) at the first t at
+    /// which both robot centres lie in this region, e.g. "past the corner"
+    /// in the corridor of paper Sec. 4 (default: `None`).
+    #[serde(default)]
+    pub finish_region: Option<Bounds>,
 }
 
 impl Default for SimConfig {
@@ -70,6 +76,7 @@ impl Default for SimConfig {
             finish_tolerance: 0.1,
             step_limit: 100_000,
             perturbation: Perturbation::default(),
+            finish_region: None,
         }
     }
 }
@@ -102,7 +109,7 @@ impl SimConfig {
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Outcome {
-    /// Both robots reached their goals at `finish_time`.
+    /// Both robots reached their goals (or the finish region) at `finish_time`.
     Reached {
         /// The first t with both robots within the finish tolerance.
         finish_time: u64,
@@ -349,7 +356,7 @@ pub fn step_robot(p: Point, v: Vector, goal: Point) -> Point {
 pub fn run(
     instance: &Instance,
     config: &SimConfig,
-    mut policies: [&mut dyn Policy; 2],
+    policies: [&mut dyn Policy; 2],
     observer: &mut dyn Observer,
 ) -> Result<RunSummary, SimError> {
     instance.validate()?;
@@ -364,6 +371,9 @@ pub fn run(
     let mut max_offset = s.offset(l);
     let arrived = |s: &PairState| {
         (0..2).all(|i| (instance.goal.pos[i] - s.pos[i]).norm() <= config.finish_tolerance)
+            || config
+                .finish_region
+                .is_some_and(|r| s.pos.iter().all(|p| r.contains_point(*p)))
     };
     let mut t = 0u64;
     let outcome = loop {

@@ -3,10 +3,18 @@
 //! The obstacle-free workspace of paper Sec. 3 is [`World::free`]. A world may
 //! also be bounded by an axis-aligned rectangle that both robot disks and the
 //! ladder must stay inside (the `fig8` workspace of the search scenarios is
-//! `[0,600] x [0,400]`). Obstacles inside the workspace are added by the
-//! corridor and obstacle-map workspaces.
+//! `[0,600] x [0,400]`). Obstacles are convex polygons held as
+//! `parry2d-f64` shapes (the corridor of paper Sec. 4 is built by
+//! [`crate::corridor`]); [`World::check_step`] tests the motion between two
+//! steps with swept shapes, and [`World::nearest_to_disk`] /
+//! [`World::nearest_to_segment`] give policies the gap and direction to the
+//! nearest wall.
 
-use crate::model::{Pair, PairState, Point, Side};
+use crate::model::{Pair, PairState, Point, Side, Vector};
+use nalgebra::Isometry2;
+use parry2d_f64::bounding_volume::Aabb;
+use parry2d_f64::query;
+use parry2d_f64::shape::{Ball, Capsule, ConvexPolygon, Segment, Shape};
 use serde::{Deserialize, Serialize};
 
 /// An axis-aligned rectangle `[min.x, max.x] x [min.y, max.y]`.
@@ -63,6 +71,35 @@ pub enum Contact {
     RobotBounds(Side),
     /// The ladder left the workspace bounds.
     LadderBounds,
+    /// A robot's disk touched an obstacle (a wall).
+    RobotObstacle {
+        /// The robot.
+        side: Side,
+        /// Index of the obstacle in [`World::obstacles`].
+        obstacle: usize,
+    },
+    /// The ladder touched an obstacle (a wall).
+    LadderObstacle {
+        /// Index of the obstacle in [`World::obstacles`].
+        obstacle: usize,
+    },
+}
+
+impl Contact {
+    /// Whether a robot disk (not the ladder) made the contact.
+    ///
+    /// ```
+    /// use ladder::world::Contact;
+    /// use ladder::model::Side;
+    /// assert!(Contact::RobotObstacle { side: Side::A, obstacle: 0 }.is_robot());
+    /// assert!(!Contact::LadderObstacle { obstacle: 0 }.is_robot());
+    /// ```
+    pub fn is_robot(&self) -> bool {
+        matches!(
+            self,
+            Contact::RobotBounds(_) | Contact::RobotObstacle { .. }
+        )
+    }
 }
 
 impl std::fmt::Display for Contact {
@@ -70,33 +107,153 @@ impl std::fmt::Display for Contact {
         match self {
             Contact::RobotBounds(s) => write!(f, "robot {s:?} left the workspace bounds"),
             Contact::LadderBounds => write!(f, "the ladder left the workspace bounds"),
+            Contact::RobotObstacle { side, obstacle } => {
+                write!(f, "robot {side:?} hit obstacle {obstacle}")
+            }
+            Contact::LadderObstacle { obstacle } => write!(f, "the ladder hit obstacle {obstacle}"),
         }
     }
+}
+
+/// A convex polygonal obstacle (a wall), kept both as its vertices and as a
+/// `parry2d-f64` [`ConvexPolygon`] for the queries.
+///
+/// Non-convex walls are unions of several convex obstacles (see
+/// [`crate::corridor`]).
+#[derive(Debug, Clone)]
+pub struct Obstacle {
+    shape: ConvexPolygon,
+    aabb: Aabb,
+}
+
+impl Obstacle {
+    /// The convex hull of `points`; `None` if it has no area or a coordinate is not finite.
+    ///
+    /// ```
+    /// use ladder::world::Obstacle;
+    /// use ladder::model::Point;
+    /// let tri = Obstacle::convex_hull(&[Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(0.0, 1.0)]);
+    /// assert_eq!(tri.unwrap().vertices().len(), 3);
+    /// assert!(Obstacle::convex_hull(&[Point::new(0.0, 0.0), Point::new(1.0, 1.0)]).is_none());
+    /// ```
+    pub fn convex_hull(points: &[Point]) -> Option<Obstacle> {
+        if !points.iter().all(|p| p.x.is_finite() && p.y.is_finite()) {
+            return None;
+        }
+        let shape = ConvexPolygon::from_convex_hull(points)?;
+        let aabb = shape.local_aabb();
+        Some(Obstacle { shape, aabb })
+    }
+
+    /// The axis-aligned rectangle `[min.x, max.x] x [min.y, max.y]`; `None`
+    /// unless `min < max` in both axes.
+    ///
+    /// ```
+    /// use ladder::world::Obstacle;
+    /// use ladder::model::Point;
+    /// let r = Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(2.0, 1.0)).unwrap();
+    /// assert_eq!(r.vertices().len(), 4);
+    /// ```
+    pub fn rectangle(min: Point, max: Point) -> Option<Obstacle> {
+        Bounds::new(min, max)?;
+        Obstacle::convex_hull(&[min, Point::new(max.x, min.y), max, Point::new(min.x, max.y)])
+    }
+
+    /// The vertices, counter-clockwise.
+    pub fn vertices(&self) -> &[Point] {
+        self.shape.points()
+    }
+
+    /// The parry shape (in world coordinates: its pose is the identity).
+    pub fn shape(&self) -> &ConvexPolygon {
+        &self.shape
+    }
+
+    /// Whether the obstacle's bounding box comes within `margin` of the box `[lo, hi]`.
+    fn near_box(&self, lo: Point, hi: Point, margin: f64) -> bool {
+        self.aabb.mins.x <= hi.x + margin
+            && self.aabb.maxs.x >= lo.x - margin
+            && self.aabb.mins.y <= hi.y + margin
+            && self.aabb.maxs.y >= lo.y - margin
+    }
+}
+
+impl PartialEq for Obstacle {
+    fn eq(&self, other: &Self) -> bool {
+        self.vertices() == other.vertices()
+    }
+}
+
+impl Serialize for Obstacle {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.vertices().serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Obstacle {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let pts = Vec::<Point>::deserialize(d)?;
+        Obstacle::convex_hull(&pts).ok_or_else(|| {
+            serde::de::Error::custom("an obstacle needs three finite, not collinear vertices")
+        })
+    }
+}
+
+/// The nearest obstacle to a robot disk or to the ladder (see
+/// [`World::nearest_to_disk`] and [`World::nearest_to_segment`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Proximity {
+    /// Index of the obstacle in [`World::obstacles`].
+    pub obstacle: usize,
+    /// Signed gap between the shape and the obstacle: positive when apart,
+    /// zero when touching, negative when overlapping.
+    pub distance: f64,
+    /// The closest point on the queried shape (for a disk: on its rim).
+    pub on_shape: Point,
+    /// The closest point on the obstacle.
+    pub on_obstacle: Point,
+    /// Unit normal pointing from the obstacle towards the shape: the
+    /// direction in which moving the shape increases the gap.
+    pub away: Vector,
 }
 
 /// Parameters of the step check.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CheckParams {
-    /// Number of equal sub-steps at which the pair is checked between two
-    /// simulator steps, in addition to the step's end (default: `8`). The robots move
-    /// on straight segments, so the disks' checks against a convex region are exact at
-    /// the end points; the ladder turns within a step, so it is sampled.
+    /// Number of equal sub-steps into which a simulator step is cut for the
+    /// ladder's swept test and the bounds test (default: `4`).
+    ///
+    /// Robot disks move on straight segments within a step, so their swept
+    /// test against obstacles is exact (a capsule) and needs no sub-steps. The
+    /// ladder's ends do not move on straight lines (the ladder stays centred
+    /// between the robots and turns), so each sub-step is tested with the
+    /// convex hull of the ladder at both of its ends, which contains the area
+    /// swept by a segment whose ends move linearly; the true ends stray from
+    /// those lines by about `l theta^2 / 16` for a turn `theta` per sub-step,
+    /// below `1e-3` for the paper's speeds (|v| <= 2) and ladders (l <= 490).
     pub substeps: u32,
 }
 
 impl Default for CheckParams {
     fn default() -> Self {
-        CheckParams { substeps: 8 }
+        CheckParams { substeps: 4 }
     }
 }
 
-/// A workspace: optional bounds (and, in later workspaces, obstacles).
+/// A workspace: optional bounds and convex obstacles (walls).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct World {
     /// The rectangle the pair must stay inside; `None` for the unbounded plane.
     pub bounds: Option<Bounds>,
     /// Parameters of the collision check.
     pub check: CheckParams,
+    /// Convex obstacles; robot disks and the ladder must not touch them.
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+}
+
+fn at(p: Point) -> Isometry2<f64> {
+    Isometry2::translation(p.x, p.y)
 }
 
 impl World {
@@ -118,7 +275,145 @@ impl World {
         }
     }
 
-    /// Checks one configuration: robots and ladder inside the bounds.
+    /// An unbounded plane with the given obstacles.
+    ///
+    /// ```
+    /// use ladder::world::{Obstacle, World};
+    /// use ladder::model::Point;
+    /// let wall = Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(1.0, 100.0)).unwrap();
+    /// assert_eq!(World::with_obstacles(vec![wall]).obstacles.len(), 1);
+    /// ```
+    pub fn with_obstacles(obstacles: Vec<Obstacle>) -> World {
+        World {
+            obstacles,
+            ..World::default()
+        }
+    }
+
+    /// The outlines of all obstacles (counter-clockwise vertex lists), for drawing.
+    ///
+    /// ```
+    /// use ladder::world::{Obstacle, World};
+    /// use ladder::model::Point;
+    /// let wall = Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(1.0, 100.0)).unwrap();
+    /// assert_eq!(World::with_obstacles(vec![wall]).obstacle_outlines()[0].len(), 4);
+    /// ```
+    pub fn obstacle_outlines(&self) -> Vec<Vec<Point>> {
+        self.obstacles
+            .iter()
+            .map(|o| o.vertices().to_vec())
+            .collect()
+    }
+
+    /// The obstacle nearest to the disk of radius `radius` centred at
+    /// `center`, among those whose gap is at most `max_gap`; `None` if there is
+    /// none that close.
+    ///
+    /// ```
+    /// use ladder::world::{Obstacle, World};
+    /// use ladder::model::Point;
+    /// let w = World::with_obstacles(vec![
+    ///     Obstacle::rectangle(Point::new(-10.0, 0.0), Point::new(0.0, 100.0)).unwrap()]);
+    /// let p = w.nearest_to_disk(Point::new(15.0, 50.0), 10.0, 20.0).unwrap();
+    /// assert!((p.distance - 5.0).abs() < 1e-9 && (p.away.x - 1.0).abs() < 1e-9);
+    /// assert!(w.nearest_to_disk(Point::new(50.0, 50.0), 10.0, 20.0).is_none());
+    /// ```
+    pub fn nearest_to_disk(&self, center: Point, radius: f64, max_gap: f64) -> Option<Proximity> {
+        let ball = Ball::new(radius);
+        let r = Vector::new(radius, radius);
+        self.nearest(center - r, center + r, max_gap, &at(center), &ball)
+    }
+
+    /// The obstacle nearest to the segment `a`-`b` (the ladder), among those
+    /// whose gap is at most `max_gap`; `None` if there is none that close.
+    ///
+    /// ```
+    /// use ladder::world::{Obstacle, World};
+    /// use ladder::model::Point;
+    /// let w = World::with_obstacles(vec![
+    ///     Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(10.0, 10.0)).unwrap()]);
+    /// let p = w.nearest_to_segment(Point::new(-5.0, 13.0), Point::new(20.0, 13.0), 5.0).unwrap();
+    /// assert!((p.distance - 3.0).abs() < 1e-9 && (p.away.y - 1.0).abs() < 1e-9);
+    /// ```
+    pub fn nearest_to_segment(&self, a: Point, b: Point, max_gap: f64) -> Option<Proximity> {
+        let seg = Segment::new(a, b);
+        let lo = Point::new(a.x.min(b.x), a.y.min(b.y));
+        let hi = Point::new(a.x.max(b.x), a.y.max(b.y));
+        self.nearest(lo, hi, max_gap, &Isometry2::identity(), &seg)
+    }
+
+    fn nearest(
+        &self,
+        lo: Point,
+        hi: Point,
+        max_gap: f64,
+        pose: &Isometry2<f64>,
+        shape: &dyn Shape,
+    ) -> Option<Proximity> {
+        let id = Isometry2::identity();
+        let mut best: Option<Proximity> = None;
+        for (i, o) in self.obstacles.iter().enumerate() {
+            if !o.near_box(lo, hi, max_gap) {
+                continue;
+            }
+            let Ok(Some(c)) = query::contact(&id, &o.shape, pose, shape, max_gap) else {
+                continue;
+            };
+            if c.dist <= max_gap && best.is_none_or(|b| c.dist < b.distance) {
+                best = Some(Proximity {
+                    obstacle: i,
+                    distance: c.dist,
+                    on_shape: c.point2,
+                    on_obstacle: c.point1,
+                    away: c.normal1.into_inner(),
+                });
+            }
+        }
+        best
+    }
+
+    fn disk_hits(&self, o: &Obstacle, from: Point, to: Point, radius: f64) -> bool {
+        let r = Vector::new(radius, radius);
+        let lo = Point::new(from.x.min(to.x), from.y.min(to.y)) - r;
+        let hi = Point::new(from.x.max(to.x), from.y.max(to.y)) + r;
+        if !o.near_box(lo, hi, 0.0) {
+            return false;
+        }
+        let id = Isometry2::identity();
+        // The area swept by a disk moving on a segment is a capsule (exact).
+        let hit = if from == to {
+            query::intersection_test(&id, &o.shape, &at(from), &Ball::new(radius))
+        } else {
+            query::intersection_test(&id, &o.shape, &id, &Capsule::new(from, to, radius))
+        };
+        hit.unwrap_or(true)
+    }
+
+    fn ladder_hits(&self, o: &Obstacle, ends: &[Point; 4]) -> bool {
+        let lo = ends
+            .iter()
+            .fold(ends[0], |m, p| Point::new(m.x.min(p.x), m.y.min(p.y)));
+        let hi = ends
+            .iter()
+            .fold(ends[0], |m, p| Point::new(m.x.max(p.x), m.y.max(p.y)));
+        if !o.near_box(lo, hi, 0.0) {
+            return false;
+        }
+        let id = Isometry2::identity();
+        let hit = match ConvexPolygon::from_convex_hull(ends) {
+            Some(hull) => query::intersection_test(&id, &o.shape, &id, &hull),
+            // Collinear ends: the ladder slid along itself; its sweep is a segment.
+            None => {
+                let (a, b) = farthest_pair(ends);
+                query::intersection_test(&id, &o.shape, &id, &Segment::new(a, b))
+            }
+        };
+        hit.unwrap_or(true)
+    }
+
+    /// Checks one configuration: robots and ladder inside the bounds and
+    /// clear of every obstacle (touching counts as a collision). Robots are
+    /// checked before the ladder, A before B, obstacles in order.
     ///
     /// ```
     /// use ladder::world::{Bounds, World};
@@ -130,6 +425,11 @@ impl World {
     /// assert!(w.check_state(&Pair::default(), &out).is_some());
     /// ```
     pub fn check_state(&self, pair: &Pair, s: &PairState) -> Option<Contact> {
+        self.check_bounds(pair, s)
+            .or_else(|| self.check_obstacles(pair, s, s))
+    }
+
+    fn check_bounds(&self, pair: &Pair, s: &PairState) -> Option<Contact> {
         let b = self.bounds?;
         for side in Side::BOTH {
             if !b.contains_disk(s.pos[side.index()], pair.robot(side).radius) {
@@ -143,26 +443,100 @@ impl World {
         None
     }
 
+    /// Swept test of the motion `from` -> `to` against the obstacles: exact
+    /// capsules for the disks, hulls per sub-step for the ladder.
+    fn check_obstacles(&self, pair: &Pair, from: &PairState, to: &PairState) -> Option<Contact> {
+        if self.obstacles.is_empty() {
+            return None;
+        }
+        for side in Side::BOTH {
+            let i = side.index();
+            let r = pair.robot(side).radius;
+            if let Some(k) = self
+                .obstacles
+                .iter()
+                .position(|o| self.disk_hits(o, from.pos[i], to.pos[i], r))
+            {
+                return Some(Contact::RobotObstacle { side, obstacle: k });
+            }
+        }
+        let l = pair.ladder_length;
+        let n = if from == to {
+            1
+        } else {
+            self.check.substeps.max(1)
+        };
+        let lerp = |t: f64| {
+            PairState::new(
+                from.pos[0].lerp(&to.pos[0], t),
+                from.pos[1].lerp(&to.pos[1], t),
+            )
+            .ladder_ends(l)
+        };
+        let mut prev = lerp(0.0);
+        for j in 1..=n {
+            let next = lerp(f64::from(j) / f64::from(n));
+            let ends = [prev[0], prev[1], next[1], next[0]];
+            if let Some(k) = self
+                .obstacles
+                .iter()
+                .position(|o| self.ladder_hits(o, &ends))
+            {
+                return Some(Contact::LadderObstacle { obstacle: k });
+            }
+            prev = next;
+        }
+        None
+    }
+
     /// Checks the motion from `from` to `to` (both robots on straight
-    /// segments in unit time) at [`CheckParams::substeps`] intermediate
+    /// segments in unit time). Obstacles: a swept test, so nothing passes
+    /// through a thin wall within a step (see [`CheckParams::substeps`]).
+    /// Bounds: checked at [`CheckParams::substeps`] intermediate
     /// configurations and at `to`. The start is assumed valid.
     ///
     /// ```
-    /// use ladder::world::World;
+    /// use ladder::world::{Obstacle, World};
     /// use ladder::model::{Pair, PairState, Point};
     /// let s = PairState::new(Point::new(0.0, 0.0), Point::new(100.0, 0.0));
     /// assert!(World::free().check_step(&Pair::default(), &s, &s).is_none());
+    /// // A wall 0.1 thick between two positions 30 apart: caught although
+    /// // neither end of the step touches it.
+    /// let w = World::with_obstacles(vec![
+    ///     Obstacle::rectangle(Point::new(50.0, 20.0), Point::new(50.1, 40.0)).unwrap()]);
+    /// let a = PairState::new(Point::new(35.0, 30.0), Point::new(35.0, 130.0));
+    /// let b = PairState::new(Point::new(65.0, 30.0), Point::new(65.0, 130.0));
+    /// assert!(w.check_state(&Pair::default(), &b).is_none());
+    /// assert!(w.check_step(&Pair::default(), &a, &b).is_some());
     /// ```
     pub fn check_step(&self, pair: &Pair, from: &PairState, to: &PairState) -> Option<Contact> {
-        self.bounds?;
-        let n = self.check.substeps.max(1);
-        (1..=n).find_map(|i| {
-            let t = f64::from(i) / f64::from(n);
-            let s = PairState::new(
-                from.pos[0].lerp(&to.pos[0], t),
-                from.pos[1].lerp(&to.pos[1], t),
-            );
-            self.check_state(pair, &s)
-        })
+        if self.bounds.is_some() {
+            let n = self.check.substeps.max(1);
+            let hit = (1..=n).find_map(|i| {
+                let t = f64::from(i) / f64::from(n);
+                let s = PairState::new(
+                    from.pos[0].lerp(&to.pos[0], t),
+                    from.pos[1].lerp(&to.pos[1], t),
+                );
+                self.check_bounds(pair, &s)
+            });
+            if hit.is_some() {
+                return hit;
+            }
+        }
+        self.check_obstacles(pair, from, to)
     }
+}
+
+fn farthest_pair(p: &[Point; 4]) -> (Point, Point) {
+    let mut best = (p[0], p[1], -1.0);
+    for i in 0..4 {
+        for j in i + 1..4 {
+            let d = (p[i] - p[j]).norm_squared();
+            if d > best.2 {
+                best = (p[i], p[j], d);
+            }
+        }
+    }
+    (best.0, best.1)
 }

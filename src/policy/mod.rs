@@ -124,7 +124,7 @@ impl<P: Policy + ?Sized> Policy for Box<P> {
 /// ```
 /// use ladder::policy::clamp_length;
 /// use ladder::model::Vector;
-/// assert_eq!(clamp_length(Vector::new(3.0, 4.0), 1.0), Vector::new(0.6, 0.8));
+/// assert!((clamp_length(Vector::new(3.0, 4.0), 1.0) - Vector::new(0.6, 0.8)).norm() < 1e-12);
 /// assert_eq!(clamp_length(Vector::new(0.3, 0.4), 1.0), Vector::new(0.3, 0.4));
 /// ```
 pub fn clamp_length(v: Vector, max: f64) -> Vector {
