@@ -20,6 +20,7 @@
 //! ```
 
 pub mod cli;
+pub mod corridor;
 pub mod experiments;
 pub mod model;
 pub mod policy;
