@@ -1,0 +1,127 @@
+//! Exact grid distance fields (Dijkstra from the goal).
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use crate::{Connectivity, OccupancyGrid};
+
+/// A min-queue entry for Dijkstra's algorithm.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Queued {
+    pub(crate) dist: f64,
+    pub(crate) index: usize,
+}
+
+impl PartialEq for Queued {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Queued {}
+impl PartialOrd for Queued {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Queued {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .dist
+            .total_cmp(&self.dist)
+            .then_with(|| other.index.cmp(&self.index))
+    }
+}
+
+/// The exact cost from every cell to a goal cell on an [`OccupancyGrid`]
+/// (Dijkstra from the goal; the grid's moves are symmetric). As a heuristic
+/// it is perfect: A* guided by it expands only cells on an optimal path.
+///
+/// # Example
+///
+/// ```
+/// use heuristics::{Connectivity, DistanceField, OccupancyGrid};
+/// let g = OccupancyGrid::from_rows(&["...", ".#.", "..."]).unwrap();
+/// let f = DistanceField::new(&g, (2, 2), Connectivity::Eight);
+/// assert_eq!(f.get(2, 2), 0.0);
+/// assert_eq!(f.get(0, 0), 4.0); // around the block: no corner cutting
+/// assert_eq!(f.get(1, 1), f64::INFINITY); // blocked
+/// ```
+#[derive(Clone, Debug)]
+pub struct DistanceField {
+    width: usize,
+    height: usize,
+    goal: (usize, usize),
+    dist: Vec<f64>,
+}
+
+impl DistanceField {
+    /// Runs Dijkstra from `goal` (which must be a free cell for any cell to
+    /// be reachable).
+    ///
+    /// # Example
+    ///
+    /// See [`DistanceField`].
+    pub fn new(grid: &OccupancyGrid, goal: (usize, usize), connectivity: Connectivity) -> Self {
+        let (w, h) = (grid.width(), grid.height());
+        let mut dist = vec![f64::INFINITY; w * h];
+        let mut heap = BinaryHeap::new();
+        if grid.is_free(goal.0 as i64, goal.1 as i64) {
+            let i = goal.1 * w + goal.0;
+            dist[i] = 0.0;
+            heap.push(Queued {
+                dist: 0.0,
+                index: i,
+            });
+        }
+        while let Some(Queued { dist: d, index }) = heap.pop() {
+            if d > dist[index] {
+                continue;
+            }
+            let (x, y) = (index % w, index / w);
+            grid.for_each_neighbour(x, y, connectivity, |nx, ny, c| {
+                let j = ny * w + nx;
+                if d + c < dist[j] {
+                    dist[j] = d + c;
+                    heap.push(Queued {
+                        dist: d + c,
+                        index: j,
+                    });
+                }
+            });
+        }
+        DistanceField {
+            width: w,
+            height: h,
+            goal,
+            dist,
+        }
+    }
+
+    /// The cost from cell `(x, y)` to the goal (`INFINITY` if blocked,
+    /// unreachable or outside the grid).
+    ///
+    /// # Example
+    ///
+    /// See [`DistanceField`].
+    #[inline]
+    pub fn get(&self, x: usize, y: usize) -> f64 {
+        if x < self.width && y < self.height {
+            self.dist[y * self.width + x]
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// The goal cell.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use heuristics::{Connectivity, DistanceField, OccupancyGrid};
+    /// let f = DistanceField::new(&OccupancyGrid::new(3, 3), (1, 2), Connectivity::Four);
+    /// assert_eq!(f.goal(), (1, 2));
+    /// ```
+    pub fn goal(&self) -> (usize, usize) {
+        self.goal
+    }
+}

@@ -1,0 +1,255 @@
+//! Property tests: every estimate is a lower bound on the true cost.
+
+use std::f64::consts::{PI, SQRT_2};
+
+use heuristics::{
+    Connectivity, DiskField, DistanceField, OCTILE_STRETCH, OccupancyGrid, PairMotion,
+    angle_between, euclidean, manhattan, octile, pair_time_lower_bound, rotation_time_bound,
+};
+use proptest::prelude::*;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+const EPS: f64 = 1e-9;
+
+fn random_grid(seed: u64, w: usize, h: usize, density: f64) -> OccupancyGrid {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut g = OccupancyGrid::new(w, h);
+    for y in 0..h {
+        for x in 0..w {
+            g.set_blocked(x, y, rng.random_range(0.0..1.0) < density);
+        }
+    }
+    g
+}
+
+fn free_cell(g: &OccupancyGrid, rng: &mut ChaCha8Rng) -> Option<(usize, usize)> {
+    for _ in 0..200 {
+        let (x, y) = (
+            rng.random_range(0..g.width()),
+            rng.random_range(0..g.height()),
+        );
+        if g.is_free(x as i64, y as i64) {
+            return Some((x, y));
+        }
+    }
+    None
+}
+
+/// Whether the segment `a b` lies in the union of the closed free squares
+/// (exact: split at every grid-line crossing and test each open piece).
+fn segment_free(g: &OccupancyGrid, a: [f64; 2], b: [f64; 2]) -> bool {
+    let mut ts = vec![0.0, 1.0];
+    for axis in 0..2 {
+        let (lo, hi) = (a[axis].min(b[axis]), a[axis].max(b[axis]));
+        let d = b[axis] - a[axis];
+        if d != 0.0 {
+            let mut k = lo.ceil();
+            while k <= hi {
+                ts.push((k - a[axis]) / d);
+                k += 1.0;
+            }
+        }
+    }
+    ts.sort_by(f64::total_cmp);
+    for w in ts.windows(2) {
+        if w[1] - w[0] < 1e-12 {
+            continue;
+        }
+        let t = 0.5 * (w[0] + w[1]);
+        let m = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+        let on_x = m[0] == m[0].floor() && a[0] == b[0];
+        let on_y = m[1] == m[1].floor() && a[1] == b[1];
+        let (cx, cy) = (m[0].floor() as i64, m[1].floor() as i64);
+        let ok = if on_x {
+            g.is_free(cx - 1, cy) || g.is_free(cx, cy)
+        } else if on_y {
+            g.is_free(cx, cy - 1) || g.is_free(cx, cy)
+        } else {
+            g.is_free(cx, cy)
+        };
+        if !ok {
+            return false;
+        }
+    }
+    true
+}
+
+/// The exact shortest path of a point from `p` to `q` among the blocked
+/// squares: Dijkstra on the visibility graph of all grid points plus `p`
+/// and `q` (shortest paths bend only at grid points).
+fn exact_point_distance(g: &OccupancyGrid, p: [f64; 2], q: [f64; 2]) -> f64 {
+    let mut pts = vec![p, q];
+    for y in 0..=g.height() {
+        for x in 0..=g.width() {
+            pts.push([x as f64, y as f64]);
+        }
+    }
+    let n = pts.len();
+    let mut dist = vec![f64::INFINITY; n];
+    let mut done = vec![false; n];
+    dist[0] = 0.0;
+    for _ in 0..n {
+        let Some(u) = (0..n)
+            .filter(|&i| !done[i] && dist[i] < f64::INFINITY)
+            .min_by(|&i, &j| dist[i].total_cmp(&dist[j]))
+        else {
+            break;
+        };
+        done[u] = true;
+        if u == 1 {
+            break;
+        }
+        for v in 0..n {
+            if !done[v] && segment_free(g, pts[u], pts[v]) {
+                let d = dist[u] + euclidean(pts[u], pts[v]);
+                if d < dist[v] {
+                    dist[v] = d;
+                }
+            }
+        }
+    }
+    dist[1]
+}
+
+#[test]
+fn octile_stretch_is_the_closed_form() {
+    assert!((OCTILE_STRETCH - (4.0 - 2.0 * SQRT_2).sqrt()).abs() < 1e-15);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// Euclidean and octile never exceed the exact 8-connected cost;
+    /// Manhattan never exceeds the exact 4-connected cost.
+    #[test]
+    fn point_heuristics_are_admissible(seed in any::<u64>(), density in 0.0..0.45_f64) {
+        let g = random_grid(seed, 20, 15, density);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5eed);
+        let Some(goal) = free_cell(&g, &mut rng) else { return Ok(()) };
+        let eight = DistanceField::new(&g, goal, Connectivity::Eight);
+        let four = DistanceField::new(&g, goal, Connectivity::Four);
+        let gp = [goal.0 as f64, goal.1 as f64];
+        for y in 0..g.height() {
+            for x in 0..g.width() {
+                let p = [x as f64, y as f64];
+                prop_assert!(euclidean(p, gp) <= eight.get(x, y) + EPS);
+                prop_assert!(octile(p, gp) <= eight.get(x, y) + EPS);
+                prop_assert!(manhattan(p, gp) <= four.get(x, y) + EPS);
+                prop_assert!(eight.get(x, y) <= four.get(x, y) + EPS);
+            }
+        }
+    }
+
+    /// The disk field (any radius) at cell centres never exceeds the exact
+    /// 8-connected cost between centres: a grid path through centres is a
+    /// curve the centre of a small enough disk can follow.
+    #[test]
+    fn disk_field_below_grid_paths(seed in any::<u64>(), density in 0.0..0.4_f64, r in 0.0..0.5_f64) {
+        let g = random_grid(seed, 16, 12, density);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xd15c);
+        let Some(goal) = free_cell(&g, &mut rng) else { return Ok(()) };
+        let exact = DistanceField::new(&g, goal, Connectivity::Eight);
+        let field = DiskField::new(&g, [goal.0 as f64 + 0.5, goal.1 as f64 + 0.5], r);
+        for y in 0..g.height() {
+            for x in 0..g.width() {
+                if g.is_free(x as i64, y as i64) {
+                    let e = field.estimate([x as f64 + 0.5, y as f64 + 0.5]);
+                    prop_assert!(e <= exact.get(x, y) + EPS, "({x},{y}): {e} > {}", exact.get(x, y));
+                }
+            }
+        }
+    }
+
+    /// The disk field for a point (radius 0) never exceeds the exact
+    /// continuous shortest path between arbitrary points, computed on the
+    /// visibility graph.
+    #[test]
+    fn disk_field_below_exact_continuous_paths(seed in any::<u64>(), density in 0.05..0.35_f64) {
+        let g = random_grid(seed, 8, 7, density);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xc0ffee);
+        let (Some(a), Some(b)) = (free_cell(&g, &mut rng), free_cell(&g, &mut rng)) else {
+            return Ok(());
+        };
+        let mut jitter = || rng.random_range(0.0..1.0);
+        let p = [a.0 as f64 + jitter(), a.1 as f64 + jitter()];
+        let q = [b.0 as f64 + jitter(), b.1 as f64 + jitter()];
+        let truth = exact_point_distance(&g, p, q);
+        let e = DiskField::new(&g, q, 0.0).estimate(p);
+        prop_assert!(e <= truth + EPS, "{e} > {truth}");
+        prop_assert!(e >= euclidean(p, q) - EPS);
+        prop_assert_eq!(e == f64::INFINITY, truth == f64::INFINITY);
+    }
+
+    /// The rotation bound holds for random piecewise-linear motions that
+    /// respect both speed limits and keep |PQ| >= l - a at every instant.
+    #[test]
+    fn rotation_bound_holds_for_feasible_motions(seed in any::<u64>(), allowance in 0.0..0.5_f64) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let (l, vp, vq, dt) = (2.0, 1.0, 0.6, 0.05);
+        let (mut p, mut q) = ([0.0, 0.0], [l, 0.0]);
+        let (p0, q0) = (p, q);
+        let mut time = 0.0;
+        for _ in 0..400 {
+            let (ap, aq) = (rng.random_range(0.0..2.0 * PI), rng.random_range(0.0..2.0 * PI));
+            let (sp, sq) = (rng.random_range(0.0..=vp), rng.random_range(0.0..=vq));
+            let np = [p[0] + sp * ap.cos() * dt, p[1] + sp * ap.sin() * dt];
+            let nq = [q[0] + sq * aq.cos() * dt, q[1] + sq * aq.sin() * dt];
+            time += dt;
+            // Minimum of |r0 + t d| over t in [0, 1].
+            let r0 = [q[0] - p[0], q[1] - p[1]];
+            let d = [nq[0] - np[0] - r0[0], nq[1] - np[1] - r0[1]];
+            let dd = d[0] * d[0] + d[1] * d[1];
+            let t = if dd > 0.0 { (-(r0[0] * d[0] + r0[1] * d[1]) / dd).clamp(0.0, 1.0) } else { 0.0 };
+            let closest = (r0[0] + t * d[0]).hypot(r0[1] + t * d[1]);
+            if closest >= l - allowance && euclidean(np, nq) <= l + allowance {
+                p = np;
+                q = nq;
+            }
+            let m = PairMotion {
+                p_start: p0, q_start: q0, p_goal: p, q_goal: q,
+                v_p: vp, v_q: vq, length: l, allowance,
+            };
+            let bound = pair_time_lower_bound(&m, euclidean(p0, p), euclidean(q0, q));
+            prop_assert!(bound <= time + EPS, "bound {bound} > time {time}");
+        }
+    }
+}
+
+#[test]
+fn rotation_bound_is_tight_for_a_spin_about_the_midpoint() {
+    // Both robots at speed v on the circle of diameter l - a: the ladder
+    // turns at exactly (v + v) / (l - a).
+    let (l, a, v) = (2.0, 0.4, 0.5);
+    let half_turn_time = PI * (l - a) / (2.0 * v);
+    let bound = rotation_time_bound(0.0, PI, l, a, v, v);
+    assert!((bound - half_turn_time).abs() < 1e-12);
+    assert_eq!(angle_between(0.25, 0.25 + 2.0 * PI), 0.0);
+    assert_eq!(rotation_time_bound(0.0, PI, 1.0, 2.0, 1.0, 1.0), 0.0);
+}
+
+#[test]
+fn known_scene_gap_in_a_wall() {
+    // A wall at column 6 with a one-cell gap in row 3.
+    let mut rows = vec!["......#.....".to_string(); 7];
+    rows[3] = "............".to_string();
+    let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
+    let g = OccupancyGrid::from_rows(&rows).unwrap();
+    let (p, q) = ([2.5, 3.5], [9.5, 3.5]);
+    // Straight through the gap's middle: clearance 0.5, length 7.
+    for r in [0.0, 0.3, 0.5] {
+        let e = DiskField::new(&g, q, r).estimate(p);
+        assert!((e - 7.0).abs() < 1e-12, "r = {r}: {e}");
+    }
+    // A disk of radius 0.6 does not fit through a gap of width 1.
+    assert_eq!(DiskField::new(&g, q, 0.6).estimate(p), f64::INFINITY);
+    // Around a corner: from below-left to above-right of the wall's end.
+    let g = OccupancyGrid::from_rows(&["......", "......", "..##..", "..##..", "..##..", "..##.."])
+        .unwrap();
+    let (p, q) = ([1.0, 5.5], [4.5, 5.5]);
+    // The point's shortest path: to corner (2, 2), over to (4, 2), down.
+    let truth = 1.0f64.hypot(3.5) + 2.0 + 0.5f64.hypot(3.5);
+    assert!((exact_point_distance(&g, p, q) - truth).abs() < 1e-9);
+    let e = DiskField::new(&g, q, 0.0).estimate(p);
+    assert!(e <= truth + EPS && e > 0.75 * truth, "{e} vs {truth}");
+}
