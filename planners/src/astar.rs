@@ -504,6 +504,22 @@ impl<D: Domain> AStar<D> {
         }
     }
 
+    /// Removes the best open node from the open list without expanding it
+    /// (it stays marked open: a frontier node).
+    pub(crate) fn discard_best(&mut self) {
+        if self.best_open().is_some() {
+            self.heap.pop();
+        }
+    }
+
+    /// Expands the best open node regardless of goal or depth.
+    pub(crate) fn expand_best<E: Eval<D>>(&mut self, d: &D, eval: &E) {
+        if let Some(id) = self.best_open() {
+            self.heap.pop();
+            self.expand(d, id, eval);
+        }
+    }
+
     fn expand<E: Eval<D>>(&mut self, d: &D, id: NodeId, eval: &E) {
         self.stats.expanded += 1;
         let (g0, h0, depth) = {

@@ -1,25 +1,103 @@
 //! LRTA* with a lookahead depth and RTA* (Korf 1990).
 
-use crate::astar::AStar;
-use crate::local::{Frontier, search};
-use crate::realtime::Learned;
+use crate::astar::{AStar, NodeId};
+use crate::realtime::{Learned, WithLearned};
 use crate::{Budget, Domain, Heuristic, Outcome, RealTimePlanner, SearchStats, Status, Successor};
+
+/// The minimin lookahead of LRTA* and RTA*: the smallest `g + h` over the
+/// frontier of the states within `depth` actions of `root` (nodes at depth
+/// `depth`, and goals), with `g` the cheapest cost inside that space.
+///
+/// The engine runs with weight 0 (uniform-cost order): every state is
+/// expanded at most once and only at depth below `depth`, so a call expands
+/// at most the states within `depth - 1` actions; it stops as soon as the
+/// cheapest open `g` reaches the best frontier value (nothing cheaper can
+/// follow, since `h >= 0`). If the budget stops it first, the value is the
+/// smallest `g + h` over all open nodes, still a lower bound.
+///
+/// Returns the best frontier node and its value, `None` if the root was not
+/// expanded (budget), or `Some((None, INFINITY))` if no goal is reachable.
+#[expect(
+    clippy::too_many_arguments,
+    reason = "internal helper shared by LRTA* and RTA*"
+)]
+fn minimin<D: Domain>(
+    engine: &mut AStar<D>,
+    table: &Learned<D::Key>,
+    d: &D,
+    root: &D::State,
+    h: &dyn Heuristic<D::State>,
+    depth: u32,
+    budget: &mut dyn Budget,
+    prior: &SearchStats,
+) -> Option<(Option<NodeId>, f64)> {
+    let eval = WithLearned { base: h, table };
+    engine.init_eval(d, root.clone(), &eval);
+    let mut best: Option<(NodeId, f64)> = None;
+    let mut stopped = false;
+    while let Some(id) = engine.best_open() {
+        let node = engine.node(id);
+        let (g, value) = (node.g, node.g + node.h);
+        if best.is_some_and(|(_, b)| g >= b) {
+            break;
+        }
+        if node.goal || node.depth >= depth {
+            if best.is_none_or(|(_, b)| value < b) {
+                best = Some((id, value));
+            }
+            engine.discard_best();
+            continue;
+        }
+        let mut seen = *prior;
+        seen.add(engine.stats());
+        if budget.exhausted(&seen) {
+            stopped = true;
+            break;
+        }
+        engine.expand_best(d, &eval);
+    }
+    if engine.stats().expanded == 0 {
+        return if stopped {
+            None
+        } else {
+            Some((None, f64::INFINITY))
+        };
+    }
+    if stopped {
+        // Out of budget: the best of the frontier and of every open node.
+        for id in engine.open() {
+            let n = engine.node(id);
+            let v = n.g + n.h;
+            if best.is_none_or(|(_, b)| v < b) {
+                best = Some((id, v));
+            }
+        }
+    }
+    Some(match best {
+        Some((id, v)) if v < f64::INFINITY => (Some(id), v),
+        _ => (None, f64::INFINITY),
+    })
+}
 
 /// LRTA* with lookahead depth `d` (Korf 1990, "Real-time heuristic
 /// search", Artificial Intelligence 42).
 ///
-/// Each call computes the minimin value of the current state `s` over the
-/// search frontier at depth `d` (or the goal, if closer): the smallest
-/// `g + h` of a frontier node. It is found by the stepping A* with a depth
-/// limit, which is minimin search with alpha pruning and duplicate
-/// detection. Then `h(s) := max(h(s), value)` and the agent takes the
-/// first action towards the best frontier node. Only `s` learns; one action
-/// per call.
+/// Each call computes the minimin value of the current state `s`: the
+/// smallest `g + h` over the frontier of the states within `d` actions of
+/// `s` (the states at depth `d`, and goals), with duplicate detection. The
+/// stepping engine runs it in uniform-cost order (weight 0) with a cut-off
+/// as soon as no open `g` can beat the best frontier value (the analogue of
+/// Korf's alpha pruning). Then `h(s) := max(h(s), value)` and the agent
+/// takes the first action towards the best frontier node. Only `s` learns;
+/// one action per call. Pathmax (see [`AStar`]) keeps `value >= c(s, s1) +
+/// h(s1)` for the state `s1` moved to, the invariant of Korf's
+/// completeness argument, and the learned values stay admissible.
 ///
-/// The depth bounds the expansions (at most the states within `d - 1`
-/// actions of `s`); the budget passed to
-/// [`next_action`](RealTimePlanner::next_action) can stop it earlier, and
-/// then the best open `f` (a lower bound on the minimin value) is used.
+/// Every state is expanded at most once per call, and only at depth below
+/// `d`: a call expands at most the states within `d - 1` actions of `s`
+/// (on an 8-connected grid, `(2d - 1)^2`). The budget passed to
+/// [`next_action`](RealTimePlanner::next_action) can stop it earlier; then
+/// the smallest `g + h` over the open nodes (still a lower bound) is used.
 ///
 /// # Example
 ///
@@ -54,7 +132,7 @@ impl<D: Domain> Lrta<D> {
     pub fn new(depth: u32) -> Self {
         Lrta {
             depth: depth.max(1),
-            engine: AStar::new(),
+            engine: AStar::with_weight(0.0),
             table: Learned::new(),
         }
     }
@@ -75,28 +153,26 @@ impl<D: Domain> RealTimePlanner<D> for Lrta<D> {
         if d.is_goal(at) {
             return Outcome::empty(Status::Reached, SearchStats::default());
         }
-        self.engine.set_depth_limit(Some(self.depth));
-        let found = search(
+        let found = minimin(
             &mut self.engine,
             &self.table,
             d,
             at,
             h,
+            self.depth,
             budget,
-            u64::MAX,
             &SearchStats::default(),
         );
         let mut stats = *self.engine.stats();
         let key = d.key(at);
         let base = h.estimate(at);
         match found {
-            Frontier::NoExpansion => Outcome::empty(Status::BudgetExhausted, stats),
-            Frontier::Unreachable => {
+            None => Outcome::empty(Status::BudgetExhausted, stats),
+            Some((None, _)) => {
                 self.table.raise(&key, base, f64::INFINITY, &mut stats);
                 Outcome::empty(Status::Unreachable, stats)
             }
-            Frontier::Target(target) => {
-                let value = self.engine.f(target);
+            Some((Some(target), value)) => {
                 self.table.raise(&key, base, value, &mut stats);
                 let first = self.engine.ancestor(target, 1);
                 let node = self.engine.node(first);
@@ -163,7 +239,7 @@ impl<D: Domain> Rta<D> {
     pub fn new(depth: u32) -> Self {
         Rta {
             depth: depth.max(1),
-            engine: AStar::new(),
+            engine: AStar::with_weight(0.0),
             table: Learned::new(),
             succ: Vec::new(),
         }
@@ -197,29 +273,27 @@ impl<D: Domain> RealTimePlanner<D> for Rta<D> {
         stats.generated += self.succ.len() as u64;
         let mut best: Option<(usize, f64)> = None;
         let mut second = f64::INFINITY;
-        self.engine.set_depth_limit(Some(self.depth - 1));
         for (i, s) in self.succ.iter().enumerate() {
             let value = if d.is_goal(&s.state) {
                 s.cost
             } else if self.depth == 1 {
                 s.cost + self.table.value(&d.key(&s.state), h.estimate(&s.state))
             } else {
-                let found = search(
+                let found = minimin(
                     &mut self.engine,
                     &self.table,
                     d,
                     &s.state,
                     h,
+                    self.depth - 1,
                     budget,
-                    u64::MAX,
                     &stats,
                 );
                 stats.add(self.engine.stats());
                 match found {
+                    Some((_, value)) => s.cost + value,
                     // Out of budget before expanding s': its own estimate.
-                    Frontier::Target(id) => s.cost + self.engine.f(id),
-                    Frontier::NoExpansion => s.cost + self.engine.f(0),
-                    Frontier::Unreachable => f64::INFINITY,
+                    None => s.cost + self.table.value(&d.key(&s.state), h.estimate(&s.state)),
                 }
             };
             match best {

@@ -1,0 +1,92 @@
+//! The shared Moving AI benchmarks (5 maps, 1,422 rows): A* reproduces
+//! every optimal length, and every real-time planner reaches every goal
+//! within the move limit without ever exceeding its per-move bound.
+//!
+//! The data is read from `LADDER_MOVINGAI_DIR` or from `shared/movingai`
+//! beside the repository; these tests fail (they do not skip) without it.
+
+use ladder::grid::{GridArgs, PlannerKind, run_grid};
+use ladder::movingai::{load_scen, shared_data_dir, shared_pairs};
+
+fn pairs() -> Vec<(std::path::PathBuf, std::path::PathBuf)> {
+    let dir = shared_data_dir();
+    let pairs = shared_pairs(&dir).unwrap_or_else(|e| {
+        panic!(
+            "the shared Moving AI data must be at {} (or set LADDER_MOVINGAI_DIR): {e}",
+            dir.display()
+        )
+    });
+    assert_eq!(pairs.len(), 5, "five maps with their scenario files");
+    pairs
+}
+
+#[test]
+fn astar_reproduces_every_optimal_length() {
+    let mut rows = 0;
+    for (map, scen) in pairs() {
+        let s = run_grid(&GridArgs::new(map, scen.clone(), PlannerKind::Astar)).unwrap();
+        assert_eq!(s.problems, load_scen(&scen).unwrap().len());
+        assert_eq!(s.solved, s.problems, "{}", scen.display());
+        assert_eq!(s.optimal_matches, s.problems, "{}", scen.display());
+        assert!(s.max_suboptimality < 1.0 + 1e-4);
+        rows += s.problems;
+    }
+    assert_eq!(rows, 1422);
+}
+
+#[test]
+fn weighted_astar_stays_within_its_weight() {
+    for (map, scen) in pairs() {
+        let mut args = GridArgs::new(map, scen, PlannerKind::Wastar);
+        args.weight = 2.0;
+        let s = run_grid(&args).unwrap();
+        assert_eq!(s.solved, s.problems);
+        assert!(s.max_suboptimality <= 2.0 + 1e-4);
+    }
+}
+
+/// Runs a real-time planner on every shared row and checks its bound.
+fn real_time(planner: PlannerKind, lookahead: u64, per_move_bound: u64) {
+    for (map, scen) in pairs() {
+        let mut args = GridArgs::new(map, scen.clone(), planner);
+        args.lookahead = lookahead;
+        args.move_limit = 100_000;
+        let s = run_grid(&args).unwrap();
+        assert_eq!(s.solved, s.problems, "{}: {}", s.planner, scen.display());
+        assert!(
+            s.max_expansions_per_move <= per_move_bound,
+            "{}: {} expansions in one move, bound {per_move_bound}",
+            s.planner,
+            s.max_expansions_per_move
+        );
+        assert!(s.mean_suboptimality >= 1.0 - 1e-4);
+    }
+}
+
+#[test]
+fn lrta_reaches_every_goal_within_its_depth_bound() {
+    // Depth d expands only states within d - 1 actions: at most (2d - 1)^2
+    // cells of an 8-connected grid.
+    real_time(PlannerKind::Lrta, 1, 1);
+    real_time(PlannerKind::Lrta, 4, 7 * 7);
+}
+
+#[test]
+fn rta_reaches_every_goal_within_its_depth_bound() {
+    // Depth 1: the current state only. Depth 2: plus, per successor, a
+    // depth-1 search that expands that successor alone.
+    real_time(PlannerKind::Rta, 1, 1);
+    real_time(PlannerKind::Rta, 2, 1 + 8);
+}
+
+#[test]
+fn lss_lrta_reaches_every_goal_within_its_budget() {
+    real_time(PlannerKind::LssLrta, 1, 1);
+    real_time(PlannerKind::LssLrta, 16, 16);
+}
+
+#[test]
+fn rtaa_reaches_every_goal_within_its_budget() {
+    real_time(PlannerKind::Rtaa, 1, 1);
+    real_time(PlannerKind::Rtaa, 16, 16);
+}
