@@ -1,0 +1,136 @@
+//! Grid search on the shared Moving AI maps.
+//!
+//! * `astar/ours` vs `astar/pathfinding`: the same problems (every 4th row
+//!   of every shared scenario file), the same semantics (8-connected, no
+//!   corner cutting, diagonal sqrt(2), octile heuristic, `f64` costs; the
+//!   `pathfinding` crate needs `Ord` costs, so it gets `OrderedFloat<f64>`),
+//!   and inside the timed loop every answer is checked against the
+//!   scenario's optimal length. The ratio of the two times is the figure of
+//!   merit (ours / theirs; below 1 means ours is faster).
+//! * `first_move/<planner>/<lookahead>`: the planning time of one move
+//!   (the first move of a row, nothing learned yet), averaged over 40 rows
+//!   of den312d, for LRTA* (depth), LSS-LRTA* and RTAA* (expansions) at
+//!   lookahead 1, 16 and 256.
+//!
+//! Run: `cargo bench --bench grid_search -- --warm-up-time 1 --measurement-time 3`.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use heuristics::{Connectivity, OccupancyGrid};
+use ladder::grid::{Cell, GridDomain, PlannerKind, matches_optimal};
+use ladder::movingai::{ScenarioRow, load_map, load_scen, shared_data_dir, shared_pairs};
+use ordered_float::OrderedFloat;
+use planners::{AStar, Status, Unlimited};
+
+struct Problems {
+    maps: Vec<(OccupancyGrid, Vec<ScenarioRow>)>,
+}
+
+fn problems(every: usize) -> Problems {
+    let dir = shared_data_dir();
+    let pairs = shared_pairs(&dir).unwrap_or_else(|e| {
+        panic!("the shared Moving AI data must be at {}: {e}", dir.display())
+    });
+    let maps = pairs
+        .iter()
+        .map(|(map, scen)| {
+            let rows = load_scen(scen).unwrap().into_iter().step_by(every).collect();
+            (load_map(map).unwrap(), rows)
+        })
+        .collect();
+    Problems { maps }
+}
+
+fn pathfinding_cost(grid: &OccupancyGrid, start: Cell, goal: Cell) -> Option<f64> {
+    let h = |c: &Cell| {
+        OrderedFloat(heuristics::octile(
+            [c.0 as f64, c.1 as f64],
+            [goal.0 as f64, goal.1 as f64],
+        ))
+    };
+    let succ = |c: &Cell| {
+        let mut v = Vec::with_capacity(8);
+        grid.for_each_neighbour(c.0, c.1, Connectivity::Eight, |x, y, cost| {
+            v.push(((x, y), OrderedFloat(cost)));
+        });
+        v
+    };
+    pathfinding::directed::astar::astar(&start, succ, h, |c| *c == goal).map(|(_, c)| c.0)
+}
+
+fn bench_astar(c: &mut Criterion) {
+    let p = problems(4);
+    let count: usize = p.maps.iter().map(|(_, r)| r.len()).sum();
+    let mut group = c.benchmark_group("astar");
+    group.throughput(Throughput::Elements(count as u64));
+    let domains: Vec<(GridDomain, &Vec<ScenarioRow>)> = p
+        .maps
+        .iter()
+        .map(|(g, rows)| (GridDomain::new(g.clone(), (0, 0)), rows))
+        .collect();
+    group.bench_function("ours", |b| {
+        let mut engine = AStar::new();
+        let mut domains: Vec<(GridDomain, &Vec<ScenarioRow>)> =
+            domains.iter().map(|(d, r)| (d.clone(), *r)).collect();
+        b.iter(|| {
+            for (d, rows) in &mut domains {
+                for row in rows.iter() {
+                    d.goal = row.goal;
+                    let h = |c: &Cell| d.octile(c);
+                    let out = engine.solve(d, row.start, &h, &mut Unlimited);
+                    assert_eq!(out.status, Status::Reached);
+                    assert!(matches_optimal(out.cost, row.optimal), "line {}", row.line);
+                    black_box(out.cost);
+                }
+            }
+        });
+    });
+    group.bench_function("pathfinding", |b| {
+        b.iter(|| {
+            for (g, rows) in &p.maps {
+                for row in rows {
+                    let cost = pathfinding_cost(g, row.start, row.goal).expect("reachable");
+                    assert!(matches_optimal(cost, row.optimal), "line {}", row.line);
+                    black_box(cost);
+                }
+            }
+        });
+    });
+    group.finish();
+}
+
+fn bench_first_move(c: &mut Criterion) {
+    let dir = shared_data_dir();
+    let grid = load_map(&dir.join("maps/den312d.map")).unwrap();
+    let rows: Vec<ScenarioRow> = load_scen(&dir.join("scen/den312d.map.scen"))
+        .unwrap()
+        .into_iter()
+        .step_by(8)
+        .collect();
+    let mut domain = GridDomain::new(grid, (0, 0));
+    let mut group = c.benchmark_group("first_move");
+    group.throughput(Throughput::Elements(rows.len() as u64));
+    for kind in [PlannerKind::Lrta, PlannerKind::LssLrta, PlannerKind::Rtaa] {
+        for lookahead in [1, 16, 256] {
+            let mut planner = kind.real_time(lookahead).expect("a real-time planner");
+            let id = format!("{:?}/{lookahead}", kind).to_lowercase();
+            group.bench_function(id, |b| {
+                b.iter(|| {
+                    for row in &rows {
+                        domain.goal = row.goal;
+                        let h = |c: &Cell| domain.octile(c);
+                        planner.reset();
+                        let out = planner.next_action(&domain, &row.start, &h, &mut Unlimited);
+                        assert!(out.status.has_plan());
+                        black_box(out.actions.len());
+                    }
+                });
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_astar, bench_first_move);
+criterion_main!(benches);
