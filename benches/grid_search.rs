@@ -30,12 +30,19 @@ struct Problems {
 fn problems(every: usize) -> Problems {
     let dir = shared_data_dir();
     let pairs = shared_pairs(&dir).unwrap_or_else(|e| {
-        panic!("the shared Moving AI data must be at {}: {e}", dir.display())
+        panic!(
+            "the shared Moving AI data must be at {}: {e}",
+            dir.display()
+        )
     });
     let maps = pairs
         .iter()
         .map(|(map, scen)| {
-            let rows = load_scen(scen).unwrap().into_iter().step_by(every).collect();
+            let rows = load_scen(scen)
+                .unwrap()
+                .into_iter()
+                .step_by(every)
+                .collect();
             (load_map(map).unwrap(), rows)
         })
         .collect();

@@ -39,7 +39,9 @@ impl Total {
         self.expansions += s.mean_expansions_per_move * s.moves as f64;
         self.max_per_move = self.max_per_move.max(s.max_expansions_per_move);
         self.ms += s.total_ms;
-        let name = ladder::movingai::basename(&s.map).trim_end_matches(".map").to_string();
+        let name = ladder::movingai::basename(&s.map)
+            .trim_end_matches(".map")
+            .to_string();
         self.per_map.push((name, s.mean_suboptimality));
     }
 }
@@ -89,15 +91,30 @@ fn main() {
     };
     let problems = results[0].2.problems;
     println!("All {problems} rows solved by every planner at every lookahead.\n");
-    table("Mean suboptimality (cost / optimal)", &|t| format!("{:.3}", t.sub_sum / t.solved as f64));
+    table("Mean suboptimality (cost / optimal)", &|t| {
+        format!("{:.3}", t.sub_sum / t.solved as f64)
+    });
     table("Max suboptimality", &|t| format!("{:.2}", t.sub_max));
-    table("Mean expansions per move (planning call)", &|t| format!("{:.1}", t.expansions / t.moves));
-    table("Max expansions in one move", &|t| t.max_per_move.to_string());
-    table("Mean total expansions per problem", &|t| format!("{:.0}", t.expansions / t.problems as f64));
-    table("Mean actions per move", &|t| format!("{:.2}", t.actions / t.moves));
+    table("Mean expansions per move (planning call)", &|t| {
+        format!("{:.1}", t.expansions / t.moves)
+    });
+    table("Max expansions in one move", &|t| {
+        t.max_per_move.to_string()
+    });
+    table("Mean total expansions per problem", &|t| {
+        format!("{:.0}", t.expansions / t.problems as f64)
+    });
+    table("Mean actions per move", &|t| {
+        format!("{:.2}", t.actions / t.moves)
+    });
     table("Planning time, all rows (ms)", &|t| format!("{:.0}", t.ms));
     println!("### Mean suboptimality per map\n");
-    let maps: Vec<String> = results[0].2.per_map.iter().map(|(m, _)| m.clone()).collect();
+    let maps: Vec<String> = results[0]
+        .2
+        .per_map
+        .iter()
+        .map(|(m, _)| m.clone())
+        .collect();
     let mut h = String::from("| planner | lookahead |");
     for m in &maps {
         h += &format!(" {m} |");
