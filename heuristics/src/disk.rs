@@ -137,7 +137,10 @@ impl DiskField {
     ///
     /// # Example
     ///
-    /// See [`DiskField::new`].
+    /// ```
+    /// use heuristics::{DiskField, OccupancyGrid};
+    /// assert_eq!(DiskField::new(&OccupancyGrid::new(2, 2), [0.5, 0.5], 0.25).radius(), 0.25);
+    /// ```
     pub fn radius(&self) -> f64 {
         self.radius
     }
@@ -148,7 +151,13 @@ impl DiskField {
     ///
     /// # Example
     ///
-    /// See [`DiskField`].
+    /// ```
+    /// use heuristics::{DiskField, OccupancyGrid};
+    /// let g = OccupancyGrid::from_rows(&["..", "#."]).unwrap();
+    /// let f = DiskField::new(&g, [1.5, 1.5], 0.0);
+    /// assert!((f.estimate([0.5, 0.5]) - 2f64.sqrt()).abs() < 1e-12);
+    /// assert_eq!(f.estimate([0.5, 1.5]), f64::INFINITY); // inside the blocked cell
+    /// ```
     pub fn estimate(&self, p: [f64; 2]) -> f64 {
         let mut best = f64::NEG_INFINITY;
         let mut inside = false;

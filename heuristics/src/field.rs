@@ -60,7 +60,11 @@ impl DistanceField {
     ///
     /// # Example
     ///
-    /// See [`DistanceField`].
+    /// ```
+    /// use heuristics::{Connectivity, DistanceField, OccupancyGrid};
+    /// let f = DistanceField::new(&OccupancyGrid::new(4, 4), (0, 0), Connectivity::Four);
+    /// assert_eq!(f.get(3, 3), 6.0);
+    /// ```
     pub fn new(grid: &OccupancyGrid, goal: (usize, usize), connectivity: Connectivity) -> Self {
         let (w, h) = (grid.width(), grid.height());
         let mut dist = vec![f64::INFINITY; w * h];
@@ -102,7 +106,12 @@ impl DistanceField {
     ///
     /// # Example
     ///
-    /// See [`DistanceField`].
+    /// ```
+    /// use heuristics::{Connectivity, DistanceField, OccupancyGrid};
+    /// let f = DistanceField::new(&OccupancyGrid::new(4, 4), (0, 0), Connectivity::Eight);
+    /// assert!((f.get(3, 3) - 3.0 * 2f64.sqrt()).abs() < 1e-12);
+    /// assert_eq!(f.get(9, 0), f64::INFINITY);
+    /// ```
     #[inline]
     pub fn get(&self, x: usize, y: usize) -> f64 {
         if x < self.width && y < self.height {

@@ -92,7 +92,16 @@ pub fn rotation_time_bound(
 ///
 /// # Example
 ///
-/// See [`pair_time_lower_bound`].
+/// ```
+/// use heuristics::{pair_time_lower_bound, PairMotion};
+/// // Translate a 1 m ladder by 3 m: the slower robot (0.5 m/s) needs 6 s.
+/// let m = PairMotion {
+///     p_start: [0.0, 0.0], q_start: [1.0, 0.0],
+///     p_goal: [3.0, 0.0], q_goal: [4.0, 0.0],
+///     v_p: 1.0, v_q: 0.5, length: 1.0, allowance: 0.1,
+/// };
+/// assert_eq!(pair_time_lower_bound(&m, 3.0, 3.0), 6.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PairMotion {
     /// Robot P at the start.

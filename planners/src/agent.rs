@@ -9,7 +9,23 @@ use crate::{Budget, Domain, Heuristic, RealTimePlanner, SearchStats, Status, Suc
 ///
 /// # Example
 ///
-/// See [`run_agent`].
+/// ```
+/// # use planners::{Domain, Successor};
+/// # struct Line;
+/// # impl Domain for Line {
+/// #     type State = i64; type Key = i64; type Action = i64;
+/// #     fn key(&self, s: &i64) -> i64 { *s }
+/// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+/// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+/// #     }
+/// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+/// # }
+/// use planners::{run_agent, Expansions, LssLrta};
+/// let h = |s: &i64| (3 - s).abs() as f64;
+/// let run = run_agent(&Line, &mut LssLrta::new(2), 0, &h, || Expansions(2), 10);
+/// let first = run.moves[0];
+/// assert_eq!((first.stats.expanded, first.actions), (2, 2));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MoveRecord {
     /// What the planner did in this call.
@@ -26,7 +42,22 @@ pub struct MoveRecord {
 ///
 /// # Example
 ///
-/// See [`run_agent`].
+/// ```
+/// # use planners::{Domain, Successor};
+/// # struct Line;
+/// # impl Domain for Line {
+/// #     type State = i64; type Key = i64; type Action = i64;
+/// #     fn key(&self, s: &i64) -> i64 { *s }
+/// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+/// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+/// #     }
+/// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+/// # }
+/// use planners::{run_agent, AgentStatus, Expansions, Lrta};
+/// let h = |s: &i64| (3 - s).abs() as f64;
+/// let run = run_agent(&Line, &mut Lrta::new(1), 0, &h, || Expansions(1), 2);
+/// assert_eq!(run.status, AgentStatus::MoveLimit);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AgentStatus {
     /// The agent stands on a goal.
@@ -42,7 +73,22 @@ pub enum AgentStatus {
 ///
 /// # Example
 ///
-/// See [`run_agent`].
+/// ```
+/// # use planners::{Domain, Successor};
+/// # struct Line;
+/// # impl Domain for Line {
+/// #     type State = i64; type Key = i64; type Action = i64;
+/// #     fn key(&self, s: &i64) -> i64 { *s }
+/// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+/// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+/// #     }
+/// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+/// # }
+/// use planners::{run_agent, Expansions, Rtaa};
+/// let h = |s: &i64| (3 - s).abs() as f64;
+/// let run = run_agent(&Line, &mut Rtaa::new(8), -1, &h, || Expansions(8), 10);
+/// assert_eq!((run.actions, run.cost), (vec![1, 1, 1, 1], 4.0));
+/// ```
 #[derive(Clone, Debug)]
 pub struct AgentRun<S, A> {
     /// How the run ended.
@@ -62,7 +108,22 @@ impl<S, A> AgentRun<S, A> {
     ///
     /// # Example
     ///
-    /// See [`run_agent`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{run_agent, Expansions, Lrta};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let run = run_agent(&Line, &mut Lrta::new(1), 0, &h, || Expansions(1), 10);
+    /// assert_eq!(run.total().expanded, 3);
+    /// ```
     pub fn total(&self) -> SearchStats {
         let mut t = SearchStats::default();
         for m in &self.moves {
@@ -75,7 +136,22 @@ impl<S, A> AgentRun<S, A> {
     ///
     /// # Example
     ///
-    /// See [`run_agent`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{run_agent, Expansions, LssLrta};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let run = run_agent(&Line, &mut LssLrta::new(2), 0, &h, || Expansions(5), 10);
+    /// assert_eq!(run.max_expanded(), 2);
+    /// ```
     pub fn max_expanded(&self) -> u64 {
         self.moves
             .iter()

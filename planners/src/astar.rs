@@ -30,7 +30,26 @@ use std::collections::hash_map::Entry as MapEntry;
 use crate::hash::FastMap;
 use crate::{Budget, Domain, Heuristic, Outcome, SearchStats, Status, Successor};
 
-/// The index of a node in an [`AStar`] engine (valid until the next `init`).
+/// The index of a node in an [`AStar`] engine (valid until the next `init`;
+/// the root is node 0).
+///
+/// # Example
+///
+/// ```
+/// use planners::{AStar, NodeId, Zero};
+/// # use planners::{Domain, Successor};
+/// # struct Line;
+/// # impl Domain for Line {
+/// #     type State = i64; type Key = i64; type Action = i64;
+/// #     fn key(&self, s: &i64) -> i64 { *s }
+/// #     fn successors(&self, _: &i64, _: &mut Vec<Successor<i64, i64>>) {}
+/// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+/// # }
+/// let mut e = AStar::new();
+/// e.init(&Line, 9, &Zero);
+/// let root: NodeId = 0;
+/// assert_eq!(e.node(root).state, 9);
+/// ```
 pub type NodeId = usize;
 
 /// One search node: a state with its best known cost from the root.
@@ -437,7 +456,24 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`Step`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Step};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 2, &h);
+    /// assert_eq!(e.step(&Line, &h), Step::Expanded(0));
+    /// assert!(matches!(e.step(&Line, &h), Step::Goal(_)));
+    /// ```
     pub fn step<H: Heuristic<D::State> + ?Sized>(&mut self, d: &D, h: &H) -> Step {
         self.step_eval(d, &Plain(h))
     }
@@ -464,7 +500,24 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`Stop`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Stop, Unlimited};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &h);
+    /// let Stop::Goal(id) = e.run(&Line, &h, &mut Unlimited) else { panic!() };
+    /// assert_eq!(e.node(id).state, 3);
+    /// ```
     pub fn run<H: Heuristic<D::State> + ?Sized>(
         &mut self,
         d: &D,
@@ -596,7 +649,22 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`Node`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 5, &Zero);
+    /// assert_eq!(e.node(0).state, 5);
+    /// ```
     pub fn node(&self, id: NodeId) -> &Node<D::State, D::Action> {
         &self.nodes[id]
     }
@@ -627,7 +695,23 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar::init`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// assert_eq!(e.len(), 3); // the root and its two successors
+    /// ```
     pub fn len(&self) -> usize {
         self.nodes.len()
     }
@@ -656,7 +740,24 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// let open: Vec<i64> = e.open().map(|id| e.node(id).state).collect();
+    /// assert_eq!(open, vec![-1, 1]);
+    /// ```
     pub fn open(&self) -> impl Iterator<Item = NodeId> + '_ {
         (0..self.nodes.len()).filter(|&i| !self.nodes[i].closed)
     }
@@ -665,7 +766,23 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// assert_eq!(e.closed().collect::<Vec<_>>(), vec![0]);
+    /// ```
     pub fn closed(&self) -> impl Iterator<Item = NodeId> + '_ {
         (0..self.nodes.len()).filter(|&i| self.nodes[i].closed)
     }
@@ -702,7 +819,23 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// assert_eq!((e.stats().expanded, e.stats().generated), (1, 2));
+    /// ```
     pub fn stats(&self) -> &SearchStats {
         &self.stats
     }
@@ -711,7 +844,24 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Stop, Unlimited};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 1, &h);
+    /// let Stop::Goal(id) = e.run(&Line, &h, &mut Unlimited) else { panic!() };
+    /// assert_eq!(e.path(id), vec![1, 1]);
+    /// ```
     pub fn path(&self, id: NodeId) -> Vec<D::Action> {
         let mut actions = Vec::with_capacity(self.nodes[id].depth as usize);
         let mut at = id;

@@ -128,7 +128,20 @@ impl<D: Domain> Lrta<D> {
     ///
     /// # Example
     ///
-    /// See [`Lrta`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{Lrta, RealTimePlanner};
+    /// assert_eq!(RealTimePlanner::<Line>::name(&Lrta::new(0)), "LRTA*(depth=1)");
+    /// ```
     pub fn new(depth: u32) -> Self {
         Lrta {
             depth: depth.max(1),
@@ -235,7 +248,20 @@ impl<D: Domain> Rta<D> {
     ///
     /// # Example
     ///
-    /// See [`Rta`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{Rta, RealTimePlanner};
+    /// assert_eq!(RealTimePlanner::<Line>::name(&Rta::new(5)), "RTA*(depth=5)");
+    /// ```
     pub fn new(depth: u32) -> Self {
         Rta {
             depth: depth.max(1),

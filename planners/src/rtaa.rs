@@ -42,7 +42,21 @@ impl<D: Domain> Rtaa<D> {
     ///
     /// # Example
     ///
-    /// See [`Rtaa`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{RealTimePlanner, Rtaa};
+    /// let p = Rtaa::new(u64::MAX);
+    /// assert_eq!(RealTimePlanner::<Line>::name(&p), "RTAA*(lookahead=unbounded)");
+    /// ```
     pub fn new(lookahead: u64) -> Self {
         Rtaa {
             lookahead,
