@@ -90,3 +90,33 @@ fn rtaa_reaches_every_goal_within_its_budget() {
     real_time(PlannerKind::Rtaa, 1, 1);
     real_time(PlannerKind::Rtaa, 16, 16);
 }
+
+#[test]
+fn exact_distance_field_is_a_perfect_heuristic_on_every_tenth_row() {
+    // heuristics::DistanceField plugs into the planners' A* as a closure.
+    // With the exact cost as heuristic A* expands only states on optimal
+    // paths (f = optimal up to rounding).
+    use heuristics::{Connectivity, DistanceField};
+    use ladder::grid::{Cell, GridDomain, matches_optimal};
+    use ladder::movingai::load_map;
+    use planners::{AStar, Unlimited};
+    let mut engine = AStar::new();
+    for (map, scen) in pairs() {
+        let grid = load_map(&map).unwrap();
+        let mut domain = GridDomain::new(grid.clone(), (0, 0));
+        for row in load_scen(&scen).unwrap().iter().step_by(10) {
+            domain.goal = row.goal;
+            let field = DistanceField::new(&grid, row.goal, Connectivity::Eight);
+            let h = |c: &Cell| field.get(c.0, c.1);
+            let out = engine.solve(&domain, row.start, &h, &mut Unlimited);
+            let at = format!("{}:{}", scen.display(), row.line);
+            assert!(matches_optimal(out.cost, row.optimal), "{at}");
+            for id in engine.closed() {
+                assert!(
+                    engine.f(id) <= out.cost + 1e-9,
+                    "{at}: expanded off the optimal paths"
+                );
+            }
+        }
+    }
+}

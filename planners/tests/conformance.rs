@@ -6,8 +6,8 @@ mod common;
 
 use common::{DEAD_END, Grid, MAZE, OPEN};
 use planners::{
-    AgentStatus, Expansions, Lrta, LssLrta, RealTimePlanner, Rta, Rtaa, Status, Unlimited, astar,
-    run_agent,
+    AgentStatus, Deadline, Either, Expansions, Lrta, LssLrta, RealTimePlanner, Rta, Rtaa, Status,
+    Unlimited, astar, run_agent,
 };
 
 type Make = fn() -> Box<dyn RealTimePlanner<Grid>>;
@@ -107,6 +107,23 @@ fn zero_budget_returns_status(make: Make) {
     assert_eq!(run.status, AgentStatus::Stuck(Status::BudgetExhausted));
 }
 
+fn reaches_goal_with_a_deadline(make: Make) {
+    // A generous wall-clock budget combined with an expansion cap: the cap
+    // decides (deterministic), the deadline is checked at every expansion.
+    let (g, start) = Grid::parse(MAZE);
+    let h = |s: &(i32, i32)| g.octile(s);
+    let mut p = make();
+    let budget = || {
+        Either(
+            Deadline::after(std::time::Duration::from_secs(5)),
+            Expansions(8),
+        )
+    };
+    let run = run_agent(&g, p.as_mut(), start, &h, budget, MOVE_LIMIT);
+    assert_eq!(run.status, AgentStatus::Reached, "{}", p.name());
+    assert!(run.max_expanded() <= 8);
+}
+
 fn reset_forgets(make: Make) {
     let (g, start) = Grid::parse(DEAD_END);
     let h = |s: &(i32, i32)| g.octile(s);
@@ -156,6 +173,8 @@ macro_rules! conformance {
             fn respects_budget() { super::respects_budget(make) }
             #[test]
             fn zero_budget_returns_status() { super::zero_budget_returns_status(make) }
+            #[test]
+            fn reaches_goal_with_a_deadline() { super::reaches_goal_with_a_deadline(make) }
             #[test]
             fn reset_forgets() { super::reset_forgets(make) }
             #[test]
