@@ -1,56 +1,6 @@
 //! A distance field admissible for the continuous motion of a disk.
 //!
-//! # The bound
-//!
-//! The workspace is an [`OccupancyGrid`]: cell `(x, y)` is the closed unit
-//! square `[x, x+1] x [y, y+1]`, blocked cells and everything outside the
-//! grid are obstacles. A disk of radius `r` moves its centre along any
-//! continuous curve keeping distance at least `r` from the obstacles.
-//! [`DiskField::estimate`] never exceeds the length of the shortest such
-//! curve from the query point to the goal point. The argument:
-//!
-//! 1. **Usable cells.** A free cell is *usable* unless one of two sound
-//!    rules proves that no point of it has clearance `r`: (a) `r > 1/2` and
-//!    the cell lies between two blocked cells of its row or of its column
-//!    (every point is within `1/2` of one of them); (b) `r > 1` and a
-//!    4-neighbour is blocked (every point is within `1` of it). Every point
-//!    the centre can occupy lies in some usable cell, so every centre path
-//!    lies in `U`, the union of the usable closed squares. Shortest paths in
-//!    `U` are therefore no longer than the disk's: it suffices to bound
-//!    geodesic distances `d_U` from below.
-//! 2. **Lattice.** `L` is the graph on grid points with an edge between two
-//!    corners of a common usable cell: its four sides (cost 1) and its two
-//!    diagonals (cost `sqrt(2)`). `D(u, v)` is its shortest-path cost.
-//! 3. **Segment lemma.** If a segment between grid points `a`, `b` lies in
-//!    `U`, then `D(a, b) <= octile(b - a)`. Proof for `0 <= dy <= dx` (the
-//!    other octants are symmetric): at each column `x_i = a.x + i` take the
-//!    grid point `(x_i, floor(y(x_i)))` under the segment. Consecutive points
-//!    differ by `(1, 0)` or `(1, 1)` because the slope is at most 1, and the
-//!    step is the bottom side or the diagonal of the cell
-//!    `[x_i, x_i+1] x [floor y(x_i), floor y(x_i) + 1]`. For slope `> 0` the
-//!    segment passes through the interior of that cell just right of `x_i`,
-//!    and interior points belong to no other square, so the cell is usable.
-//!    For slope `0` the segment runs along the grid line and each unit piece
-//!    is a side of a usable cell above or below it. The steps are `dx - dy`
-//!    straight and `dy` diagonal: cost `octile(b - a)`.
-//! 4. **Geodesics between grid points.** The shortest path in the polygonal
-//!    domain `U` between two grid points is a polygonal line whose bends are
-//!    vertices of `U`, i.e. grid points (the taut-string property of
-//!    shortest paths among polygonal obstacles). Applying 3 to each segment
-//!    and `octile <= OCTILE_STRETCH * euclidean` gives
-//!    `D(u, v) <= OCTILE_STRETCH * d_U(u, v)`.
-//! 5. **Arbitrary points.** For a query `p` in a usable cell with corner `u`
-//!    and the goal `g` in a usable cell with corner `u_g`, the segments
-//!    `p u` and `g u_g` lie in those (convex) cells, so by the triangle
-//!    inequality `d_U(p, g) >= d_U(u, u_g) - |p - u| - |g - u_g|
-//!    >= D(u, u_g) / OCTILE_STRETCH - |p - u| - |g - u_g|`.
-//!
-//! The field stores `W(u) = D(u, u_g) / OCTILE_STRETCH - |g - u_g|` for
-//! every grid point (one Dijkstra from the goal cell's corner `u_g` nearest
-//! to `g`) and answers `max(|p - g|, max over corners u of the usable cells
-//! containing p of W(u) - |p - u|)`. The worst-case loss against the true
-//! geodesic is the 8.2 % stretch of step 4 plus at most a cell diagonal
-//! and a half from step 5.
+//! See [`DiskField`] for the bound and its proof.
 
 use std::collections::BinaryHeap;
 use std::f64::consts::SQRT_2;
@@ -59,8 +9,59 @@ use crate::field::Queued;
 use crate::{OCTILE_STRETCH, OccupancyGrid, euclidean};
 
 /// A lower bound on the length of the shortest path of a disk's centre to
-/// a goal point among the blocked cells of a grid; see the
-/// [module docs](self) for the proof.
+/// a goal point among the blocked cells of a grid.
+///
+/// # The bound
+///
+/// The workspace is an [`OccupancyGrid`]: cell `(x, y)` is the closed unit
+/// square `[x, x+1] x [y, y+1]`, blocked cells and everything outside the
+/// grid are obstacles. A disk of radius `r` moves its centre along any
+/// continuous curve keeping distance at least `r` from the obstacles.
+/// [`DiskField::estimate`] never exceeds the length of the shortest such
+/// curve from the query point to the goal point. The argument:
+///
+/// 1. **Usable cells.** A free cell is *usable* unless one of two sound
+///    rules proves that no point of it has clearance `r`: (a) `r > 1/2` and
+///    the cell lies between two blocked cells of its row or of its column
+///    (every point is within `1/2` of one of them); (b) `r > 1` and a
+///    4-neighbour is blocked (every point is within `1` of it). Every point
+///    the centre can occupy lies in some usable cell, so every centre path
+///    lies in `U`, the union of the usable closed squares. Shortest paths in
+///    `U` are therefore no longer than the disk's: it suffices to bound
+///    geodesic distances `d_U` from below.
+/// 2. **Lattice.** `L` is the graph on grid points with an edge between two
+///    corners of a common usable cell: its four sides (cost 1) and its two
+///    diagonals (cost `sqrt(2)`). `D(u, v)` is its shortest-path cost.
+/// 3. **Segment lemma.** If a segment between grid points `a`, `b` lies in
+///    `U`, then `D(a, b) <= octile(b - a)`. Proof for `0 <= dy <= dx` (the
+///    other octants are symmetric): at each column `x_i = a.x + i` take the
+///    grid point `(x_i, floor(y(x_i)))` under the segment. Consecutive points
+///    differ by `(1, 0)` or `(1, 1)` because the slope is at most 1, and the
+///    step is the bottom side or the diagonal of the cell
+///    `[x_i, x_i+1] x [floor y(x_i), floor y(x_i) + 1]`. For slope `> 0` the
+///    segment passes through the interior of that cell just right of `x_i`,
+///    and interior points belong to no other square, so the cell is usable.
+///    For slope `0` the segment runs along the grid line and each unit piece
+///    is a side of a usable cell above or below it. The steps are `dx - dy`
+///    straight and `dy` diagonal: cost `octile(b - a)`.
+/// 4. **Geodesics between grid points.** The shortest path in the polygonal
+///    domain `U` between two grid points is a polygonal line whose bends are
+///    vertices of `U`, i.e. grid points (the taut-string property of
+///    shortest paths among polygonal obstacles). Applying 3 to each segment
+///    and `octile <= OCTILE_STRETCH * euclidean` gives
+///    `D(u, v) <= OCTILE_STRETCH * d_U(u, v)`.
+/// 5. **Arbitrary points.** For a query `p` in a usable cell with corner `u`
+///    and the goal `g` in a usable cell with corner `u_g`, the segments
+///    `p u` and `g u_g` lie in those (convex) cells, so by the triangle
+///    inequality `d_U(p, g) >= d_U(u, u_g) - |p - u| - |g - u_g|
+///    >= D(u, u_g) / OCTILE_STRETCH - |p - u| - |g - u_g|`.
+///
+/// The field stores `W(u) = D(u, u_g) / OCTILE_STRETCH - |g - u_g|` for
+/// every grid point (one Dijkstra from the goal cell's corner `u_g` nearest
+/// to `g`) and answers `max(|p - g|, max over corners u of the usable cells
+/// containing p of W(u) - |p - u|)`. The worst-case loss against the true
+/// geodesic is the 8.2 % stretch of step 4 plus at most a cell diagonal
+/// and a half from step 5.
 ///
 /// # Example
 ///
@@ -259,7 +260,7 @@ fn dist(u: (usize, usize), p: [f64; 2]) -> f64 {
 }
 
 /// Whether free cell `(x, y)` may contain a point with clearance `r` (the
-/// two sound rules of the module docs; `false` for blocked cells).
+/// two sound rules of the [`DiskField`] docs; `false` for blocked cells).
 fn cell_usable(grid: &OccupancyGrid, x: i64, y: i64, r: f64) -> bool {
     if !grid.is_free(x, y) {
         return false;

@@ -1,26 +1,6 @@
 //! Time lower bounds for a rigid pair of robots carrying a ladder.
 //!
-//! Robots `P` and `Q` move with speeds at most `v_P` and `v_Q`; the ladder
-//! between them has length `l`; the "offset allowance" `a` (`0 <= a < l`) is
-//! how much the distance `|PQ|` may deviate from `l` (the force sensors
-//! tolerate `|PQ| >= l - a`). Two independent lower bounds on the time to
-//! bring the pair from its start to its goal placement:
-//!
-//! * **Translation**: each robot covers at least its own (lower-bounded)
-//!   distance `d_P`, `d_Q`, so `T >= max(d_P / v_P, d_Q / v_Q)`.
-//! * **Rotation**: the ladder's direction `theta = atan2(Q - P)` changes at
-//!   rate `|dtheta/dt| = |(v_Q - v_P) x u| / |PQ|`, where `u` is the unit
-//!   vector along `PQ`: only the relative velocity perpendicular to the
-//!   ladder turns it. That is at most `|v_Q - v_P| / |PQ| <= (v_P + v_Q) /
-//!   (l - a)`, since `|PQ| >= l - a`. The ladder must turn by at least the
-//!   wrapped angle `|delta theta|` in `[0, pi]` between its start and goal
-//!   directions (any continuous turning function covers the net change
-//!   modulo `2 pi`), so `T >= |delta theta| (l - a) / (v_P + v_Q)`. The
-//!   allowance shortens the lever arm, which is what it "buys": with
-//!   `a = 0` the bound uses the full length `l`.
-//!
-//! Both hold for every feasible motion, so their maximum is a lower bound
-//! too ([`pair_time_lower_bound`]).
+//! The argument is in the docs of [`pair_time_lower_bound`].
 
 use std::f64::consts::{PI, TAU};
 
@@ -65,7 +45,7 @@ pub fn translation_time_bound(d_p: f64, v_p: f64, d_q: f64, v_q: f64) -> f64 {
 }
 
 /// The rotation bound `angle_between(theta_start, theta_goal) * (l - a) /
-/// (v_p + v_q)` (see the module docs for the argument); `0` when the
+/// (v_p + v_q)` (see [`pair_time_lower_bound`] for the argument); `0` when the
 /// allowance `a` is not below `l`.
 ///
 /// # Example
@@ -125,6 +105,28 @@ pub struct PairMotion {
 /// The larger of the translation and rotation bounds, with the distances
 /// `d_p`, `d_q` supplied by the caller (at least the Euclidean distances
 /// from start to goal; a distance field around obstacles is tighter).
+///
+/// Robots `P` and `Q` move with speeds at most `v_P` and `v_Q`; the ladder
+/// between them has length `l`; the "offset allowance" `a` (`0 <= a < l`) is
+/// how much the distance `|PQ|` may deviate from `l` (the force sensors
+/// tolerate `|PQ| >= l - a`). Two independent lower bounds on the time to
+/// bring the pair from its start to its goal placement:
+///
+/// * **Translation**: each robot covers at least its own (lower-bounded)
+///   distance `d_P`, `d_Q`, so `T >= max(d_P / v_P, d_Q / v_Q)`.
+/// * **Rotation**: the ladder's direction `theta = atan2(Q - P)` changes at
+///   rate `|dtheta/dt| = |(v_Q - v_P) x u| / |PQ|`, where `u` is the unit
+///   vector along `PQ`: only the relative velocity perpendicular to the
+///   ladder turns it. That is at most `|v_Q - v_P| / |PQ| <= (v_P + v_Q) /
+///   (l - a)`, since `|PQ| >= l - a`. The ladder must turn by at least the
+///   wrapped angle `|delta theta|` in `[0, pi]` between its start and goal
+///   directions (any continuous turning function covers the net change
+///   modulo `2 pi`), so `T >= |delta theta| (l - a) / (v_P + v_Q)`. The
+///   allowance shortens the lever arm, which is what it "buys": with
+///   `a = 0` the bound uses the full length `l`.
+///
+/// Both hold for every feasible motion, so their maximum is a lower bound
+/// too ([`pair_time_lower_bound`]).
 ///
 /// # Example
 ///

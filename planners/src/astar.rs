@@ -1,27 +1,6 @@
 //! A* as a stepping engine, plus one-call functions (A*, weighted A*).
 //!
-//! The engine is the one A* of the crate: the real-time planners
-//! ([`Lrta`](crate::Lrta), [`Rta`](crate::Rta), [`LssLrta`](crate::LssLrta),
-//! [`Rtaa`](crate::Rtaa)) all drive it and only differ in where they stop,
-//! what they learn and how far they move.
-//!
-//! **Tie-break** (one, documented): the open list pops the smallest
-//! `f = g + w * h` (compared with [`f64::total_cmp`]); among equal `f`, the
-//! larger `g` first (the node closer to the goal by its estimate); among
-//! equal `f` and `g`, the node generated first.
-//!
-//! **Pathmax** (Mérő 1984): a successor's estimate is raised to at least
-//! the parent's estimate minus the action cost, `h(s') >= h(s) - c(s, s')`.
-//! This is admissible whenever `h` is, changes nothing for consistent
-//! heuristics, and makes `f` non-decreasing along every search path, which
-//! the real-time planners need for their learned (inconsistent) values:
-//! LRTA* with lookahead relies on it to never learn less than
-//! `c(s, s1) + h(s1)` for the state `s1` it moves to (the invariant of
-//! Korf's completeness proof).
-//!
-//! Nodes whose `g` improves are re-opened (also when closed), so the result
-//! is optimal for admissible but inconsistent heuristics too, such as the
-//! learned values of RTA*.
+//! The tie-break and pathmax rules are documented on [`AStar`].
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -79,7 +58,7 @@ pub struct Node<S, A> {
     /// The best known cost from the root.
     pub g: f64,
     /// The heuristic estimate, evaluated once when the node was generated
-    /// (raised by pathmax, see the module docs).
+    /// (raised by pathmax, see [`AStar`]).
     pub h: f64,
     /// The node this one was best reached from (`None` for the root).
     pub parent: Option<NodeId>,
@@ -212,6 +191,29 @@ impl<D: Domain, H: Heuristic<D::State> + ?Sized> Eval<D> for Plain<'_, H> {
 }
 
 /// The A* engine. Reusable: `init` clears it but keeps its allocations.
+///
+/// The engine is the one A* of the crate: the real-time planners
+/// ([`Lrta`](crate::Lrta), [`Rta`](crate::Rta), [`LssLrta`](crate::LssLrta),
+/// [`Rtaa`](crate::Rtaa)) all drive it and only differ in where they stop,
+/// what they learn and how far they move.
+///
+/// **Tie-break** (one, documented): the open list pops the smallest
+/// `f = g + w * h` (compared with [`f64::total_cmp`]); among equal `f`, the
+/// larger `g` first (the node closer to the goal by its estimate); among
+/// equal `f` and `g`, the node generated first.
+///
+/// **Pathmax** (Mérő 1984): a successor's estimate is raised to at least
+/// the parent's estimate minus the action cost, `h(s') >= h(s) - c(s, s')`.
+/// This is admissible whenever `h` is, changes nothing for consistent
+/// heuristics, and makes `f` non-decreasing along every search path, which
+/// the real-time planners need for their learned (inconsistent) values:
+/// LRTA* with lookahead relies on it to never learn less than
+/// `c(s, s1) + h(s1)` for the state `s1` it moves to (the invariant of
+/// Korf's completeness proof).
+///
+/// Nodes whose `g` improves are re-opened (also when closed), so the result
+/// is optimal for admissible but inconsistent heuristics too, such as the
+/// learned values of RTA*.
 ///
 /// Drive it with [`init`](AStar::init) then [`step`](AStar::step) or
 /// [`run`](AStar::run); read the lists with [`open`](AStar::open),

@@ -8,6 +8,13 @@ use crate::{Budget, Domain, Heuristic, Outcome, SearchStats};
 /// agent's current state, returns the next action (or a short prefix of
 /// actions), and keeps what it learned across calls.
 ///
+/// The planners of this crate store what they learn per
+/// [`Domain::key`](crate::Domain::key), as the difference from the base
+/// heuristic (HOG2's habit): a state's value is `h(s) + delta(key(s))`,
+/// with `delta = 0` for states never updated, and values only rise. The
+/// table holds only updated states, and the base heuristic is the one
+/// passed at each call.
+///
 /// A new planner implements these three methods; the agent loop
 /// ([`run_agent`](crate::run_agent)), the conformance suite and the benches
 /// take any `RealTimePlanner`.
