@@ -158,8 +158,39 @@ fn unbounded_follows_optimal_path(make: Make) {
     }
 }
 
+fn repeated_trials_converge_to_optimal(make: Make) {
+    // Admissible learning (LRTA*, LSS-LRTA*, RTAA*): trial after trial from
+    // the same start, keeping what was learned, the agent's cost reaches
+    // the optimum (Korf 1990; Koenig & Sun 2009; Koenig & Likhachev 2006).
+    for rows in [DEAD_END, MAZE] {
+        let (g, start) = Grid::parse(rows);
+        let h = |s: &(i32, i32)| g.octile(s);
+        let optimal = astar(&g, start, &h).cost;
+        let mut p = make();
+        let mut last = f64::INFINITY;
+        for _ in 0..300 {
+            let run = run_agent(&g, p.as_mut(), start, &h, || Expansions(4), MOVE_LIMIT);
+            assert_eq!(run.status, AgentStatus::Reached);
+            assert!(
+                run.cost >= optimal - 1e-9,
+                "{}: below the optimum",
+                p.name()
+            );
+            last = run.cost;
+            if (run.cost - optimal).abs() < 1e-9 && run.total().heuristic_updates == 0 {
+                break;
+            }
+        }
+        assert!(
+            (last - optimal).abs() < 1e-9,
+            "{}: {last} vs {optimal}",
+            p.name()
+        );
+    }
+}
+
 macro_rules! conformance {
-    ($($module:ident => $make:expr, optimal_when_unbounded: $opt:literal;)*) => {$(
+    ($($module:ident => $make:expr $(, also: [$($extra:ident),*])?;)*) => {$(
         mod $module {
             use super::*;
             fn make() -> Box<dyn RealTimePlanner<Grid>> {
@@ -177,21 +208,26 @@ macro_rules! conformance {
             fn reaches_goal_with_a_deadline() { super::reaches_goal_with_a_deadline(make) }
             #[test]
             fn reset_forgets() { super::reset_forgets(make) }
-            #[test]
-            fn unbounded_follows_optimal_path() {
-                if $opt { super::unbounded_follows_optimal_path(make) }
-            }
+            $($(
+                #[test]
+                fn $extra() { super::$extra(make) }
+            )*)?
         }
     )*};
 }
 
+// Every planner passes the common checks; `also` adds the checks that hold
+// only for some: convergence over repeated trials needs admissible learning
+// (not RTA*), an optimal first plan needs an unbounded lookahead.
 conformance! {
-    lrta_depth1 => Lrta::new(1), optimal_when_unbounded: false;
-    lrta_depth4 => Lrta::new(4), optimal_when_unbounded: false;
-    rta_depth1 => Rta::new(1), optimal_when_unbounded: false;
-    rta_depth3 => Rta::new(3), optimal_when_unbounded: false;
-    lss_lrta_32 => LssLrta::new(32), optimal_when_unbounded: false;
-    lss_lrta_unbounded => LssLrta::new(u64::MAX), optimal_when_unbounded: true;
-    rtaa_32 => Rtaa::new(32), optimal_when_unbounded: false;
-    rtaa_unbounded => Rtaa::new(u64::MAX), optimal_when_unbounded: true;
+    lrta_depth1 => Lrta::new(1), also: [repeated_trials_converge_to_optimal];
+    lrta_depth4 => Lrta::new(4), also: [repeated_trials_converge_to_optimal];
+    rta_depth1 => Rta::new(1);
+    rta_depth3 => Rta::new(3);
+    lss_lrta_32 => LssLrta::new(32), also: [repeated_trials_converge_to_optimal];
+    lss_lrta_unbounded => LssLrta::new(u64::MAX),
+        also: [repeated_trials_converge_to_optimal, unbounded_follows_optimal_path];
+    rtaa_32 => Rtaa::new(32), also: [repeated_trials_converge_to_optimal];
+    rtaa_unbounded => Rtaa::new(u64::MAX),
+        also: [repeated_trials_converge_to_optimal, unbounded_follows_optimal_path];
 }
