@@ -16,7 +16,9 @@ use crate::{OCTILE_STRETCH, OccupancyGrid, euclidean};
 /// The workspace is an [`OccupancyGrid`]: cell `(x, y)` is the closed unit
 /// square `[x, x+1] x [y, y+1]`, blocked cells and everything outside the
 /// grid are obstacles. A disk of radius `r` moves its centre along any
-/// continuous curve keeping distance at least `r` from the obstacles.
+/// continuous curve keeping distance at least `r` from the obstacles (for
+/// `r > 0` such a curve never enters a blocked square; for `r = 0` the
+/// centre is taken to stay in the union of the closed free squares).
 /// [`DiskField::estimate`] never exceeds the length of the shortest such
 /// curve from the query point to the goal point. The argument:
 ///

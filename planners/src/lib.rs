@@ -20,6 +20,11 @@
 //! | [`LssLrta`] | every closed state, Dijkstra from the open list | to the best open state | Koenig & Sun 2009 |
 //! | [`Rtaa`] | every closed state, `f(best open) - g(s)` | to the best open state | Koenig & Likhachev 2006 |
 //!
+//! Adding a real-time planner: implement [`RealTimePlanner`] (usually by
+//! driving [`AStar`]); then it is one line each in the `conformance!` table
+//! of `tests/conformance.rs`, in `PlannerKind` of the `ladder grid` command
+//! and in the planner list of the root package's `grid_search` bench.
+//!
 //! # Example: a custom domain with LSS-LRTA*
 //!
 //! A robot on a 4-connected grid (`#` blocked) must reach `G`; the
