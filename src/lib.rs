@@ -1,8 +1,10 @@
 //! ladder: real-time heuristic search and motion generation for two robots
 //! carrying a ladder.
 //!
-//! This branch holds the Moving AI grid benchmark support: the
-//! [`movingai`] parsers and the [`grid`] command.
+//! - [`movingai`]: parsers for the Moving AI `.map` and `.scen` formats and
+//!   the location of the shared benchmark data;
+//! - [`grid`]: the `ladder grid` command (an 8-connected grid domain for
+//!   the `planners` crate, run over every row of a scenario file).
 
 pub mod grid;
 pub mod movingai;
