@@ -22,7 +22,9 @@
 pub mod cli;
 pub mod corridor;
 pub mod experiments;
+pub mod grid;
 pub mod model;
+pub mod movingai;
 pub mod policy;
 pub mod render;
 pub mod reproduce;

@@ -36,12 +36,18 @@ proptest! {
     fn astar_matches_dijkstra(seed in any::<u64>(), density in 0.0..0.4_f64) {
         let g = random_grid(seed, density);
         let h = |s: &(i32, i32)| g.octile(s);
-        let a = astar(&g, (0, 0), &h);
+        let mut engine = AStar::new();
+        let a = engine.solve(&g, (0, 0), &h, &mut Unlimited);
         let d = astar(&g, (0, 0), &Zero);
         prop_assert_eq!(a.status, d.status);
         if a.status == Status::Reached {
             prop_assert!((a.cost - d.cost).abs() < 1e-9);
-            prop_assert!(a.stats.expanded <= d.stats.expanded);
+            // A consistent heuristic never makes A* expand a node above the
+            // optimum. (Comparing expansion counts with Dijkstra's is not a
+            // theorem: ties at f = C* may be broken either way.)
+            for id in engine.closed() {
+                prop_assert!(engine.f(id) <= a.cost + 1e-9);
+            }
         } else {
             prop_assert_eq!(a.status, Status::Unreachable);
         }
