@@ -251,6 +251,7 @@ pub struct AStar<D: Domain> {
     weight: f64,
     depth_limit: u32,
     record_edges: bool,
+    keep_first: bool,
     stats: SearchStats,
 }
 
@@ -287,6 +288,7 @@ impl<D: Domain> AStar<D> {
             weight: 1.0,
             depth_limit: u32::MAX,
             record_edges: false,
+            keep_first: false,
             stats: SearchStats::default(),
         }
     }
@@ -361,6 +363,37 @@ impl<D: Domain> AStar<D> {
     /// ```
     pub fn set_depth_limit(&mut self, limit: Option<u32>) {
         self.depth_limit = limit.unwrap_or(u32::MAX);
+    }
+
+    /// For domains whose keys merge distinct states (continuous states
+    /// quantized into keys): with `on`, a node keeps the state, parent and
+    /// action of the first path that reached its key, and a later, cheaper
+    /// path to the same key is dropped. Every path the engine returns is
+    /// then a valid action sequence from the start, at the price of
+    /// optimality relative to the first-found states (default: off, nodes
+    /// are re-parented and re-opened when their g improves).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use planners::{AStar, Zero, Unlimited, Status};
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         out.push(Successor { state: s + 1, action: 1, cost: 1.0 });
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// let mut engine = AStar::new();
+    /// engine.set_keep_first_path(true);
+    /// let out = engine.solve(&Line, 0, &Zero, &mut Unlimited);
+    /// assert_eq!((out.status, out.actions), (Status::Reached, vec![1, 1, 1]));
+    /// ```
+    pub fn set_keep_first_path(&mut self, on: bool) {
+        self.keep_first = on;
     }
 
     /// Records the successors of every expansion, so that learning can
@@ -595,7 +628,7 @@ impl<D: Domain> AStar<D> {
                         self.edges.push((j, s.cost));
                     }
                     let n = &mut self.nodes[j];
-                    if g < n.g {
+                    if g < n.g && !self.keep_first {
                         n.g = g;
                         n.h = n.h.max(h0 - s.cost);
                         n.parent = Some(id);

@@ -108,6 +108,11 @@ pub trait Policy: Send {
     /// robot's maximum speed and counts such clamps; a correct policy never
     /// needs one.
     fn decide(&mut self, obs: &Observation<'_>) -> Vector;
+
+    /// Per-move planning statistics, for policies that plan (default: none).
+    fn planning_stats(&self) -> Option<&PlanningStats> {
+        None
+    }
 }
 
 impl<P: Policy + ?Sized> Policy for Box<P> {
@@ -116,6 +121,99 @@ impl<P: Policy + ?Sized> Policy for Box<P> {
     }
     fn decide(&mut self, obs: &Observation<'_>) -> Vector {
         (**self).decide(obs)
+    }
+    fn planning_stats(&self) -> Option<&PlanningStats> {
+        (**self).planning_stats()
+    }
+}
+
+/// Expansions and wall-clock planning time of every move of a planning policy.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct PlanningStats {
+    expansions: Vec<u64>,
+    millis: Vec<f64>,
+}
+
+/// A summary of [`PlanningStats`]: medians, 99th percentiles and maxima.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct PlanningSummary {
+    /// Number of moves planned.
+    pub moves: usize,
+    /// Median planning time per move, milliseconds.
+    pub median_ms: f64,
+    /// 99th percentile (nearest rank) of the planning time per move, milliseconds.
+    pub p99_ms: f64,
+    /// Largest planning time of a move, milliseconds.
+    pub max_ms: f64,
+    /// Mean expansions per move.
+    pub mean_expansions: f64,
+    /// Largest expansions of a move.
+    pub max_expansions: u64,
+}
+
+/// The nearest-rank quantile `q` in `[0, 1]` of `v` (0 when empty).
+///
+/// ```
+/// use ladder::policy::quantile;
+/// assert_eq!(quantile(&[3.0, 1.0, 2.0], 0.5), 2.0);
+/// assert_eq!(quantile(&[1.0, 2.0, 3.0, 4.0], 0.99), 4.0);
+/// ```
+pub fn quantile(v: &[f64], q: f64) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let rank = ((q * s.len() as f64).ceil() as usize).clamp(1, s.len());
+    s[rank - 1]
+}
+
+impl PlanningStats {
+    /// Records one move.
+    pub fn record(&mut self, expansions: u64, millis: f64) {
+        self.expansions.push(expansions);
+        self.millis.push(millis);
+    }
+    /// Number of moves recorded.
+    pub fn moves(&self) -> usize {
+        self.expansions.len()
+    }
+    /// The last move recorded: expansions and milliseconds.
+    pub fn last(&self) -> Option<(u64, f64)> {
+        Some((*self.expansions.last()?, *self.millis.last()?))
+    }
+    /// Expansions of every move.
+    pub fn expansions(&self) -> &[u64] {
+        &self.expansions
+    }
+    /// Planning time of every move, milliseconds.
+    pub fn millis(&self) -> &[f64] {
+        &self.millis
+    }
+    /// Medians, percentiles, maxima.
+    ///
+    /// ```
+    /// use ladder::policy::PlanningStats;
+    /// let mut s = PlanningStats::default();
+    /// s.record(4, 0.5);
+    /// s.record(8, 1.5);
+    /// let m = s.summary();
+    /// assert_eq!((m.moves, m.max_expansions, m.mean_expansions), (2, 8, 6.0));
+    /// ```
+    pub fn summary(&self) -> PlanningSummary {
+        let n = self.moves();
+        PlanningSummary {
+            moves: n,
+            median_ms: quantile(&self.millis, 0.5),
+            p99_ms: quantile(&self.millis, 0.99),
+            max_ms: self.millis.iter().copied().fold(0.0, f64::max),
+            mean_expansions: if n == 0 {
+                0.0
+            } else {
+                self.expansions.iter().sum::<u64>() as f64 / n as f64
+            },
+            max_expansions: self.expansions.iter().copied().max().unwrap_or(0),
+        }
     }
 }
 

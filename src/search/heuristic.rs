@@ -1,0 +1,618 @@
+//! Time-to-goal estimates for the ladder pair.
+//!
+//! - [`PairBound`] is **admissible**: it never exceeds the true time the
+//!   pair needs to reach the goal (within the finish tolerance) in the
+//!   continuous model. It is the largest of
+//!   - each robot's lower-bounded path length over its speed, `(d_i - tol) / v_i`,
+//!     where `d_i` is a [`WorkspaceField`] (an obstacle-aware lower bound on
+//!     the shortest path of the robot's disk centre; Euclidean in free space);
+//!   - the ladder midpoint's lower-bounded path length over its largest speed
+//!     `(v_A + v_B) / 2` (the midpoint is a point of the ladder, which must
+//!     stay clear of obstacles, and it moves with the mean of the two velocities);
+//!   - the rotation bound of [`heuristics::rotation_time_bound`]: the ladder's
+//!     direction changes at most `(v_A + v_B) / (l - 2r)` per unit time,
+//!     since the offset allowance lets the distance of the robots fall to `l - 2r`.
+//! - [`Lattice`] is an informed, **inadmissible** estimate for cluttered
+//!   workspaces: Dijkstra from the goal over a lattice of rigid-ladder
+//!   configurations (midpoint cell x direction bin) that are collision-free,
+//!   interpolated between nodes. It captures what no per-robot field can:
+//!   that the ladder must turn or detour to get past an obstacle.
+//! - [`PairHeuristic`] combines them as configured by [`HeuristicParams`],
+//!   with an optional small tie-break weight (inadmissible, for speed) that
+//!   prefers progress on every component when the largest one is tied.
+
+use crate::model::{Pair, PairState, Point, Vector};
+use crate::world::World;
+use heuristics::{DiskField, OccupancyGrid};
+use serde::{Deserialize, Serialize};
+use std::collections::BinaryHeap;
+use std::sync::Arc;
+
+/// A lower bound on the shortest path of a disk centre to a goal point in
+/// a [`World`], from a conservative rasterization and
+/// [`heuristics::DiskField`].
+///
+/// A cell of side `cell` is blocked only if *every* point of it is closer
+/// than `radius` to an obstacle or to the bounds (its centre is closer than
+/// `radius - cell * sqrt(2) / 2`), so every position the disk centre can
+/// take lies in a free cell, and the field's bound (proved in the
+/// `heuristics` crate) applies. In an unbounded world the grid covers the
+/// obstacles, the goal and the query region, padded by `pad`; paths that
+/// leave the grid are not covered by the bound, and points outside it get
+/// the Euclidean distance.
+#[derive(Debug, Clone)]
+pub struct WorkspaceField {
+    origin: Point,
+    cell: f64,
+    size: (usize, usize),
+    field: Option<DiskField>,
+    goal: Point,
+}
+
+/// The rectangle a field or lattice covers.
+fn extent(world: &World, points: &[Point], pad: f64) -> (Point, Point) {
+    if let Some(b) = world.bounds {
+        return (b.min, b.max);
+    }
+    let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
+    let mut hi = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for o in world.obstacle_outlines().iter().flatten().chain(points) {
+        lo = lo.inf(o);
+        hi = hi.sup(o);
+    }
+    (lo - Vector::repeat(pad), hi + Vector::repeat(pad))
+}
+
+/// Signed clearance of a point: its distance to the nearest obstacle or
+/// bound (negative inside), up to `cap`.
+fn clearance(world: &World, p: Point, cap: f64) -> f64 {
+    let mut c = cap;
+    if let Some(b) = world.bounds {
+        c = c.min(
+            (p.x - b.min.x)
+                .min(b.max.x - p.x)
+                .min(p.y - b.min.y)
+                .min(b.max.y - p.y),
+        );
+    }
+    const PROBE: f64 = 1e-6;
+    if let Some(n) = world.nearest_to_disk(p, PROBE, cap) {
+        c = c.min(n.distance + PROBE);
+    }
+    c
+}
+
+impl WorkspaceField {
+    /// The field of a disk of radius `radius` towards `goal`; `None` field
+    /// (Euclidean distance) when the world has no obstacles and no bounds.
+    ///
+    /// ```
+    /// use ladder::search::WorkspaceField;
+    /// use ladder::world::{Obstacle, World};
+    /// use ladder::model::Point;
+    /// let wall = Obstacle::rectangle(Point::new(40.0, -100.0), Point::new(60.0, 100.0)).unwrap();
+    /// let w = World::with_obstacles(vec![wall]);
+    /// let f = WorkspaceField::new(&w, Point::new(100.0, 0.0), 5.0, 2.0, &[Point::new(0.0, 0.0)], 50.0);
+    /// let d = f.estimate(Point::new(0.0, 0.0));
+    /// assert!(d > 150.0 && d <= 2.0 * 105f64.hypot(50.0) + 20.0); // around the wall
+    /// ```
+    pub fn new(
+        world: &World,
+        goal: Point,
+        radius: f64,
+        cell: f64,
+        region: &[Point],
+        pad: f64,
+    ) -> Self {
+        if world.bounds.is_none() && world.obstacles.is_empty() {
+            return WorkspaceField {
+                origin: Point::origin(),
+                cell,
+                size: (0, 0),
+                field: None,
+                goal,
+            };
+        }
+        let mut pts = region.to_vec();
+        pts.push(goal);
+        let (lo, hi) = extent(world, &pts, pad);
+        let w = ((hi.x - lo.x) / cell).ceil().max(1.0) as usize;
+        let h = ((hi.y - lo.y) / cell).ceil().max(1.0) as usize;
+        let mut grid = OccupancyGrid::new(w, h);
+        let half_diag = cell * std::f64::consts::SQRT_2 / 2.0;
+        for y in 0..h {
+            for x in 0..w {
+                let c = Point::new(
+                    lo.x + (x as f64 + 0.5) * cell,
+                    lo.y + (y as f64 + 0.5) * cell,
+                );
+                if clearance(world, c, radius + cell) < radius - half_diag {
+                    grid.set_blocked(x, y, true);
+                }
+            }
+        }
+        let g = (goal - lo) / cell;
+        WorkspaceField {
+            origin: lo,
+            cell,
+            size: (w, h),
+            field: Some(DiskField::new(&grid, [g.x, g.y], 0.0)),
+            goal,
+        }
+    }
+
+    /// The lower bound on the path length from `p` to the goal (`INFINITY` where the disk cannot be).
+    pub fn estimate(&self, p: Point) -> f64 {
+        let euclid = (self.goal - p).norm();
+        match &self.field {
+            None => euclid,
+            Some(f) => {
+                let q = (p - self.origin) / self.cell;
+                let in_grid = q.x >= 0.0
+                    && q.y >= 0.0
+                    && q.x <= self.size.0 as f64
+                    && q.y <= self.size.1 as f64;
+                if in_grid {
+                    (f.estimate([q.x, q.y]) * self.cell).max(euclid)
+                } else {
+                    euclid
+                }
+            }
+        }
+    }
+}
+
+/// The admissible time-to-goal bound of the pair (see the module docs).
+#[derive(Debug, Clone)]
+pub struct PairBound {
+    robots: [WorkspaceField; 2],
+    midpoint: WorkspaceField,
+    speeds: [f64; 2],
+    ladder: f64,
+    allowance: f64,
+    goal: PairState,
+    tolerance: f64,
+}
+
+/// The components of [`PairBound`], for inspection and tie-breaking.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundParts {
+    /// `(d_A - tol) / v_A`.
+    pub robot_a: f64,
+    /// `(d_B - tol) / v_B`.
+    pub robot_b: f64,
+    /// The midpoint's bound.
+    pub midpoint: f64,
+    /// The rotation bound.
+    pub rotation: f64,
+}
+
+impl BoundParts {
+    /// The largest component: the bound itself.
+    pub fn max(&self) -> f64 {
+        self.robot_a
+            .max(self.robot_b)
+            .max(self.midpoint)
+            .max(self.rotation)
+    }
+    /// The sum of the components.
+    pub fn sum(&self) -> f64 {
+        self.robot_a + self.robot_b + self.midpoint + self.rotation
+    }
+}
+
+impl PairBound {
+    /// The bound for `pair` (speeds as believed) towards `goal` in `world`.
+    /// `region` lists points the queries will come near (the start), `cell`
+    /// is the rasterization's cell size.
+    pub fn new(
+        pair: &Pair,
+        world: &World,
+        goal: &PairState,
+        tolerance: f64,
+        cell: f64,
+        region: &[Point],
+    ) -> Self {
+        let pad = pair.ladder_length + 50.0;
+        let mid_goal = nalgebra::center(&goal.pos[0], &goal.pos[1]);
+        let radius = pair.robots[0].radius.min(pair.robots[1].radius);
+        PairBound {
+            robots: [0, 1].map(|i| {
+                WorkspaceField::new(world, goal.pos[i], pair.robots[i].radius, cell, region, pad)
+            }),
+            midpoint: WorkspaceField::new(world, mid_goal, 0.0, cell, region, pad),
+            speeds: [pair.robots[0].max_speed, pair.robots[1].max_speed],
+            ladder: pair.ladder_length,
+            allowance: (2.0 * radius).min(pair.ladder_length),
+            goal: *goal,
+            tolerance,
+        }
+    }
+
+    /// Each component of the bound at `s`.
+    pub fn parts(&self, s: &PairState) -> BoundParts {
+        let t = self.tolerance;
+        let d = |i: usize| ((self.robots[i].estimate(s.pos[i]) - t).max(0.0)) / self.speeds[i];
+        let mid = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let vm = (self.speeds[0] + self.speeds[1]) / 2.0;
+        let midpoint = (self.midpoint.estimate(mid) - t).max(0.0) / vm;
+        let theta = heuristics::ladder_angle([s.pos[0].x, s.pos[0].y], [s.pos[1].x, s.pos[1].y]);
+        let theta_goal = heuristics::ladder_angle(
+            [self.goal.pos[0].x, self.goal.pos[0].y],
+            [self.goal.pos[1].x, self.goal.pos[1].y],
+        );
+        // Within the finish tolerance the direction may still differ by up
+        // to asin(2 tol / (l - 2r)); subtract that much turn.
+        let slack = (2.0 * t / (self.ladder - self.allowance).max(1e-9))
+            .min(1.0)
+            .asin();
+        let turn = (heuristics::angle_between(theta, theta_goal) - slack).max(0.0);
+        let rotation = heuristics::rotation_time_bound(
+            0.0,
+            turn,
+            self.ladder,
+            self.allowance,
+            self.speeds[0],
+            self.speeds[1],
+        );
+        BoundParts {
+            robot_a: d(0),
+            robot_b: d(1),
+            midpoint,
+            rotation,
+        }
+    }
+
+    /// The bound at `s`.
+    pub fn estimate(&self, s: &PairState) -> f64 {
+        self.parts(s).max()
+    }
+}
+
+/// Parameters of the [`Lattice`] heuristic.
+///
+/// The lattice checks its nodes, not the motions between them, so a node
+/// must keep a clearance of about half a cell for the motion to a
+/// neighbour to be free as well; and the direction bins must be fine
+/// enough that the ladder's tips move at most a cell from one bin to the
+/// next. If the start cannot be connected to the goal with the clearance,
+/// the clearance is halved, then dropped, before the lattice is used.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LatticeParams {
+    /// Cell size of the midpoint lattice; `None` picks `max(10, l / 25)` (default: `None`).
+    pub cell: Option<f64>,
+    /// Direction bins per full turn; `None` picks `max(72, ceil(2 pi l / cell))`,
+    /// so that a tip moves at most half a cell per bin (default: `None`).
+    pub angles: Option<usize>,
+    /// Clearance the robots and the ladder keep at a lattice node, as a
+    /// fraction of the cell (default: `0.5`).
+    pub clearance: f64,
+}
+
+impl Default for LatticeParams {
+    fn default() -> Self {
+        LatticeParams {
+            cell: None,
+            angles: None,
+            clearance: 0.5,
+        }
+    }
+}
+
+/// Dijkstra from the goal over collision-free rigid-ladder configurations
+/// (inadmissible; see the module docs). Shared between robots through [`Arc`].
+#[derive(Debug)]
+pub struct Lattice {
+    origin: Point,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    na: usize,
+    value: Vec<f32>,
+}
+
+#[derive(PartialEq)]
+struct Queued(f64, usize);
+impl Eq for Queued {}
+impl PartialOrd for Queued {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Queued {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        o.0.total_cmp(&self.0).then_with(|| o.1.cmp(&self.1))
+    }
+}
+
+impl Lattice {
+    /// Builds the lattice for `pair` (speeds as believed) in `world` towards
+    /// `goal`; `region` lists points that must be covered, its first two
+    /// are the start configuration (A, B) that must connect (relaxing the
+    /// clearance as described in [`LatticeParams`]).
+    pub fn new(
+        pair: &Pair,
+        world: &World,
+        goal: &PairState,
+        region: &[Point],
+        params: &LatticeParams,
+    ) -> Lattice {
+        let cell = params.cell.unwrap_or((pair.ladder_length / 25.0).max(10.0));
+        let mut lattice = Lattice::build(
+            pair,
+            world,
+            goal,
+            region,
+            params,
+            cell,
+            params.clearance * cell,
+        );
+        if let [a, b, ..] = region {
+            let start = PairState::new(*a, *b);
+            for c in [params.clearance * cell / 2.0, 0.0] {
+                if lattice.estimate(&start).is_finite() {
+                    break;
+                }
+                lattice = Lattice::build(pair, world, goal, region, params, cell, c);
+            }
+        }
+        lattice
+    }
+
+    fn build(
+        pair: &Pair,
+        world: &World,
+        goal: &PairState,
+        region: &[Point],
+        params: &LatticeParams,
+        cell: f64,
+        clearance: f64,
+    ) -> Lattice {
+        let l = pair.ladder_length;
+        let mut pts = region.to_vec();
+        pts.extend(goal.pos);
+        let (lo, hi) = extent(world, &pts, l / 2.0 + 20.0);
+        let nx = ((hi.x - lo.x) / cell).ceil() as usize + 1;
+        let ny = ((hi.y - lo.y) / cell).ceil() as usize + 1;
+        let na = params
+            .angles
+            .unwrap_or_else(|| ((std::f64::consts::TAU * l / cell).ceil() as usize).max(72))
+            .max(4);
+        let n = nx * ny * na;
+        let da = std::f64::consts::TAU / na as f64;
+        let mut probe = *pair;
+        for r in &mut probe.robots {
+            r.radius += clearance;
+        }
+        let config = |ix: usize, iy: usize, ia: usize| {
+            let m = Point::new(lo.x + ix as f64 * cell, lo.y + iy as f64 * cell);
+            let a = ia as f64 * da;
+            let u = Vector::new(a.cos(), a.sin()) * (l / 2.0);
+            PairState::new(m - u, m + u)
+        };
+        let idx = |ix: usize, iy: usize, ia: usize| (iy * nx + ix) * na + ia;
+        let mut free = vec![false; n];
+        for iy in 0..ny {
+            for ix in 0..nx {
+                for ia in 0..na {
+                    let s = config(ix, iy, ia);
+                    let [e0, e1] = s.ladder_ends(l);
+                    free[idx(ix, iy, ia)] = world.check_state(&probe, &s).is_none()
+                        && (clearance <= 0.0
+                            || world.nearest_to_segment(e0, e1, clearance).is_none());
+                }
+            }
+        }
+        let vmin = pair.robots[0].max_speed.min(pair.robots[1].max_speed);
+        let vsum = pair.robots[0].max_speed + pair.robots[1].max_speed;
+        let rot = l * da / vsum;
+        let mut value = vec![f32::INFINITY; n];
+        let mut dist = vec![f64::INFINITY; n];
+        let mut heap = BinaryHeap::new();
+        // Seed: the free nodes around the goal configuration, at their own cost to the goal.
+        let gm = nalgebra::center(&goal.pos[0], &goal.pos[1]);
+        let gab = goal.pos[1] - goal.pos[0];
+        let ga = gab.y.atan2(gab.x).rem_euclid(std::f64::consts::TAU) / da;
+        let gx = (gm.x - lo.x) / cell;
+        let gy = (gm.y - lo.y) / cell;
+        for dx in 0..=1 {
+            for dy in 0..=1 {
+                for dia in 0..=1 {
+                    let ix = (gx.floor() as i64 + dx).clamp(0, nx as i64 - 1) as usize;
+                    let iy = (gy.floor() as i64 + dy).clamp(0, ny as i64 - 1) as usize;
+                    let ia = (ga.floor() as usize + dia) % na;
+                    let i = idx(ix, iy, ia);
+                    if free[i] {
+                        let trans = (ix as f64 - gx).hypot(iy as f64 - gy) * cell / vmin;
+                        let turn = angular(ia as f64, ga, na) * l * da / vsum;
+                        let c = trans.max(turn);
+                        if c < dist[i] {
+                            dist[i] = c;
+                            heap.push(Queued(c, i));
+                        }
+                    }
+                }
+            }
+        }
+        let moves: Vec<(i64, i64, i64, f64)> = {
+            let mut m = Vec::new();
+            for dx in -1i64..=1 {
+                for dy in -1i64..=1 {
+                    for d in -1i64..=1 {
+                        if dx == 0 && dy == 0 && d == 0 {
+                            continue;
+                        }
+                        let trans = ((dx * dx + dy * dy) as f64).sqrt() * cell / vmin;
+                        let turn = if d == 0 { 0.0 } else { rot };
+                        m.push((dx, dy, d, trans.max(turn)));
+                    }
+                }
+            }
+            m
+        };
+        while let Some(Queued(c, i)) = heap.pop() {
+            if c > dist[i] {
+                continue;
+            }
+            value[i] = c as f32;
+            let ia = i % na;
+            let ix = (i / na) % nx;
+            let iy = i / na / nx;
+            for &(dx, dy, d, w) in &moves {
+                let jx = ix as i64 + dx;
+                let jy = iy as i64 + dy;
+                if jx < 0 || jy < 0 || jx >= nx as i64 || jy >= ny as i64 {
+                    continue;
+                }
+                let ja = (ia as i64 + d).rem_euclid(na as i64) as usize;
+                let j = idx(jx as usize, jy as usize, ja);
+                if free[j] && c + w < dist[j] {
+                    dist[j] = c + w;
+                    heap.push(Queued(c + w, j));
+                }
+            }
+        }
+        Lattice {
+            origin: lo,
+            cell,
+            nx,
+            ny,
+            na,
+            value,
+        }
+    }
+
+    /// The interpolated estimate at `s` (`INFINITY` far from any reachable node).
+    pub fn estimate(&self, s: &PairState) -> f64 {
+        let m = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        let da = std::f64::consts::TAU / self.na as f64;
+        let a = ab.y.atan2(ab.x).rem_euclid(std::f64::consts::TAU) / da;
+        let x = ((m.x - self.origin.x) / self.cell).clamp(0.0, (self.nx - 1) as f64);
+        let y = ((m.y - self.origin.y) / self.cell).clamp(0.0, (self.ny - 1) as f64);
+        let (x0, y0, a0) = (x.floor(), y.floor(), a.floor());
+        let (fx, fy, fa) = (x - x0, y - y0, a - a0);
+        let mut acc = 0.0;
+        let mut wsum = 0.0;
+        let mut best = f64::INFINITY;
+        for dx in 0..=1usize {
+            for dy in 0..=1usize {
+                for d in 0..=1usize {
+                    let ix = (x0 as usize + dx).min(self.nx - 1);
+                    let iy = (y0 as usize + dy).min(self.ny - 1);
+                    let ia = (a0 as usize + d) % self.na;
+                    let v = f64::from(self.value[(iy * self.nx + ix) * self.na + ia]);
+                    let w = (if dx == 1 { fx } else { 1.0 - fx })
+                        * (if dy == 1 { fy } else { 1.0 - fy })
+                        * (if d == 1 { fa } else { 1.0 - fa });
+                    if v.is_finite() {
+                        acc += w * v;
+                        wsum += w;
+                        best = best.min(v);
+                    }
+                }
+            }
+        }
+        if wsum > 1e-9 { acc / wsum } else { best }
+    }
+}
+
+fn angular(a: f64, b: f64, n: usize) -> f64 {
+    let d = (a - b).rem_euclid(n as f64);
+    d.min(n as f64 - d)
+}
+
+/// Which estimate a search robot uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HeuristicKind {
+    /// [`PairBound`] alone (admissible).
+    Admissible,
+    /// The larger of [`PairBound`] and [`Lattice`] (inadmissible).
+    Lattice,
+    /// `Admissible` in a world without obstacles, `Lattice` otherwise.
+    Auto,
+}
+
+/// Parameters of the pair heuristic.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HeuristicParams {
+    /// Which estimate (default: `Auto`).
+    pub kind: HeuristicKind,
+    /// Weight of the tie-break term `sum(parts) - max(parts)` added to the
+    /// estimate (default: `0.01`; `0` keeps [`PairBound`] admissible).
+    pub tie_break: f64,
+    /// Cell size of the per-robot and midpoint fields (default: `5`).
+    pub field_cell: f64,
+    /// The lattice, when used.
+    pub lattice: LatticeParams,
+}
+
+impl Default for HeuristicParams {
+    fn default() -> Self {
+        HeuristicParams {
+            kind: HeuristicKind::Auto,
+            tie_break: 0.01,
+            field_cell: 5.0,
+            lattice: LatticeParams::default(),
+        }
+    }
+}
+
+/// The estimate a search robot plans with.
+#[derive(Debug, Clone)]
+pub struct PairHeuristic {
+    /// The admissible part.
+    pub bound: Arc<PairBound>,
+    /// The lattice, if used.
+    pub lattice: Option<Arc<Lattice>>,
+    /// The tie-break weight.
+    pub tie_break: f64,
+}
+
+impl PairHeuristic {
+    /// Builds the heuristic for `pair` (with believed speeds).
+    pub fn new(
+        pair: &Pair,
+        world: &World,
+        goal: &PairState,
+        tolerance: f64,
+        region: &[Point],
+        params: &HeuristicParams,
+    ) -> Self {
+        let bound = Arc::new(PairBound::new(
+            pair,
+            world,
+            goal,
+            tolerance,
+            params.field_cell,
+            region,
+        ));
+        let use_lattice = match params.kind {
+            HeuristicKind::Admissible => false,
+            HeuristicKind::Lattice => true,
+            HeuristicKind::Auto => !world.obstacles.is_empty(),
+        };
+        let lattice =
+            use_lattice.then(|| Arc::new(Lattice::new(pair, world, goal, region, &params.lattice)));
+        PairHeuristic {
+            bound,
+            lattice,
+            tie_break: params.tie_break,
+        }
+    }
+}
+
+impl planners::Heuristic<PairState> for PairHeuristic {
+    fn estimate(&self, s: &PairState) -> f64 {
+        let parts = self.bound.parts(s);
+        let mut h = parts.max();
+        if let Some(l) = &self.lattice {
+            h = h.max(l.estimate(s));
+        }
+        if self.tie_break > 0.0 && h.is_finite() {
+            h += self.tie_break * (parts.sum() - parts.max());
+        }
+        h
+    }
+}

@@ -1,0 +1,21 @@
+//! Real-time heuristic search for the ladder pair (paper Sec. 5).
+//!
+//! [`LadderModel`] discretizes the pair's actions and implements
+//! [`planners::Domain`]; [`PairHeuristic`] estimates the time to the goal;
+//! [`SearchPolicy`] is a robot that plans with any
+//! [`planners::RealTimePlanner`] every step.
+
+pub mod heuristic;
+pub mod model;
+pub mod policy;
+pub mod scenarios;
+
+pub use heuristic::{
+    HeuristicKind, HeuristicParams, Lattice, LatticeParams, PairBound, PairHeuristic,
+    WorkspaceField,
+};
+pub use model::{ActionParams, KeyParams, LadderModel, ModelParams, PairAction};
+pub use policy::{
+    CentralHandle, OfflineParams, OfflinePlan, OpenLoop, PlannerKind, SearchConfig, SearchPolicy,
+    central_pair, offline_plan,
+};

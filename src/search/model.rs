@@ -1,0 +1,271 @@
+//! The action-discretized state model of the ladder pair (implements
+//! [`planners::Domain`]).
+//!
+//! - **State**: the pair of robot centres ([`PairState`], continuous).
+//! - **Action**: a pair of velocities `[v_A, v_B]`, one unit of time long,
+//!   drawn from a discretized set of *leader-follower primitives* built
+//!   around the current state (see [`ActionParams`]).
+//! - **Transition**: the simulator's own kinematics ([`step_robot`], with the
+//!   same goal landing rule), so a plan is exactly what the simulator does
+//!   with the same velocities.
+//! - **Validity**: no robot exceeds its (believed) speed, the offset stays
+//!   within the radius less [`ModelParams::offset_margin`], and nothing
+//!   collides along the step ([`World::check_step`]).
+//! - **Cost**: one unit of time per step. **Goal**: both robots within
+//!   [`ModelParams::finish_tolerance`] of their goals.
+//! - **Key**: the state quantized to the cell size and angle resolution of
+//!   [`KeyParams`], for the planners' tables.
+
+use crate::model::{Pair, PairState, Point, Vector};
+use crate::policy::clamp_length;
+use crate::sim::step_robot;
+use crate::world::World;
+use planners::{Domain, Successor};
+use serde::{Deserialize, Serialize};
+
+/// The discretized action set.
+///
+/// Every action has a *leader* (A or B) and a *follower*. The leader moves
+/// with its maximum speed times a speed fraction in a heading given relative
+/// to the direction to its own goal (so that "straight to the goal" is
+/// always one of the actions, whatever the discretization). The follower
+/// aims at the point at distance l from the leader's new position, along
+/// the ladder's current direction turned by a turn level times the largest
+/// turn it can make in one step (its speed over l), and moves there as far
+/// as its speed allows. So the primitives translate the ladder, rotate it
+/// about either robot, and restore its length, in the ladder's frame. Two
+/// further actions send both robots straight to their goals, at full speed
+/// and at half speed. (Standing still is never useful in a model whose cost
+/// is time, and a self-loop is not a successor.)
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ActionParams {
+    /// Headings of the leader relative to the direction to its goal, degrees
+    /// (default: `[0, 45, -45, 90, -90, 135, -135, 180]`).
+    pub headings_deg: Vec<f64>,
+    /// Fractions of the leader's maximum speed (default: `[1.0]`).
+    pub speed_fractions: Vec<f64>,
+    /// Turn levels of the follower, as fractions of its largest turn per step
+    /// (default: `[0, 1, -1, 0.5, -0.5]`).
+    pub turn_levels: Vec<f64>,
+}
+
+impl Default for ActionParams {
+    fn default() -> Self {
+        ActionParams {
+            headings_deg: vec![0.0, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0],
+            speed_fractions: vec![1.0],
+            turn_levels: vec![0.0, 1.0, -1.0, 0.5, -0.5],
+        }
+    }
+}
+
+impl ActionParams {
+    /// The number of actions per state: `2 * headings * speeds * turns + 2`.
+    ///
+    /// ```
+    /// assert_eq!(ladder::search::ActionParams::default().len(), 82);
+    /// ```
+    pub fn len(&self) -> usize {
+        2 * self.headings_deg.len() * self.speed_fractions.len() * self.turn_levels.len() + 2
+    }
+
+    /// Whether the set is empty (it never is: the two joint actions are always there).
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+}
+
+/// How states are quantized into table keys.
+///
+/// The resolution must be finer than the smallest move of the pair: a
+/// successor whose key equals its parent's is a duplicate and is dropped,
+/// so a key coarser than a step would hide real progress (and a planner
+/// would conclude that nothing is reachable). Lengths are therefore given
+/// as fractions of the slower robot's maximum speed (its largest step).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct KeyParams {
+    /// Cell size of the ladder midpoint, as a fraction of the slower robot's speed (default: `0.25`).
+    pub cell: f64,
+    /// Resolution of the ladder's direction, degrees (default: `0.5`).
+    pub angle_deg: f64,
+    /// Resolution of the robots' distance D, as a fraction of the slower robot's speed (default: `0.25`).
+    pub stretch: f64,
+}
+
+impl Default for KeyParams {
+    fn default() -> Self {
+        KeyParams {
+            cell: 0.25,
+            angle_deg: 0.5,
+            stretch: 0.25,
+        }
+    }
+}
+
+/// A quantized state: midpoint cell, direction bin, distance bin, and
+/// whether the state is a goal (so that quantization never merges a goal
+/// state with a nearby non-goal state: the goal is smaller than a cell).
+pub type StateKey = (i64, i64, i64, i64, bool);
+
+/// Parameters of the model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelParams {
+    /// The action set.
+    pub actions: ActionParams,
+    /// Successors must keep the offset at most the radius minus this margin (default: `1.0`).
+    pub offset_margin: f64,
+    /// Both robots within this distance of their goals is the goal (default: `0.1`, as the simulator).
+    pub finish_tolerance: f64,
+    /// Quantization of keys.
+    pub key: KeyParams,
+}
+
+impl Default for ModelParams {
+    fn default() -> Self {
+        ModelParams {
+            actions: ActionParams::default(),
+            offset_margin: 1.0,
+            finish_tolerance: 0.1,
+            key: KeyParams::default(),
+        }
+    }
+}
+
+/// One robot's (or a central planner's) model of the pair.
+///
+/// The speeds in `pair` are the planner's *beliefs*: a robot that does not
+/// know its partner's speed puts its estimate there.
+#[derive(Debug, Clone)]
+pub struct LadderModel {
+    /// The robots (with believed speeds) and the ladder.
+    pub pair: Pair,
+    /// The workspace.
+    pub world: World,
+    /// The goal configuration.
+    pub goal: PairState,
+    /// Model parameters.
+    pub params: ModelParams,
+}
+
+/// A pair of velocities, A's first.
+pub type PairAction = [Vector; 2];
+
+fn unit_or(v: Vector, fallback: Vector) -> Vector {
+    let n = v.norm();
+    if n > 1e-12 { v / n } else { fallback }
+}
+
+fn rotate(v: Vector, a: f64) -> Vector {
+    let (s, c) = a.sin_cos();
+    Vector::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+impl LadderModel {
+    /// The next state under `action`, by the simulator's kinematics.
+    pub fn apply(&self, s: &PairState, action: &PairAction) -> PairState {
+        PairState::new(
+            step_robot(s.pos[0], action[0], self.goal.pos[0]),
+            step_robot(s.pos[1], action[1], self.goal.pos[1]),
+        )
+    }
+
+    /// Whether `next` is a valid successor of `s`: offset within the radius
+    /// less the margin, and no collision along the step.
+    pub fn valid(&self, s: &PairState, next: &PairState) -> bool {
+        let limit =
+            self.pair.robots[0].radius.min(self.pair.robots[1].radius) - self.params.offset_margin;
+        next.offset(self.pair.ladder_length) <= limit
+            && self.world.check_step(&self.pair, s, next).is_none()
+    }
+
+    /// Every action of the discretized set in state `s`, valid or not, in a fixed order.
+    pub fn actions(&self, s: &PairState, out: &mut Vec<PairAction>) {
+        out.clear();
+        let p = &self.params.actions;
+        let l = self.pair.ladder_length;
+        let speeds = [self.pair.robots[0].max_speed, self.pair.robots[1].max_speed];
+        let to_goal = [self.goal.pos[0] - s.pos[0], self.goal.pos[1] - s.pos[1]];
+        // Joint actions: both straight to their goals, at full and half speed.
+        for f in [1.0, 0.5] {
+            out.push([0, 1].map(|i| clamp_length(to_goal[i], speeds[i] * f)));
+        }
+        let ab = s.pos[1] - s.pos[0];
+        for leader in [0usize, 1] {
+            let follower = 1 - leader;
+            // Direction from leader to follower.
+            let dir = if leader == 0 { ab } else { -ab };
+            let dir = unit_or(dir, Vector::x());
+            let goal_dir = unit_or(to_goal[leader], dir);
+            let max_turn = (speeds[follower] / l).min(std::f64::consts::FRAC_PI_2);
+            for &h in &p.headings_deg {
+                let heading = rotate(goal_dir, h.to_radians());
+                for &f in &p.speed_fractions {
+                    let v_lead = heading * (speeds[leader] * f);
+                    let lead_next = step_robot(s.pos[leader], v_lead, self.goal.pos[leader]);
+                    let v_lead = lead_next - s.pos[leader];
+                    for &t in &p.turn_levels {
+                        let target: Point = lead_next + rotate(dir, t * max_turn) * l;
+                        let v_follow = clamp_length(target - s.pos[follower], speeds[follower]);
+                        let mut a = [Vector::zeros(); 2];
+                        a[leader] = v_lead;
+                        a[follower] = v_follow;
+                        out.push(a);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Whether both robots are within the finish tolerance of their goals.
+    pub fn at_goal(&self, s: &PairState) -> bool {
+        (0..2).all(|i| (self.goal.pos[i] - s.pos[i]).norm() <= self.params.finish_tolerance)
+    }
+
+    /// The quantized key of a state.
+    pub fn state_key(&self, s: &PairState) -> StateKey {
+        let k = &self.params.key;
+        let unit = self.pair.robots[0]
+            .max_speed
+            .min(self.pair.robots[1].max_speed);
+        let (cell, stretch) = (k.cell * unit, k.stretch * unit);
+        let mid = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        let angle = ab.y.atan2(ab.x).to_degrees();
+        (
+            (mid.x / cell).round() as i64,
+            (mid.y / cell).round() as i64,
+            (angle / k.angle_deg).round() as i64,
+            (ab.norm() / stretch).round() as i64,
+            self.at_goal(s),
+        )
+    }
+}
+
+impl Domain for LadderModel {
+    type State = PairState;
+    type Key = StateKey;
+    type Action = PairAction;
+
+    fn key(&self, s: &PairState) -> StateKey {
+        self.state_key(s)
+    }
+
+    fn successors(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
+        let mut actions = Vec::with_capacity(self.params.actions.len());
+        self.actions(s, &mut actions);
+        for a in actions {
+            let next = self.apply(s, &a);
+            if next != *s && self.valid(s, &next) {
+                out.push(Successor {
+                    state: next,
+                    action: a,
+                    cost: 1.0,
+                });
+            }
+        }
+    }
+
+    fn is_goal(&self, s: &PairState) -> bool {
+        self.at_goal(s)
+    }
+}

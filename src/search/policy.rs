@@ -1,0 +1,496 @@
+//! [`SearchPolicy`]: a robot that plans with real-time heuristic search
+//! (paper Sec. 5), and the centralized and offline modes it is compared with.
+//!
+//! **Distributed** (the default): each robot owns its planner, its heuristic
+//! and its own [`LadderModel`] with its own beliefs (its true speed; the
+//! partner's speed known, as ALG1 assumes, or an estimate, as ALG2 does).
+//! Every step it plans from the observed state within its budget and
+//! outputs only its own velocity; the partner's real motion is seen next
+//! step through the positions and the offset. The partner's radius is not
+//! observed: a robot assumes it equals its own.
+//!
+//! **Centralized** ([`central_pair`]): one planner computes the pair action
+//! once per step and both robots execute their part of it.
+//!
+//! **Offline** ([`offline_plan`]): A* on the same model from the start, the
+//! plan executed open loop ([`OpenLoop`]): the reference of the discretization.
+
+use super::heuristic::{HeuristicParams, PairHeuristic};
+use super::model::{LadderModel, ModelParams, PairAction};
+use crate::model::{Pair, PairState, Robot, Side, Vector};
+use crate::policy::{Observation, PlanningStats, Policy};
+use crate::sim::Instance;
+use planners::{
+    Budget, Deadline, Either, Expansions, Lrta, LssLrta, RealTimePlanner, Rta, Rtaa, Status,
+};
+use serde::{Deserialize, Serialize};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// Which real-time planner a robot runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlannerKind {
+    /// LRTA* with a lookahead depth (Korf 1990).
+    Lrta,
+    /// RTA* with a lookahead depth (Korf 1990).
+    Rta,
+    /// LSS-LRTA* with an expansion budget (Koenig & Sun 2009).
+    LssLrta,
+    /// RTAA* with an expansion budget (Koenig & Likhachev 2006).
+    Rtaa,
+}
+
+impl PlannerKind {
+    /// The CLI name: `lrta`, `rta`, `lss-lrta`, `rtaa`.
+    pub fn cli_name(self) -> &'static str {
+        match self {
+            PlannerKind::Lrta => "lrta",
+            PlannerKind::Rta => "rta",
+            PlannerKind::LssLrta => "lss-lrta",
+            PlannerKind::Rtaa => "rtaa",
+        }
+    }
+
+    /// Parses a CLI name.
+    ///
+    /// ```
+    /// use ladder::search::PlannerKind;
+    /// assert_eq!(PlannerKind::parse("lss-lrta"), Some(PlannerKind::LssLrta));
+    /// assert_eq!(PlannerKind::parse("dijkstra"), None);
+    /// ```
+    pub fn parse(s: &str) -> Option<PlannerKind> {
+        [
+            PlannerKind::Lrta,
+            PlannerKind::Rta,
+            PlannerKind::LssLrta,
+            PlannerKind::Rtaa,
+        ]
+        .into_iter()
+        .find(|k| k.cli_name() == s)
+    }
+
+    /// A fresh planner with `budget` (expansions per move; the depth for LRTA* and RTA*).
+    pub fn build(self, budget: u64) -> Box<dyn RealTimePlanner<LadderModel> + Send> {
+        let depth = u32::try_from(budget).unwrap_or(u32::MAX).max(1);
+        match self {
+            PlannerKind::Lrta => Box::new(Lrta::new(depth)),
+            PlannerKind::Rta => Box::new(Rta::new(depth)),
+            PlannerKind::LssLrta => Box::new(LssLrta::new(budget)),
+            PlannerKind::Rtaa => Box::new(Rtaa::new(budget)),
+        }
+    }
+}
+
+/// How a search robot is configured.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SearchConfig {
+    /// The planner (default: `LssLrta`).
+    pub planner: PlannerKind,
+    /// Expansions per move; the lookahead depth for LRTA* and RTA* (default: `16`).
+    pub budget: u64,
+    /// An optional wall-clock limit per move in milliseconds, on top of the
+    /// expansion budget (default: none, so that runs are deterministic).
+    pub deadline_ms: Option<f64>,
+    /// The state model.
+    pub model: ModelParams,
+    /// The heuristic.
+    pub heuristic: HeuristicParams,
+    /// Whether a distributed robot revises its belief of the partner's
+    /// maximum speed from what it observes (default: `true`; see [`SearchPolicy`]).
+    pub adapt_partner_speed: bool,
+}
+
+impl Default for SearchConfig {
+    fn default() -> Self {
+        SearchConfig {
+            planner: PlannerKind::LssLrta,
+            budget: 16,
+            deadline_ms: None,
+            model: ModelParams::default(),
+            heuristic: HeuristicParams::default(),
+            adapt_partner_speed: true,
+        }
+    }
+}
+
+impl SearchConfig {
+    /// The planner's name with its budget, e.g. `LSS-LRTA*(lookahead=16)`.
+    pub fn planner_name(&self) -> String {
+        self.planner.build(self.budget).name()
+    }
+}
+
+/// What a planning robot builds at its first step.
+struct Mind {
+    model: LadderModel,
+    heuristic: PairHeuristic,
+    planner: Box<dyn RealTimePlanner<LadderModel> + Send>,
+}
+
+fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: PairState) -> Mind {
+    let goal = PairState { pos: obs.goals() };
+    let model = LadderModel {
+        pair,
+        world: obs.world.clone(),
+        goal,
+        params: config.model.clone(),
+    };
+    let heuristic = PairHeuristic::new(
+        &pair,
+        obs.world,
+        &goal,
+        config.model.finish_tolerance,
+        &start.pos,
+        &config.heuristic,
+    );
+    Mind {
+        model,
+        heuristic,
+        planner: config.planner.build(config.budget),
+    }
+}
+
+fn plan(
+    mind: &mut Mind,
+    config: &SearchConfig,
+    s: &PairState,
+    stats: &mut PlanningStats,
+) -> Option<PairAction> {
+    let t0 = Instant::now();
+    let mut expansions = Expansions(config.budget);
+    let outcome = match config.deadline_ms {
+        Some(ms) => {
+            let mut b = Either(
+                expansions,
+                Deadline::after(Duration::from_secs_f64(ms / 1000.0)),
+            );
+            mind.planner
+                .next_action(&mind.model, s, &mind.heuristic, &mut b as &mut dyn Budget)
+        }
+        None => mind
+            .planner
+            .next_action(&mind.model, s, &mind.heuristic, &mut expansions),
+    };
+    stats.record(outcome.stats.expanded, t0.elapsed().as_secs_f64() * 1e3);
+    match outcome.status {
+        Status::Reached | Status::Partial => outcome.actions.first().copied(),
+        _ => None,
+    }
+}
+
+/// One robot planning with real-time search (distributed mode).
+///
+/// # Beliefs about the partner's speed
+///
+/// The robot starts with the given belief of its partner's maximum speed.
+/// With [`SearchConfig::adapt_partner_speed`] (the default) it revises the
+/// belief from two observations, both available to a real robot through
+/// positions: the partner's displacement over the last step is a sure lower
+/// bound of its speed, so a belief below it is raised to it; and when the
+/// partner moved less than this robot's own plan had it move, by more than
+/// `1e-6`, while the plan asked for more than the partner has ever been seen
+/// to do, the belief is lowered to the fastest step seen so far (the partner
+/// showed that it could not, or would not, keep up). A changed belief
+/// rebuilds the model, the heuristic and the planner (what was learned
+/// depends on the speeds). With adaptation off the belief stays fixed, as
+/// ALG2's estimate does.
+///
+/// ```
+/// use ladder::search::{SearchConfig, SearchPolicy};
+/// use ladder::scenario::Fig2;
+/// use ladder::sim::{simulate, SimConfig};
+/// let f = Fig2::paper(60.0, 200.0, 1.0);
+/// let inst = f.instance().unwrap();
+/// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+/// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+/// let (sum, _) = simulate(&inst, &SimConfig::default(), [&mut a, &mut b]).unwrap();
+/// assert!(sum.outcome.finish_time().unwrap() <= 205);
+/// ```
+pub struct SearchPolicy {
+    config: SearchConfig,
+    partner_speed: f64,
+    mind: Option<Mind>,
+    stats: PlanningStats,
+    /// The partner's position and the planned partner velocity of the last step.
+    last: Option<(crate::model::Point, Vector)>,
+    /// The fastest partner step seen.
+    fastest_seen: f64,
+    /// How many times the belief was revised.
+    revisions: u32,
+}
+
+impl SearchPolicy {
+    /// A search robot that believes its partner's maximum speed is `partner_speed`.
+    pub fn new(config: SearchConfig, partner_speed: f64) -> SearchPolicy {
+        SearchPolicy {
+            config,
+            partner_speed,
+            mind: None,
+            stats: PlanningStats::default(),
+            last: None,
+            fastest_seen: 0.0,
+            revisions: 0,
+        }
+    }
+
+    /// The current belief of the partner's maximum speed.
+    pub fn partner_speed_belief(&self) -> f64 {
+        self.partner_speed
+    }
+
+    /// How many times the belief was revised.
+    pub fn belief_revisions(&self) -> u32 {
+        self.revisions
+    }
+
+    fn revise_belief(&mut self, obs: &Observation<'_>) {
+        let Some((prev, planned)) = self.last else {
+            return;
+        };
+        let moved = (obs.partner_position - prev).norm();
+        self.fastest_seen = self.fastest_seen.max(moved);
+        let mut belief = self.partner_speed;
+        if moved > belief * (1.0 + 1e-9) {
+            belief = moved;
+        } else if planned.norm() > moved + 1e-6
+            && planned.norm() > self.fastest_seen + 1e-6
+            && self.fastest_seen > 0.0
+        {
+            belief = self.fastest_seen;
+        }
+        if belief != self.partner_speed {
+            self.partner_speed = belief;
+            self.mind = None;
+            self.revisions += 1;
+        }
+    }
+}
+
+impl Policy for SearchPolicy {
+    fn name(&self) -> String {
+        format!(
+            "search[{}, partner_speed={}]",
+            self.config.planner_name(),
+            self.partner_speed
+        )
+    }
+
+    fn decide(&mut self, obs: &Observation<'_>) -> Vector {
+        if self.config.adapt_partner_speed {
+            self.revise_belief(obs);
+        }
+        let s = PairState {
+            pos: obs.positions(),
+        };
+        let me = Robot {
+            radius: obs.radius,
+            max_speed: obs.max_speed,
+        };
+        let partner = Robot {
+            radius: obs.radius,
+            max_speed: self.partner_speed,
+        };
+        let config = &self.config;
+        let mind = self.mind.get_or_insert_with(|| {
+            let robots = obs.by_side(me, partner);
+            build_mind(
+                config,
+                Pair {
+                    robots,
+                    ladder_length: obs.ladder_length,
+                },
+                obs,
+                s,
+            )
+        });
+        let action = plan(mind, config, &s, &mut self.stats);
+        let planned_partner = action.map_or(Vector::zeros(), |a| {
+            // What the partner will actually move if it executes the plan (goal landing included).
+            let j = obs.side.partner().index();
+            crate::sim::step_robot(s.pos[j], a[j], obs.partner_goal) - s.pos[j]
+        });
+        self.last = Some((obs.partner_position, planned_partner));
+        action.map_or(Vector::zeros(), |a| a[obs.side.index()])
+    }
+
+    fn planning_stats(&self) -> Option<&PlanningStats> {
+        Some(&self.stats)
+    }
+}
+
+struct Central {
+    config: SearchConfig,
+    mind: Option<Mind>,
+    last: Option<(u64, PairState, Option<PairAction>)>,
+    stats: PlanningStats,
+}
+
+/// One robot's handle on a centralized planner (see [`central_pair`]).
+pub struct CentralHandle {
+    shared: Arc<Mutex<Central>>,
+    speeds: [f64; 2],
+    stats: PlanningStats,
+}
+
+/// Two handles on one planner that knows both true speeds: the first robot
+/// to ask at a step plans the pair action, the other executes its half.
+pub fn central_pair(config: SearchConfig, speeds: [f64; 2]) -> (CentralHandle, CentralHandle) {
+    let shared = Arc::new(Mutex::new(Central {
+        config,
+        mind: None,
+        last: None,
+        stats: PlanningStats::default(),
+    }));
+    let h = |shared| CentralHandle {
+        shared,
+        speeds,
+        stats: PlanningStats::default(),
+    };
+    (h(shared.clone()), h(shared))
+}
+
+impl Policy for CentralHandle {
+    fn name(&self) -> String {
+        let c = self.shared.lock().expect("planner lock");
+        format!("central[{}]", c.config.planner_name())
+    }
+
+    fn decide(&mut self, obs: &Observation<'_>) -> Vector {
+        let s = PairState {
+            pos: obs.positions(),
+        };
+        let mut guard = self.shared.lock().expect("planner lock");
+        let c = &mut *guard;
+        let action = match &c.last {
+            Some((t, st, a)) if *t == obs.t && *st == s => *a,
+            _ => {
+                let robots = [0, 1].map(|i| Robot {
+                    radius: obs.radius,
+                    max_speed: self.speeds[i],
+                });
+                let config = &c.config;
+                let mind = c.mind.get_or_insert_with(|| {
+                    build_mind(
+                        config,
+                        Pair {
+                            robots,
+                            ladder_length: obs.ladder_length,
+                        },
+                        obs,
+                        s,
+                    )
+                });
+                let before = c.stats.moves();
+                let a = plan(mind, config, &s, &mut c.stats);
+                if c.stats.moves() > before {
+                    let (e, ms) = c.stats.last().expect("recorded");
+                    self.stats.record(e, ms);
+                }
+                c.last = Some((obs.t, s, a));
+                a
+            }
+        };
+        action.map_or(Vector::zeros(), |a| a[obs.side.index()])
+    }
+
+    fn planning_stats(&self) -> Option<&PlanningStats> {
+        Some(&self.stats)
+    }
+}
+
+/// The result of offline A* on the model.
+#[derive(Debug, Clone)]
+pub struct OfflinePlan {
+    /// The actions from the start, if a plan was found within the budget.
+    pub actions: Option<Vec<PairAction>>,
+    /// Nodes expanded.
+    pub expanded: u64,
+    /// Planning time in milliseconds.
+    pub millis: f64,
+}
+
+/// Parameters of [`offline_plan`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct OfflineParams {
+    /// Expansion limit (default: `400000`).
+    pub max_expansions: u64,
+    /// Weight of the heuristic: `1` is A*, larger is weighted A* (default: `1`).
+    pub weight: f64,
+    /// Key quantization of the offline search; A* keeps every node's first
+    /// path (see [`planners::AStar::set_keep_first_path`]), so merging
+    /// nearby states prunes without breaking the plan (default: as the
+    /// real-time planners').
+    pub key: super::model::KeyParams,
+}
+
+impl Default for OfflineParams {
+    fn default() -> Self {
+        OfflineParams {
+            max_expansions: 400_000,
+            weight: 1.0,
+            key: super::model::KeyParams::default(),
+        }
+    }
+}
+
+/// A* on the same model as the search robots (true speeds, the same
+/// actions, validity and heuristic), from the instance's start.
+pub fn offline_plan(
+    instance: &Instance,
+    config: &SearchConfig,
+    offline: &OfflineParams,
+) -> OfflinePlan {
+    let goal = instance.goal;
+    let mut params = config.model.clone();
+    params.key = offline.key;
+    let model = LadderModel {
+        pair: instance.pair,
+        world: instance.world.clone(),
+        goal,
+        params,
+    };
+    let max_expansions = offline.max_expansions;
+    let t0 = Instant::now();
+    let h = PairHeuristic::new(
+        &instance.pair,
+        &instance.world,
+        &goal,
+        config.model.finish_tolerance,
+        &instance.start.pos,
+        &config.heuristic,
+    );
+    let mut engine = planners::AStar::with_weight(offline.weight);
+    // Keys merge continuous states: keep every node's first path, so the
+    // plan is a valid action sequence from the start.
+    engine.set_keep_first_path(true);
+    let out = engine.solve(&model, instance.start, &h, &mut Expansions(max_expansions));
+    OfflinePlan {
+        actions: (out.status == Status::Reached).then_some(out.actions),
+        expanded: out.stats.expanded,
+        millis: t0.elapsed().as_secs_f64() * 1e3,
+    }
+}
+
+/// Executes a fixed plan open loop: at step t the robot on `side` outputs
+/// its part of action t, and stands still after the plan.
+#[derive(Debug, Clone)]
+pub struct OpenLoop {
+    /// The plan.
+    pub actions: Arc<Vec<PairAction>>,
+    /// Which robot.
+    pub side: Side,
+}
+
+impl Policy for OpenLoop {
+    fn name(&self) -> String {
+        format!("offline-A*[{} steps]", self.actions.len())
+    }
+
+    fn decide(&mut self, obs: &Observation<'_>) -> Vector {
+        usize::try_from(obs.t)
+            .ok()
+            .and_then(|t| self.actions.get(t))
+            .map_or(Vector::zeros(), |a| a[self.side.index()])
+    }
+}
