@@ -29,6 +29,7 @@ pub mod policy;
 pub mod render;
 pub mod reproduce;
 pub mod scenario;
+pub mod scenario_file;
 pub mod search;
 pub mod sim;
 pub mod world;

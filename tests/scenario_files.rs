@@ -1,0 +1,80 @@
+//! The shipped scenario files: every one validates, and those that restate a
+//! built-in instance of the library equal it exactly.
+
+use ladder::scenario::Fig2;
+use ladder::scenario_file::{BUILTIN, builtin, builtin_dir, load};
+
+#[test]
+fn every_shipped_scenario_validates_and_is_listed() {
+    let mut on_disk: Vec<String> = std::fs::read_dir(builtin_dir())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .map(|p| {
+            load(&p).unwrap_or_else(|e| panic!("{e}"));
+            p.file_stem().unwrap().to_string_lossy().into_owned()
+        })
+        .collect();
+    on_disk.sort();
+    let mut listed: Vec<String> = BUILTIN.iter().map(|(n, _)| n.to_string()).collect();
+    listed.sort();
+    assert_eq!(on_disk, listed, "scenarios/ and BUILTIN disagree");
+    for (name, _) in BUILTIN {
+        let s = builtin(name).unwrap().unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(&s.name, name);
+    }
+}
+
+#[test]
+fn fig8_files_equal_the_search_scenarios() {
+    let get = |n: &str| builtin(n).unwrap().unwrap().instance;
+    assert_eq!(get("fig8"), ladder::search::scenarios::fig8());
+    assert_eq!(get("fig8-rotate"), ladder::search::scenarios::fig8_rotate());
+}
+
+#[test]
+fn corridor_file_equals_the_corridor_builder() {
+    let s = builtin("corridor-460").unwrap().unwrap();
+    assert_eq!(
+        s.instance,
+        ladder::search::scenarios::corridor(460.0).unwrap()
+    );
+    assert_eq!(
+        s.finish_region,
+        Some(ladder::corridor::Corridor::default().past_corner())
+    );
+}
+
+#[test]
+fn free_space_files_equal_the_paper_instances() {
+    for (name, alpha, length, k) in [
+        ("fig3-L200", 30.0, 200.0, 1.0),
+        ("fig3-L400", 30.0, 400.0, 1.0),
+        ("fig4-L200", 30.0, 200.0, 3.0),
+        ("fig4-L400", 30.0, 400.0, 3.0),
+        ("fig6", 30.0, 200.0, 1.0 / 3.0),
+    ] {
+        let s = builtin(name).unwrap().unwrap();
+        assert_eq!(
+            s.instance,
+            Fig2::paper(alpha, length, k).instance().unwrap(),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn map_scenarios_turn_cells_into_few_rectangles() {
+    let s = builtin("den312d-room").unwrap().unwrap();
+    let grid =
+        ladder::movingai::load_map(&ladder::movingai::shared_data_dir().join("maps/den312d.map"))
+            .unwrap();
+    let blocked = grid.width() * grid.height() - grid.free_cells();
+    let n = s.instance.world.obstacles.len();
+    assert!(
+        n * 4 < blocked,
+        "{n} rectangles for {blocked} blocked cells"
+    );
+    let b = s.instance.world.bounds.unwrap();
+    assert_eq!((b.max.x, b.max.y), (650.0, 810.0));
+}
