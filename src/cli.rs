@@ -2,15 +2,21 @@
 //! validation into configurations that tests can build without a process.
 //!
 //! Exit codes: 0 on success, 2 on bad input (clap's own errors included),
-//! 1 when `reproduce` finds a claim that does not hold.
+//! 1 when `reproduce` finds a claim that does not hold, or when a run
+//! completes without reaching its goal and `--fail-on-failure` is given.
+//! Errors go to stderr as `error: FILE:LINE: what is wrong` (or
+//! `error: FILE: FIELD: ...`, `error: --FLAG: ...` where no line applies).
 
-use crate::experiments::{alg1_pair, alg2_pair};
+use crate::harness;
 use crate::model::{ModelError, require_non_negative, require_positive};
-use crate::policy::{Alg1Params, Policy};
+use crate::policy::PlanningSummary;
+use crate::registry::PolicySpec;
 use crate::render::{MotionFigure, motion_svg};
 use crate::scenario::Fig2;
-use crate::sim::{Perturbation, RunSummary, SimConfig, Trace, simulate};
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use crate::scenario_file::{Scenario, ScenarioError};
+use crate::sim::{Instance, Perturbation, SimConfig, Trace};
+use crate::trace_file::SavedRun;
+use clap::{Args, Parser, Subcommand};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -33,10 +39,43 @@ pub enum Command {
     ///
     /// Example: ladder reproduce --out out/
     Reproduce(ReproduceArgs),
-    /// Run one pair of policies on one instance of the paper's Fig. 2.
+    /// Run one pair of policies on a scenario, or on an instance of the paper's Fig. 2.
     ///
-    /// Example: ladder run --alpha 30 --length 200 --k 3 --policy alg1 --svg run.svg
+    /// The pair may mix policies (--policy for robot A, --partner for B).
+    /// Prints the outcome, the finish time against the lower bounds, and the
+    /// planning time per move of search robots.
+    ///
+    /// Examples:
+    ///   ladder run scenarios/fig8.toml --policy lss-lrta --svg fig8.svg
+    ///   ladder run fig8 --policy alg1 --partner rtaa:budget=64 --html fig8.html
+    ///   ladder run den312d-room --policy lss-lrta:budget=32 --trace run.csv --fail-on-failure
+    ///   ladder run --alpha 30 --length 200 --k 3 --policy alg1 --json
+    #[command(verbatim_doc_comment)]
     Run(RunArgs),
+    /// Run a sweep: scenarios x policy pairs x budgets x seeds, in parallel.
+    ///
+    /// Writes records.csv and records.jsonl (one record per run, the same
+    /// bytes for any --threads and for merged shards), timings.csv (planning
+    /// wall-clock time, not deterministic), summary.md and SVG plots into --out.
+    ///
+    /// Examples:
+    ///   ladder bench                                  (the default suite)
+    ///   ladder bench fig8 fig8-rotate --policies lss-lrta,rtaa --budgets 8,32,128
+    ///   ladder bench default --shard 1/2 --out out/1   (then --shard 2/2 --out out/2)
+    ///   ladder bench merge out/1 out/2 --out out/all
+    #[command(verbatim_doc_comment)]
+    Bench(BenchArgs),
+    /// Draw a run saved with `ladder run --trace`: SVG, or an animated HTML page.
+    ///
+    /// Examples:
+    ///   ladder render run.csv --out run.svg
+    ///   ladder render run.csv --out run.html
+    #[command(verbatim_doc_comment)]
+    Render(RenderArgs),
+    /// List the built-in scenarios and benchmark suites.
+    ///
+    /// Example: ladder scenarios
+    Scenarios(ScenariosArgs),
     /// Run a planner on every row of a Moving AI scenario file.
     ///
     /// Example: ladder grid arena.map arena.map.scen --planner lss-lrta --lookahead 16 --json
@@ -54,49 +93,69 @@ pub struct ReproduceArgs {
     pub json: bool,
 }
 
-/// The policies `ladder run` offers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum PolicyName {
-    /// ALG1: both robots know both speeds (paper Sec. 3.1).
-    Alg1,
-    /// ALG2: each robot uses an estimate k* of the speed ratio (paper Sec. 3.1).
-    Alg2,
-}
-
 /// Arguments of `ladder run`.
 #[derive(Debug, Clone, Args)]
 pub struct RunArgs {
+    /// A scenario file (TOML, or JSON by extension) or a built-in name (see
+    /// `ladder scenarios`). Without it, the Fig. 2 instance of the flags
+    /// --alpha, --length, --k and --ladder is run in free space.
+    #[arg(value_name = "SCENARIO")]
+    pub scenario: Option<String>,
     /// Angle alpha of the ladder with the straight path at the start, degrees in [0, 180].
-    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 30.0,
+        allow_negative_numbers = true,
+        conflicts_with = "scenario"
+    )]
     pub alpha: f64,
     /// Length L of robot A's straight path.
-    #[arg(long, default_value_t = 200.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 200.0,
+        allow_negative_numbers = true,
+        conflicts_with = "scenario"
+    )]
     pub length: f64,
     /// Speed ratio k = v_B / v_A (robot A has speed 1).
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        allow_negative_numbers = true,
+        conflicts_with = "scenario"
+    )]
     pub k: f64,
     /// Ladder length l.
-    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 100.0,
+        allow_negative_numbers = true,
+        conflicts_with = "scenario"
+    )]
     pub ladder: f64,
-    /// The policy both robots run.
-    #[arg(long, value_enum, default_value_t = PolicyName::Alg1)]
-    pub policy: PolicyName,
-    /// ALG2's estimate k* of the speed ratio (default: the true k).
+    /// Robot A's policy, NAME[:PARAM=VALUE]...: alg1, alg2[:estimate=K],
+    /// lss-lrta[:budget=N], rtaa[:budget=N], lrta[:depth=N], rta[:depth=N], greedy
+    /// (default: the scenario's, else alg1).
+    #[arg(long, value_name = "NAME[:PARAMS]")]
+    pub policy: Option<String>,
+    /// Robot B's policy (default: the scenario's partner, else the same as A's).
+    #[arg(long, value_name = "NAME[:PARAMS]")]
+    pub partner: Option<String>,
+    /// ALG2's estimate k* of the speed ratio (same as `alg2:estimate=K`).
     #[arg(long, allow_negative_numbers = true)]
     pub estimate: Option<f64>,
-    /// ALG1's exponent c1.
-    #[arg(long, default_value_t = 3.0, allow_negative_numbers = true)]
-    pub c1: f64,
-    /// ALG1's rotation gain c2 (per radian).
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
-    pub c2: f64,
-    /// ALG1's offset gain s.
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
-    pub s: f64,
-    /// Stop after this many steps.
-    #[arg(long, default_value_t = 100_000)]
-    pub step_limit: u64,
+    /// ALG1's and ALG2's exponent c1 (default: 3).
+    #[arg(long, allow_negative_numbers = true)]
+    pub c1: Option<f64>,
+    /// ALG1's and ALG2's rotation gain c2 per radian (default: 0.5).
+    #[arg(long, allow_negative_numbers = true)]
+    pub c2: Option<f64>,
+    /// ALG1's and ALG2's offset gain s (default: 0.1).
+    #[arg(long, allow_negative_numbers = true)]
+    pub s: Option<f64>,
+    /// Stop after this many steps (default: the scenario's, else 100000).
+    #[arg(long)]
+    pub step_limit: Option<u64>,
     /// Radius of uniform additive velocity noise (0 = off).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub noise: f64,
@@ -112,19 +171,41 @@ pub struct RunArgs {
     /// Draw the motion into this SVG file.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Write a self-contained HTML page animating the motion.
+    #[arg(long, value_name = "FILE")]
+    pub html: Option<PathBuf>,
+    /// Save the run (instance and every step) as CSV, for `ladder render`.
+    #[arg(long, value_name = "FILE.csv")]
+    pub trace: Option<PathBuf>,
+    /// Exit with code 1 if the run completes without reaching the goal.
+    #[arg(long)]
+    pub fail_on_failure: bool,
+}
+
+/// Bad input to a command: every message names the flag, or the file and
+/// the line or field.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// A flag's value.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// A scenario file.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A flag or field that is not a number.
+    #[error("{0}")]
+    Usage(String),
 }
 
 /// A validated `ladder run`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct RunConfig {
-    /// The instance.
-    pub instance: Fig2,
-    /// The policy.
-    pub policy: PolicyName,
-    /// ALG2's estimate of k.
-    pub estimate: f64,
-    /// ALG1's constants.
-    pub params: Alg1Params,
+    /// The scenario (the Fig. 2 instance is called `fig2`).
+    pub scenario: Scenario,
+    /// The Fig. 2 instance in the flag form.
+    pub fig2: Option<Fig2>,
+    /// The policies of A and B.
+    pub policies: [PolicySpec; 2],
     /// The simulator's settings.
     pub sim: SimConfig,
 }
@@ -143,8 +224,28 @@ fn flag(e: ModelError) -> ModelError {
     }
 }
 
+/// Adds `key=value` to an ALG1/ALG2 policy string unless it is there already.
+fn with_param(spec: &str, key: &str, value: f64) -> Result<String, CliError> {
+    let name = spec.split(':').next().unwrap_or_default();
+    if !matches!(name, "alg1" | "alg2") || (key == "estimate" && name != "alg2") {
+        return Err(CliError::Usage(format!(
+            "--{key}: applies to {} only, not to `{spec}`",
+            if key == "estimate" {
+                "alg2"
+            } else {
+                "alg1 and alg2"
+            }
+        )));
+    }
+    if spec.split(':').any(|p| p.starts_with(&format!("{key}="))) {
+        return Ok(spec.to_string());
+    }
+    Ok(format!("{spec}:{key}={value}"))
+}
+
 impl RunArgs {
-    /// Validates the flags; errors name the flag and what was expected.
+    /// Validates the flags and the scenario; errors name the flag, or the
+    /// file and the field or line, and what was expected.
     ///
     /// ```
     /// use clap::Parser;
@@ -154,40 +255,91 @@ impl RunArgs {
     /// let err = args.validate().unwrap_err();
     /// assert_eq!(err.to_string(), "--k: expected a finite number > 0, got -2");
     /// ```
-    pub fn validate(&self) -> Result<RunConfig, ModelError> {
-        let instance = Fig2 {
-            alpha_deg: self.alpha,
-            length: self.length,
-            k: self.k,
-            ladder: self.ladder,
+    pub fn validate(&self) -> Result<RunConfig, CliError> {
+        let (scenario, fig2) = match &self.scenario {
+            Some(s) => (crate::scenario_file::resolve(s)?, None),
+            None => {
+                let f = Fig2 {
+                    alpha_deg: self.alpha,
+                    length: self.length,
+                    k: self.k,
+                    ladder: self.ladder,
+                };
+                f.validate().map_err(flag)?;
+                let instance = f.instance().map_err(flag)?;
+                let scn = Scenario {
+                    name: "fig2".into(),
+                    source: PathBuf::from("fig2"),
+                    instance,
+                    run: Default::default(),
+                    finish_region: None,
+                };
+                (scn, Some(f))
+            }
         };
-        instance.validate().map_err(flag)?;
-        let estimate = match self.estimate {
-            Some(e) => require_positive("--estimate", e)?,
-            None => self.k,
+        let from_file = |field: &str, spec: &str| -> Result<PolicySpec, CliError> {
+            PolicySpec::parse(spec).map_err(|e| {
+                CliError::Scenario(ScenarioError::Field {
+                    file: scenario.source.clone(),
+                    field: field.into(),
+                    message: e.to_string(),
+                })
+            })
         };
-        let params = Alg1Params {
-            c1: self.c1,
-            c2: self.c2,
-            s: self.s,
+        let mut texts = [
+            self.policy.clone().or(scenario.run.policy.clone()),
+            self.partner.clone().or(scenario.run.partner.clone()),
+        ];
+        // Check the file's policy strings even when flags override them.
+        if let Some(p) = &scenario.run.policy {
+            from_file("run.policy", p)?;
+        }
+        if let Some(p) = &scenario.run.partner {
+            from_file("run.partner", p)?;
+        }
+        let a = texts[0].take().unwrap_or_else(|| "alg1".into());
+        let b = texts[1].take().unwrap_or_else(|| a.clone());
+        let mut texts = [a, b];
+        if let Some(e) = self.estimate {
+            require_positive("--estimate", e)?;
+        }
+        for (key, v) in [("c1", self.c1), ("c2", self.c2), ("s", self.s)] {
+            if let Some(v) = v {
+                require_non_negative(&format!("--{key}"), v)?;
+            }
+        }
+        for t in &mut texts {
+            if let Some(e) = self.estimate {
+                *t = with_param(t, "estimate", e)?;
+            }
+            for (key, v) in [("c1", self.c1), ("c2", self.c2), ("s", self.s)] {
+                if let Some(v) = v {
+                    *t = with_param(t, key, v)?;
+                }
+            }
+        }
+        let parse = |flag: &str, t: &str| {
+            PolicySpec::parse(t).map_err(|e| CliError::Usage(format!("{flag}: {e}")))
         };
-        params.validate().map_err(flag)?;
+        let policies = [
+            parse("--policy", &texts[0])?,
+            parse("--partner", &texts[1])?,
+        ];
         require_non_negative("--noise", self.noise)?;
-        let sim = SimConfig {
-            step_limit: self.step_limit,
-            perturbation: Perturbation {
+        let sim = harness::sim_config(
+            &scenario,
+            self.step_limit,
+            Perturbation {
                 velocity_noise: self.noise,
                 slip: self.slip,
                 seed: self.seed,
             },
-            ..SimConfig::default()
-        };
+        );
         sim.validate().map_err(flag)?;
         Ok(RunConfig {
-            instance,
-            policy: self.policy,
-            estimate,
-            params,
+            scenario,
+            fig2,
+            policies,
             sim,
         })
     }
@@ -196,6 +348,8 @@ impl RunArgs {
 /// The result of `ladder run`, as printed with `--json`.
 #[derive(Debug, Clone, Serialize)]
 pub struct RunReport {
+    /// The scenario's name (`fig2` for the flag form).
+    pub scenario: String,
     /// `reached`, `offset`, `collision` or `step-limit`.
     pub outcome: &'static str,
     /// The outcome in words.
@@ -206,12 +360,21 @@ pub struct RunReport {
     pub max_offset: f64,
     /// The number of steps simulated.
     pub steps: u64,
-    /// The lower bound max(L_A / v_A, L_B / v_B).
+    /// The lower bound max(L_A / v_A, L_B / v_B) of the straight paths.
     pub lower_bound: f64,
+    /// The workspace-aware bound of the pair (`search::PairBound`), none when
+    /// the scenario finishes in a region.
+    pub pair_bound: Option<f64>,
+    /// Finish time over the pair bound.
+    pub ratio: Option<f64>,
     /// Names of the policies of A and B.
     pub policies: [String; 2],
+    /// The policy strings of A and B.
+    pub specs: [String; 2],
     /// Velocity clamps of A and B (a correct policy needs none).
     pub clamps: [u64; 2],
+    /// Planning statistics per robot (search robots only).
+    pub planning: [Option<PlanningSummary>; 2],
 }
 
 impl RunConfig {
@@ -225,48 +388,218 @@ impl RunConfig {
     /// assert_eq!(report.finish_time, Some(204));
     /// ```
     pub fn execute(&self) -> Result<(RunReport, Trace), crate::sim::SimError> {
-        let inst = self.instance.instance()?;
-        let (summary, trace, names): (RunSummary, Trace, [String; 2]) = match self.policy {
-            PolicyName::Alg1 => {
-                let (mut a, mut b) = alg1_pair(&self.instance, &self.params);
-                let names = [a.name(), b.name()];
-                let (s, t) = simulate(&inst, &self.sim, [&mut a, &mut b])?;
-                (s, t, names)
-            }
-            PolicyName::Alg2 => {
-                let (mut a, mut b) = alg2_pair(&self.instance, &self.params, self.estimate);
-                let names = [a.name(), b.name()];
-                let (s, t) = simulate(&inst, &self.sim, [&mut a, &mut b])?;
-                (s, t, names)
-            }
-        };
+        let mut trace = Trace::default();
+        let r = harness::run_pair(&self.scenario, &self.policies, &self.sim, &mut trace)?;
+        let ratio = r.ratio();
         Ok((
             RunReport {
-                outcome: summary.outcome.label(),
-                detail: summary.outcome.to_string(),
-                finish_time: summary.outcome.finish_time(),
-                max_offset: summary.max_offset,
-                steps: summary.steps,
-                lower_bound: self.instance.lower_bound(),
-                policies: names,
-                clamps: summary.clamps,
+                scenario: self.scenario.name.clone(),
+                outcome: r.summary.outcome.label(),
+                detail: r.summary.outcome.to_string(),
+                finish_time: r.summary.outcome.finish_time(),
+                max_offset: r.summary.max_offset,
+                steps: r.summary.steps,
+                lower_bound: r.lower_bound,
+                pair_bound: r.pair_bound,
+                ratio,
+                policies: r.names,
+                specs: self.policies.clone().map(|p| p.to_string()),
+                clamps: r.summary.clamps,
+                planning: r.planning,
             },
             trace,
         ))
     }
 
-    /// The SVG picture of a run of this configuration.
-    pub fn svg(&self, report: &RunReport, trace: &Trace) -> Result<String, crate::sim::SimError> {
-        let inst = self.instance.instance()?;
-        let f = &self.instance;
-        Ok(motion_svg(&MotionFigure::new(
-            format!(
-                "{:?}, alpha = {}, L = {}, k = {}, l = {}: {}",
-                self.policy, f.alpha_deg, f.length, f.k, f.ladder, report.detail
+    /// A title for pictures of a run.
+    pub fn title(&self, report: &RunReport) -> String {
+        let who = format!("{} | {}", self.policies[0], self.policies[1]);
+        match &self.fig2 {
+            Some(f) => format!(
+                "{who}, alpha = {}, L = {}, k = {}, l = {}: {}",
+                f.alpha_deg, f.length, f.k, f.ladder, report.detail
             ),
-            &inst.pair,
-            trace,
-            inst.goal,
-        )))
+            None => format!("{}: {who}: {}", self.scenario.name, report.detail),
+        }
     }
+
+    /// The SVG picture of a run of this configuration.
+    pub fn svg(&self, report: &RunReport, trace: &Trace) -> String {
+        motion_picture(&self.title(report), &self.scenario.instance, trace)
+    }
+
+    /// The saved run, for `--trace`.
+    pub fn saved(&self, report: &RunReport, trace: &Trace) -> SavedRun {
+        SavedRun {
+            scenario: self.scenario.name.clone(),
+            policies: format!("{} | {}", self.policies[0], self.policies[1]),
+            outcome: report.detail.clone(),
+            instance: self.scenario.instance.clone(),
+            trace: trace.clone(),
+        }
+    }
+}
+
+/// The motion SVG of `trace` in `instance`'s workspace.
+pub fn motion_picture(title: &str, instance: &Instance, trace: &Trace) -> String {
+    let mut fig = MotionFigure::new(title, &instance.pair, trace, instance.goal);
+    fig.bounds = instance.world.bounds;
+    fig.obstacles = instance.world.obstacle_outlines();
+    motion_svg(&fig)
+}
+
+/// Arguments of `ladder bench`.
+#[derive(Debug, Clone, Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct BenchArgs {
+    /// `ladder bench merge DIR... --out DIR` combines the shards' results.
+    #[command(subcommand)]
+    pub action: Option<BenchAction>,
+    /// Suites (see `ladder scenarios`) and scenarios (built-in names or
+    /// files); default: the `default` suite. A suite also supplies the
+    /// policies, budgets, seeds and noise that the flags do not.
+    #[arg(value_name = "SUITE|SCENARIO")]
+    pub items: Vec<String>,
+    /// Policy pairs, comma-separated; each `A[+B]` with `NAME[:PARAMS]`
+    /// (B defaults to A), e.g. `alg1,alg1+lss-lrta,rtaa:budget=8`.
+    #[arg(long, value_name = "LIST")]
+    pub policies: Option<String>,
+    /// Search budgets to sweep, comma-separated (replace each search robot's budget).
+    #[arg(long, value_name = "LIST", value_delimiter = ',')]
+    pub budgets: Option<Vec<u64>>,
+    /// Seeds 0..N of the velocity noise.
+    #[arg(long, value_name = "N")]
+    pub seeds: Option<u64>,
+    /// Radius of uniform velocity noise in every run.
+    #[arg(long, allow_negative_numbers = true)]
+    pub noise: Option<f64>,
+    /// Step limit of every run (default: each scenario's).
+    #[arg(long)]
+    pub step_limit: Option<u64>,
+    /// Worker threads (default: the number of cores). Results do not depend on it.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Run only the slice I of N (1-based): runs i with i mod N = I - 1.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<harness::Shard>,
+    /// Directory of the records, summary and plots.
+    #[arg(long, value_name = "DIR", default_value = "bench-out")]
+    pub out: PathBuf,
+    /// Print the records as JSON lines on stdout instead of the summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Subcommands of `ladder bench`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum BenchAction {
+    /// Merge the result directories of the shards of one sweep into the
+    /// records, summary and plots of the whole sweep (the same record bytes
+    /// as a run without shards).
+    ///
+    /// Example: ladder bench merge out/1 out/2 --out out/all
+    Merge(MergeArgs),
+}
+
+/// Arguments of `ladder bench merge`.
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// The shards' `--out` directories.
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// Where to write the merged results.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+impl BenchArgs {
+    /// Validates the items and flags into a sweep.
+    pub fn sweep(&self) -> Result<harness::Sweep, CliError> {
+        let items = if self.items.is_empty() {
+            vec!["default".to_string()]
+        } else {
+            self.items.clone()
+        };
+        let mut scenarios = Vec::new();
+        let mut suite: Option<&harness::Suite> = None;
+        for item in &items {
+            if let Some(s) = harness::SUITES.iter().find(|s| s.name == item) {
+                suite = suite.or(Some(s));
+                for n in s.scenarios {
+                    scenarios
+                        .push(crate::scenario_file::builtin(n).expect("suites name built-ins")?);
+                }
+            } else {
+                scenarios.push(crate::scenario_file::resolve(item)?);
+            }
+        }
+        let policies_text = match (&self.policies, suite) {
+            (Some(p), _) => p.clone(),
+            (None, Some(s)) => s.policies.join(","),
+            (None, None) => "alg1,lss-lrta".into(),
+        };
+        let mut policies = Vec::new();
+        for p in policies_text.split(',').filter(|p| !p.trim().is_empty()) {
+            policies.push(
+                harness::parse_pair(p.trim())
+                    .map_err(|e| CliError::Usage(format!("--policies: {e}")))?,
+            );
+        }
+        if policies.is_empty() {
+            return Err(CliError::Usage(
+                "--policies: expected at least one policy".into(),
+            ));
+        }
+        let budgets = match (&self.budgets, suite) {
+            (Some(b), _) => b.clone(),
+            (None, Some(s)) => s.budgets.to_vec(),
+            (None, None) => Vec::new(),
+        };
+        if budgets.contains(&0) {
+            return Err(CliError::Usage(
+                "--budgets: expected integers > 0, got 0".into(),
+            ));
+        }
+        let seeds = self.seeds.or(suite.map(|s| s.seeds)).unwrap_or(1);
+        if seeds == 0 {
+            return Err(CliError::Usage(
+                "--seeds: expected an integer > 0, got 0".into(),
+            ));
+        }
+        let noise = self.noise.or(suite.map(|s| s.noise)).unwrap_or(0.0);
+        require_non_negative("--noise", noise)?;
+        if self.threads == Some(0) {
+            return Err(CliError::Usage(
+                "--threads: expected an integer > 0, got 0".into(),
+            ));
+        }
+        Ok(harness::Sweep {
+            scenarios,
+            policies,
+            budgets,
+            seeds,
+            noise,
+            step_limit: self.step_limit,
+        })
+    }
+}
+
+/// Arguments of `ladder render`.
+#[derive(Debug, Clone, Args)]
+pub struct RenderArgs {
+    /// A run saved with `ladder run --trace FILE.csv`.
+    #[arg(value_name = "TRACE")]
+    pub trace: PathBuf,
+    /// Output file: `.svg` draws the motion, `.html` animates it
+    /// (default: TRACE with the extension `.svg`).
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+/// Arguments of `ladder scenarios`.
+#[derive(Debug, Clone, Args)]
+pub struct ScenariosArgs {
+    /// Print the list as JSON.
+    #[arg(long)]
+    pub json: bool,
 }

@@ -2,7 +2,10 @@
 
 use anyhow::Context;
 use clap::Parser;
-use ladder::cli::{Cli, Command, ReproduceArgs, RunArgs};
+use ladder::cli::{
+    BenchAction, BenchArgs, Cli, Command, RenderArgs, ReproduceArgs, RunArgs, ScenariosArgs,
+};
+use std::io::IsTerminal;
 use std::process::ExitCode;
 
 /// Bad input: a flag, a file or a parameter.
@@ -15,6 +18,9 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Reproduce(args) => reproduce(args),
         Command::Run(args) => run(args),
+        Command::Bench(args) => bench(args),
+        Command::Render(args) => render(args),
+        Command::Scenarios(args) => scenarios(args),
         Command::Grid(args) => grid(args),
     };
     match result {
@@ -54,22 +60,176 @@ fn grid(args: &ladder::grid::GridArgs) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+fn write(path: &std::path::Path, text: &str) -> anyhow::Result<()> {
+    std::fs::write(path, text).with_context(|| format!("{}: cannot write the file", path.display()))
+}
+
 fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let config = args.validate()?;
     let (report, trace) = config.execute()?;
     if let Some(path) = &args.svg {
-        let svg = config.svg(&report, &trace)?;
-        std::fs::write(path, svg).with_context(|| format!("{}", path.display()))?;
+        write(path, &config.svg(&report, &trace))?;
+    }
+    if let Some(path) = &args.html {
+        let html =
+            ladder::animate::motion_html(&config.title(&report), &config.scenario.instance, &trace);
+        write(path, &html)?;
+    }
+    if let Some(path) = &args.trace {
+        write(path, &config.saved(&report, &trace).to_csv())?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
+        println!("scenario: {}", report.scenario);
         println!("policies: {} | {}", report.policies[0], report.policies[1]);
         println!("outcome: {}", report.detail);
         println!(
             "steps: {}, max offset: {:.3}, lower bound: {:.3}, clamps: {:?}",
             report.steps, report.max_offset, report.lower_bound, report.clamps
         );
+        if let (Some(b), Some(r)) = (report.pair_bound, report.ratio) {
+            println!("pair bound: {b:.3}, finish time / bound: {r:.4}");
+        }
+        for (side, p) in ["A", "B"].iter().zip(&report.planning) {
+            if let Some(p) = p {
+                println!(
+                    "planning {side}: {} moves, {:.1} expansions/move (max {}), median {:.3} ms, p99 {:.3} ms, max {:.3} ms",
+                    p.moves, p.mean_expansions, p.max_expansions, p.median_ms, p.p99_ms, p.max_ms
+                );
+            }
+        }
+    }
+    Ok(if args.fail_on_failure && report.finish_time.is_none() {
+        ExitCode::from(EXIT_FAILED)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
+fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
+    use ladder::harness::{Results, Shard};
+    if let Some(BenchAction::Merge(m)) = &args.action {
+        let mut parts = Vec::new();
+        for d in &m.dirs {
+            parts.push((d.clone(), Results::read(d)?));
+        }
+        let merged = Results::merge(parts)?;
+        merged.write(&m.out)?;
+        eprintln!(
+            "merged {} runs from {} directories into {}",
+            merged.records.len(),
+            m.dirs.len(),
+            m.out.display()
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    let sweep = args.sweep()?;
+    let shard = args.shard.unwrap_or(Shard { index: 1, count: 1 });
+    let threads = args.threads.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    });
+    let n = sweep.shard_len(shard) as u64;
+    let bar = if std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(n)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
+        )
+        .expect("a valid template"),
+    );
+    let t0 = std::time::Instant::now();
+    let results = sweep.run(shard, threads, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let secs = t0.elapsed().as_secs_f64();
+    let files = results.write(&args.out)?;
+    if args.json {
+        print!("{}", results.records_jsonl());
+    } else {
+        print!("{}", results.summary_md());
+    }
+    eprintln!(
+        "{} runs in {secs:.2} s on {threads} threads ({:.1} runs/s); wrote {} files into {}",
+        results.records.len(),
+        results.records.len() as f64 / secs.max(1e-9),
+        files.len(),
+        args.out.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn render(args: &RenderArgs) -> anyhow::Result<ExitCode> {
+    let saved = ladder::trace_file::SavedRun::load(&args.trace)?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| args.trace.with_extension("svg"));
+    let title = format!("{}: {}: {}", saved.scenario, saved.policies, saved.outcome);
+    let is_html = out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm"));
+    let text = if is_html {
+        ladder::animate::motion_html(&title, &saved.instance, &saved.trace)
+    } else {
+        ladder::cli::motion_picture(&title, &saved.instance, &saved.trace)
+    };
+    write(&out, &text)?;
+    eprintln!("wrote {}", out.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
+    let mut list = Vec::new();
+    for (name, _) in ladder::scenario_file::BUILTIN {
+        let s = ladder::scenario_file::builtin(name).expect("listed")?;
+        list.push(s);
+    }
+    if args.json {
+        let v: Vec<serde_json::Value> = list
+            .iter()
+            .map(|s| {
+                serde_json::json!({
+                    "name": s.name,
+                    "ladder": s.instance.pair.ladder_length,
+                    "obstacles": s.instance.world.obstacles.len(),
+                    "policy": s.run.policy,
+                })
+            })
+            .collect();
+        let suites: Vec<serde_json::Value> = ladder::harness::SUITES
+            .iter()
+            .map(|s| serde_json::json!({"name": s.name, "about": s.about, "scenarios": s.scenarios, "policies": s.policies, "budgets": s.budgets, "seeds": s.seeds}))
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({"scenarios": v, "suites": suites}))?
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    println!("scenarios (use the name, or scenarios/NAME.toml):");
+    for s in &list {
+        let desc = ladder::scenario_file::BUILTIN
+            .iter()
+            .find(|(n, _)| *n == s.name)
+            .and_then(|(_, t)| {
+                t.lines()
+                    .find_map(|l| l.strip_prefix("description = "))
+                    .map(|d| d.trim_matches('"').to_string())
+            })
+            .unwrap_or_default();
+        println!(
+            "  {:<16} l = {:<5} {:>3} obstacles  {desc}",
+            s.name,
+            s.instance.pair.ladder_length,
+            s.instance.world.obstacles.len()
+        );
+    }
+    println!("suites (for ladder bench):");
+    for s in ladder::harness::SUITES {
+        println!("  {:<16} {}", s.name, s.about);
     }
     Ok(ExitCode::SUCCESS)
 }

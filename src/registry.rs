@@ -1,0 +1,376 @@
+//! The policy registry: `NAME[:PARAM=VALUE]...` strings into a
+//! [`Policy`] per robot.
+//!
+//! | name | parameters | what the robot knows of its partner |
+//! |---|---|---|
+//! | `alg1` | `c1`, `c2`, `s` | the true maximum speed (paper Sec. 3.1) |
+//! | `alg2` | `c1`, `c2`, `s`, `estimate` (k* = v_B / v_A, default: the true ratio), `partner_speed` | an estimate (paper Sec. 3.1, Fig. 6) |
+//! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms` | the true speed as its first belief, or `partner_speed` |
+//! | `lrta`, `rta` | `depth` (alias `budget`, default 16), as above | as above |
+//! | `greedy` | none | nothing: straight to its goal at full speed, ignoring the ladder (a baseline) |
+//!
+//! ALG2's `estimate` is the speed ratio k* both robots assume, as in the
+//! paper: robot A believes `v_B = k* v_A`, robot B believes `v_A = v_B / k*`,
+//! each from its own speed. `partner_speed` sets the belief directly.
+//!
+//! Adding a policy is one arm in [`PolicySpec::parse`] (its parameters) and
+//! one in [`PolicySpec::build`].
+//!
+//! ```
+//! use ladder::registry::PolicySpec;
+//! use ladder::model::Side;
+//! let spec: PolicySpec = "lss-lrta:budget=32".parse().unwrap();
+//! let inst = ladder::search::scenarios::fig8();
+//! let robot = spec.build(&inst, Side::A);
+//! assert!(robot.name().contains("lookahead=32"), "{}", robot.name());
+//! let err = "dijkstra".parse::<PolicySpec>().unwrap_err();
+//! assert!(err.to_string().contains("unknown policy `dijkstra`"));
+//! ```
+
+use crate::model::{Side, Vector};
+use crate::policy::{Alg1, Alg1Params, Alg2, Observation, Policy};
+use crate::search::{PlannerKind, SearchConfig, SearchPolicy};
+use crate::sim::Instance;
+
+/// The policy names [`PolicySpec::parse`] knows, for messages and `--help`.
+pub const NAMES: &[&str] = &["alg1", "alg2", "lss-lrta", "rtaa", "lrta", "rta", "greedy"];
+
+/// A policy string that does not parse.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{spec}: {message}")]
+pub struct RegistryError {
+    /// The string as given.
+    pub spec: String,
+    /// What is wrong and what was expected.
+    pub message: String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Kind {
+    Alg1(Alg1Params),
+    Alg2 {
+        params: Alg1Params,
+        estimate: Option<f64>,
+        partner_speed: Option<f64>,
+    },
+    Search {
+        config: SearchConfig,
+        partner_speed: Option<f64>,
+    },
+    Greedy,
+}
+
+/// A parsed, checked policy string.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PolicySpec {
+    text: String,
+    kind: Kind,
+}
+
+impl std::fmt::Display for PolicySpec {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+impl std::str::FromStr for PolicySpec {
+    type Err = RegistryError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        PolicySpec::parse(s)
+    }
+}
+
+/// The parameters of one policy string, consumed as they are read.
+struct Params<'a> {
+    spec: &'a str,
+    pairs: Vec<(&'a str, &'a str)>,
+}
+
+impl<'a> Params<'a> {
+    fn err(&self, message: String) -> RegistryError {
+        RegistryError {
+            spec: self.spec.to_string(),
+            message,
+        }
+    }
+    fn take(&mut self, key: &str) -> Option<&'a str> {
+        let i = self.pairs.iter().position(|(k, _)| *k == key)?;
+        Some(self.pairs.remove(i).1)
+    }
+    fn number(&mut self, key: &str, min: f64, strict: bool) -> Result<Option<f64>, RegistryError> {
+        let Some(v) = self.take(key) else {
+            return Ok(None);
+        };
+        match v.parse::<f64>() {
+            Ok(x) if x.is_finite() && (x > min || (!strict && x == min)) => Ok(Some(x)),
+            _ => Err(self.err(format!(
+                "{key}: expected a finite number {} {min}, got `{v}`",
+                if strict { ">" } else { ">=" }
+            ))),
+        }
+    }
+    fn count(&mut self, keys: &[&str]) -> Result<Option<u64>, RegistryError> {
+        for key in keys {
+            if let Some(v) = self.take(key) {
+                return match v.parse::<u64>() {
+                    Ok(n) if n > 0 => Ok(Some(n)),
+                    _ => Err(self.err(format!("{key}: expected an integer > 0, got `{v}`"))),
+                };
+            }
+        }
+        Ok(None)
+    }
+    fn flag(&mut self, key: &str) -> Result<Option<bool>, RegistryError> {
+        match self.take(key) {
+            None => Ok(None),
+            Some("true") => Ok(Some(true)),
+            Some("false") => Ok(Some(false)),
+            Some(v) => Err(self.err(format!("{key}: expected true or false, got `{v}`"))),
+        }
+    }
+    fn alg1(&mut self) -> Result<Alg1Params, RegistryError> {
+        let d = Alg1Params::default();
+        Ok(Alg1Params {
+            c1: self.number("c1", 0.0, false)?.unwrap_or(d.c1),
+            c2: self.number("c2", 0.0, false)?.unwrap_or(d.c2),
+            s: self.number("s", 0.0, false)?.unwrap_or(d.s),
+        })
+    }
+    /// Fails on any parameter left over.
+    fn done(&self, known: &[&str]) -> Result<(), RegistryError> {
+        match self.pairs.first() {
+            None => Ok(()),
+            Some((k, _)) => Err(self.err(if known.is_empty() {
+                format!("unknown parameter `{k}`: this policy takes none")
+            } else {
+                format!(
+                    "unknown parameter `{k}`: expected one of {}",
+                    known.join(", ")
+                )
+            })),
+        }
+    }
+}
+
+impl PolicySpec {
+    /// Parses `NAME[:PARAM=VALUE]...` and checks every parameter.
+    ///
+    /// ```
+    /// use ladder::registry::PolicySpec;
+    /// assert!(PolicySpec::parse("alg2:estimate=3").is_ok());
+    /// let e = PolicySpec::parse("alg2:estimate=-3").unwrap_err();
+    /// assert_eq!(e.to_string(), "alg2:estimate=-3: estimate: expected a finite number > 0, got `-3`");
+    /// assert!(PolicySpec::parse("rtaa:lookahead=3").unwrap_err().to_string().contains("expected one of budget"));
+    /// ```
+    pub fn parse(text: &str) -> Result<PolicySpec, RegistryError> {
+        let mut parts = text.split(':');
+        let name = parts.next().unwrap_or_default().trim();
+        let mut params = Params {
+            spec: text,
+            pairs: Vec::new(),
+        };
+        for p in parts {
+            let Some((k, v)) = p.split_once('=') else {
+                return Err(params.err(format!("parameter `{p}`: expected KEY=VALUE")));
+            };
+            params.pairs.push((k.trim(), v.trim()));
+        }
+        let kind = match name {
+            "alg1" => {
+                let p = params.alg1()?;
+                params.done(&["c1", "c2", "s"])?;
+                Kind::Alg1(p)
+            }
+            "alg2" => {
+                let p = params.alg1()?;
+                let estimate = params.number("estimate", 0.0, true)?;
+                let partner_speed = params.number("partner_speed", 0.0, true)?;
+                params.done(&["c1", "c2", "s", "estimate", "partner_speed"])?;
+                Kind::Alg2 {
+                    params: p,
+                    estimate,
+                    partner_speed,
+                }
+            }
+            "lss-lrta" | "rtaa" | "lrta" | "rta" => {
+                let planner = PlannerKind::parse(name).expect("listed planner");
+                let depth_like = matches!(planner, PlannerKind::Lrta | PlannerKind::Rta);
+                let keys: &[&str] = if depth_like {
+                    &["depth", "budget"]
+                } else {
+                    &["budget"]
+                };
+                let mut config = SearchConfig {
+                    planner,
+                    ..SearchConfig::default()
+                };
+                if let Some(b) = params.count(keys)? {
+                    config.budget = b;
+                }
+                if let Some(a) = params.flag("adapt")? {
+                    config.adapt_partner_speed = a;
+                }
+                config.deadline_ms = params.number("deadline_ms", 0.0, true)?;
+                let partner_speed = params.number("partner_speed", 0.0, true)?;
+                let mut known = keys.to_vec();
+                known.extend(["partner_speed", "adapt", "deadline_ms"]);
+                params.done(&known)?;
+                Kind::Search {
+                    config,
+                    partner_speed,
+                }
+            }
+            "greedy" => {
+                params.done(&[])?;
+                Kind::Greedy
+            }
+            _ => {
+                return Err(params.err(format!(
+                    "unknown policy `{name}`; expected one of {}",
+                    NAMES.join(", ")
+                )));
+            }
+        };
+        Ok(PolicySpec {
+            text: text.trim().to_string(),
+            kind,
+        })
+    }
+
+    /// Whether the policy plans with a search budget (so `--budgets` applies).
+    pub fn has_budget(&self) -> bool {
+        matches!(self.kind, Kind::Search { .. })
+    }
+
+    /// The search budget, if the policy has one.
+    pub fn budget(&self) -> Option<u64> {
+        match &self.kind {
+            Kind::Search { config, .. } => Some(config.budget),
+            _ => None,
+        }
+    }
+
+    /// The same policy with the search budget replaced (no change for policies without one).
+    ///
+    /// ```
+    /// use ladder::registry::PolicySpec;
+    /// let s = PolicySpec::parse("rtaa:budget=8").unwrap().with_budget(64);
+    /// assert_eq!(s.budget(), Some(64));
+    /// assert_eq!(s.to_string(), "rtaa:budget=64");
+    /// ```
+    pub fn with_budget(&self, budget: u64) -> PolicySpec {
+        let Kind::Search {
+            config,
+            partner_speed,
+        } = &self.kind
+        else {
+            return self.clone();
+        };
+        let key = match config.planner {
+            PlannerKind::Lrta | PlannerKind::Rta => "depth",
+            _ => "budget",
+        };
+        let mut parts: Vec<String> = self
+            .text
+            .split(':')
+            .filter(|p| !p.trim().starts_with("budget=") && !p.trim().starts_with("depth="))
+            .map(str::to_string)
+            .collect();
+        parts.insert(1, format!("{key}={budget}"));
+        PolicySpec {
+            text: parts.join(":"),
+            kind: Kind::Search {
+                config: SearchConfig {
+                    budget,
+                    ..config.clone()
+                },
+                partner_speed: *partner_speed,
+            },
+        }
+    }
+
+    /// Builds the policy for robot `side` of `instance` (the partner's true
+    /// speed goes to those policies that are allowed to know it).
+    pub fn build(&self, instance: &Instance, side: Side) -> Box<dyn Policy> {
+        let own = instance.pair.robot(side).max_speed;
+        let partner = instance.pair.robot(side.partner()).max_speed;
+        match &self.kind {
+            Kind::Alg1(p) => Box::new(Alg1::new(*p, partner)),
+            Kind::Alg2 {
+                params,
+                estimate,
+                partner_speed,
+            } => {
+                let belief = match (partner_speed, estimate) {
+                    (Some(v), _) => *v,
+                    (None, Some(k)) => match side {
+                        Side::A => k * own,
+                        Side::B => own / k,
+                    },
+                    (None, None) => partner,
+                };
+                Box::new(Alg2::new(*params, belief))
+            }
+            Kind::Search {
+                config,
+                partner_speed,
+            } => Box::new(SearchPolicy::new(
+                config.clone(),
+                partner_speed.unwrap_or(partner),
+            )),
+            Kind::Greedy => Box::new(Greedy),
+        }
+    }
+}
+
+/// Drives straight to its goal at full speed and ignores the ladder: the
+/// baseline that shows what coordination buys.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Greedy;
+
+impl Policy for Greedy {
+    fn name(&self) -> String {
+        "greedy".into()
+    }
+    fn decide(&mut self, obs: &Observation<'_>) -> Vector {
+        let d = obs.goal - obs.position;
+        let n = d.norm();
+        if n == 0.0 {
+            Vector::zeros()
+        } else {
+            d * (obs.max_speed.min(n) / n)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn alg2_estimate_gives_each_robot_the_papers_beliefs() {
+        // Paper Fig. 6: k = 1/3, k* = 3: A believes v_B = 3, B believes v_A = 1/9.
+        let inst = crate::scenario::Fig2::paper(30.0, 200.0, 1.0 / 3.0)
+            .instance()
+            .unwrap();
+        let spec = PolicySpec::parse("alg2:estimate=3").unwrap();
+        let Kind::Alg2 { estimate, .. } = spec.kind else {
+            panic!()
+        };
+        assert_eq!(estimate, Some(3.0));
+        let names = [Side::A, Side::B].map(|s| spec.build(&inst, s).name());
+        assert!(names[0].ends_with("partner_estimate=3)"), "{names:?}");
+        assert!(names[1].contains("partner_estimate=0.111"), "{names:?}");
+    }
+
+    #[test]
+    fn every_listed_name_parses() {
+        for n in NAMES {
+            assert!(PolicySpec::parse(n).is_ok(), "{n}");
+        }
+        assert!(PolicySpec::parse("alg1:c9=1").is_err());
+        assert!(PolicySpec::parse("lrta:depth=0").is_err());
+        assert!(PolicySpec::parse("greedy:x=1").is_err());
+        assert!(PolicySpec::parse("alg1:c1").is_err());
+    }
+}
