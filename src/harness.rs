@@ -794,8 +794,8 @@ pub struct Suite {
 pub const SUITES: &[Suite] = &[
     Suite {
         name: "default",
-        about: "the paper's free-space instances, Fig. 8 and the corridor; ALG1, ALG2, a mixed pair and two search planners",
-        scenarios: &["fig3-L200", "fig4-L200", "fig6", "fig8", "corridor-460"],
+        about: "the paper's free-space instances, Fig. 8 and a room of den312d; ALG1, ALG2, a mixed pair and two search planners",
+        scenarios: &["fig3-L200", "fig4-L200", "fig6", "fig8", "den312d-room"],
         policies: &[
             "alg1",
             "alg2:estimate=3",
@@ -804,6 +804,20 @@ pub const SUITES: &[Suite] = &[
             "rtaa",
         ],
         budgets: &[8, 32],
+        seeds: 1,
+        noise: 0.0,
+    },
+    Suite {
+        name: "corridor",
+        about: "paper Sec. 4: the corner of the corridor for ladder lengths 400 to 490 (slow: several minutes)",
+        scenarios: &[
+            "corridor-400",
+            "corridor-430",
+            "corridor-460",
+            "corridor-490",
+        ],
+        policies: &["alg1", "lss-lrta:budget=8", "rtaa:budget=8"],
+        budgets: &[],
         seeds: 1,
         noise: 0.0,
     },

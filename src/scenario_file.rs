@@ -645,13 +645,59 @@ pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
     ))
 }
 
-/// A scenario given on the command line: a built-in name, or a file path.
+/// The corridor of paper Sec. 4 with ladder length `l` (`corridor-L` on the
+/// command line): [`crate::search::scenarios::corridor`], finishing once
+/// both robots are past the corner. `corridor-460.toml` is the same for 460.
+///
+/// ```
+/// let s = ladder::scenario_file::corridor(430.0).unwrap();
+/// assert_eq!(s.name, "corridor-430");
+/// ```
+pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {
+    let name = format!("corridor-{l}");
+    let instance = crate::search::scenarios::corridor(l)
+        .and_then(|i| {
+            i.validate().map(|()| i).map_err(|e| match e {
+                crate::sim::SimError::Model(m) => m,
+                other => ModelError::Invalid {
+                    field: other.to_string(),
+                    expected: "a ladder that fits the corridor",
+                    value: l,
+                },
+            })
+        })
+        .map_err(|e| ScenarioError::Field {
+            file: PathBuf::from(&name),
+            field: "ladder".into(),
+            message: e.to_string(),
+        })?;
+    Ok(Scenario {
+        name: name.clone(),
+        source: PathBuf::from(name),
+        instance,
+        run: RunDefaults {
+            policy: Some("lss-lrta:budget=64".into()),
+            step_limit: Some(4000),
+            ..RunDefaults::default()
+        },
+        finish_region: Some(crate::corridor::Corridor::default().past_corner()),
+    })
+}
+
+/// A scenario given on the command line: a file path, a built-in name, or
+/// `corridor-L` for the corridor with ladder length L.
 pub fn resolve(arg: &str) -> Result<Scenario, ScenarioError> {
     let path = Path::new(arg);
-    if !path.exists()
-        && let Some(s) = builtin(arg)
-    {
-        return s;
+    if !path.exists() {
+        if let Some(s) = builtin(arg) {
+            return s;
+        }
+        if let Some(l) = arg
+            .strip_prefix("corridor-")
+            .and_then(|l| l.parse::<f64>().ok())
+        {
+            return corridor(l);
+        }
     }
     load(path)
 }
