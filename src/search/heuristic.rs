@@ -540,8 +540,16 @@ pub struct HeuristicParams {
     /// Which estimate (default: `Auto`).
     pub kind: HeuristicKind,
     /// Weight of the tie-break term `sum(parts) - max(parts)` added to the
-    /// estimate (default: `0.01`; `0` keeps [`PairBound`] admissible).
+    /// estimate (default: `0.001`; `0` keeps [`PairBound`] admissible).
     pub tie_break: f64,
+    /// Factor on the rotation bound inside the estimate (default: `2.5`;
+    /// `1` is admissible). The rotation bound assumes both robots turn the
+    /// ladder at full speed while it also translates; real motions turn
+    /// slower, and a search that learns this only at the goal pays for it in
+    /// long detours. The default was calibrated on the Fig. 5 grid
+    /// (`docs/search.md`): 1 gives 160 of 190 instances at or below ALG1's
+    /// finish time, 2 gives 174, 2.5 gives 182, 3 gives 178.
+    pub rotation_gain: f64,
     /// Cell size of the per-robot and midpoint fields (default: `5`).
     pub field_cell: f64,
     /// The lattice, when used.
@@ -552,7 +560,8 @@ impl Default for HeuristicParams {
     fn default() -> Self {
         HeuristicParams {
             kind: HeuristicKind::Auto,
-            tie_break: 0.01,
+            tie_break: 0.001,
+            rotation_gain: 2.5,
             field_cell: 5.0,
             lattice: LatticeParams::default(),
         }
@@ -568,6 +577,8 @@ pub struct PairHeuristic {
     pub lattice: Option<Arc<Lattice>>,
     /// The tie-break weight.
     pub tie_break: f64,
+    /// The factor on the rotation bound.
+    pub rotation_gain: f64,
 }
 
 impl PairHeuristic {
@@ -599,13 +610,15 @@ impl PairHeuristic {
             bound,
             lattice,
             tie_break: params.tie_break,
+            rotation_gain: params.rotation_gain,
         }
     }
 }
 
 impl planners::Heuristic<PairState> for PairHeuristic {
     fn estimate(&self, s: &PairState) -> f64 {
-        let parts = self.bound.parts(s);
+        let mut parts = self.bound.parts(s);
+        parts.rotation *= self.rotation_gain;
         let mut h = parts.max();
         if let Some(l) = &self.lattice {
             h = h.max(l.estimate(s));

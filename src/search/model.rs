@@ -47,6 +47,9 @@ pub struct ActionParams {
     /// Turn levels of the follower, as fractions of its largest turn per step
     /// (default: `[0, 1, -1, 0.5, -0.5]`).
     pub turn_levels: Vec<f64>,
+    /// Also offer pivots: the leader stands still while the follower turns
+    /// the ladder about it, at every non-zero turn level (default: `true`).
+    pub pivots: bool,
 }
 
 impl Default for ActionParams {
@@ -55,18 +58,27 @@ impl Default for ActionParams {
             headings_deg: vec![0.0, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0],
             speed_fractions: vec![1.0],
             turn_levels: vec![0.0, 1.0, -1.0, 0.5, -0.5],
+            pivots: true,
         }
     }
 }
 
 impl ActionParams {
-    /// The number of actions per state: `2 * headings * speeds * turns + 2`.
+    /// The number of actions per state: `2 * headings * speeds * turns + 2`,
+    /// plus `2 * (non-zero turns)` with pivots.
     ///
     /// ```
-    /// assert_eq!(ladder::search::ActionParams::default().len(), 82);
+    /// assert_eq!(ladder::search::ActionParams::default().len(), 90);
     /// ```
     pub fn len(&self) -> usize {
-        2 * self.headings_deg.len() * self.speed_fractions.len() * self.turn_levels.len() + 2
+        let pivots = if self.pivots {
+            2 * self.turn_levels.iter().filter(|t| **t != 0.0).count()
+        } else {
+            0
+        };
+        2 * self.headings_deg.len() * self.speed_fractions.len() * self.turn_levels.len()
+            + 2
+            + pivots
     }
 
     /// Whether the set is empty (it never is: the two joint actions are always there).
@@ -197,6 +209,14 @@ impl LadderModel {
             let dir = unit_or(dir, Vector::x());
             let goal_dir = unit_or(to_goal[leader], dir);
             let max_turn = (speeds[follower] / l).min(std::f64::consts::FRAC_PI_2);
+            if p.pivots {
+                for &t in p.turn_levels.iter().filter(|t| **t != 0.0) {
+                    let target: Point = s.pos[leader] + rotate(dir, t * max_turn) * l;
+                    let mut a = [Vector::zeros(); 2];
+                    a[follower] = clamp_length(target - s.pos[follower], speeds[follower]);
+                    out.push(a);
+                }
+            }
             for &h in &p.headings_deg {
                 let heading = rotate(goal_dir, h.to_radians());
                 for &f in &p.speed_fractions {

@@ -126,6 +126,8 @@ struct Mind {
     model: LadderModel,
     heuristic: PairHeuristic,
     planner: Box<dyn RealTimePlanner<LadderModel> + Send>,
+    /// How often the planner forgot what it learned (see `plan`).
+    resets: u32,
 }
 
 fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: PairState) -> Mind {
@@ -148,18 +150,17 @@ fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: P
         model,
         heuristic,
         planner: config.planner.build(config.budget),
+        resets: 0,
     }
 }
 
-fn plan(
+fn plan_once(
     mind: &mut Mind,
     config: &SearchConfig,
     s: &PairState,
-    stats: &mut PlanningStats,
-) -> Option<PairAction> {
-    let t0 = Instant::now();
+) -> planners::Outcome<PairAction> {
     let mut expansions = Expansions(config.budget);
-    let outcome = match config.deadline_ms {
+    match config.deadline_ms {
         Some(ms) => {
             let mut b = Either(
                 expansions,
@@ -171,12 +172,46 @@ fn plan(
         None => mind
             .planner
             .next_action(&mind.model, s, &mind.heuristic, &mut expansions),
-    };
-    stats.record(outcome.stats.expanded, t0.elapsed().as_secs_f64() * 1e3);
+    }
+}
+
+/// Plans one move. If the planner finds nothing reachable, it has learned
+/// that the observed state is a dead end of its model; in a distributed
+/// pair that can be wrong (the partner did not move as the model
+/// predicted, and quantized keys merge states), so the planner forgets what
+/// it learned and plans once more before the robot stands still.
+fn plan(
+    mind: &mut Mind,
+    config: &SearchConfig,
+    s: &PairState,
+    stats: &mut PlanningStats,
+) -> Option<PairAction> {
+    let t0 = Instant::now();
+    let mut outcome = plan_once(mind, config, s);
+    let mut expanded = outcome.stats.expanded;
+    if outcome.status == Status::Unreachable {
+        mind.planner.reset();
+        mind.resets += 1;
+        outcome = plan_once(mind, config, s);
+        expanded += outcome.stats.expanded;
+    }
+    stats.record(expanded, t0.elapsed().as_secs_f64() * 1e3);
     match outcome.status {
         Status::Reached | Status::Partial => outcome.actions.first().copied(),
         _ => None,
     }
+}
+
+/// The best successor (lowest `cost + h`) in which robot `me` moves.
+fn own_move(mind: &Mind, s: &PairState, me: usize) -> Option<PairAction> {
+    use planners::{Domain, Heuristic};
+    let mut out = Vec::new();
+    mind.model.successors(s, &mut out);
+    out.into_iter()
+        .filter(|x| x.action[me].norm() >= 1e-9)
+        .map(|x| (x.cost + mind.heuristic.estimate(&x.state), x.action))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, a)| a)
 }
 
 /// One robot planning with real-time search (distributed mode).
@@ -195,6 +230,15 @@ fn plan(
 /// rebuilds the model, the heuristic and the planner (what was learned
 /// depends on the speeds). With adaptation off the belief stays fixed, as
 /// ALG2's estimate does.
+///
+/// # Stalls
+///
+/// Two robots whose models differ can each plan a pivot about itself and
+/// wait for the other to turn the ladder; neither moves, the state stays
+/// the same, and both plan the same again. A robot that observes an
+/// unchanged state and whose plan keeps it still therefore takes, for this
+/// step, the best successor of its model (lowest `1 + h`) in which it moves
+/// itself.
 ///
 /// ```
 /// use ladder::search::{SearchConfig, SearchPolicy};
@@ -218,6 +262,10 @@ pub struct SearchPolicy {
     fastest_seen: f64,
     /// How many times the belief was revised.
     revisions: u32,
+    /// The observed state of the last step.
+    last_state: Option<PairState>,
+    /// How many stalls were broken.
+    stall_breaks: u32,
 }
 
 impl SearchPolicy {
@@ -231,6 +279,8 @@ impl SearchPolicy {
             last: None,
             fastest_seen: 0.0,
             revisions: 0,
+            last_state: None,
+            stall_breaks: 0,
         }
     }
 
@@ -242,6 +292,11 @@ impl SearchPolicy {
     /// How many times the belief was revised.
     pub fn belief_revisions(&self) -> u32 {
         self.revisions
+    }
+
+    /// How many times this robot broke a stall (see the type docs).
+    pub fn stall_breaks(&self) -> u32 {
+        self.stall_breaks
     }
 
     fn revise_belief(&mut self, obs: &Observation<'_>) {
@@ -304,7 +359,14 @@ impl Policy for SearchPolicy {
                 s,
             )
         });
-        let action = plan(mind, config, &s, &mut self.stats);
+        let mut action = plan(mind, config, &s, &mut self.stats);
+        let me_i = obs.side.index();
+        let stalled = self.last_state == Some(s);
+        if stalled && action.is_none_or(|a| a[me_i].norm() < 1e-9) {
+            action = own_move(mind, &s, me_i).or(action);
+            self.stall_breaks += 1;
+        }
+        self.last_state = Some(s);
         let planned_partner = action.map_or(Vector::zeros(), |a| {
             // What the partner will actually move if it executes the plan (goal landing included).
             let j = obs.side.partner().index();
