@@ -25,4 +25,5 @@ pub mod model;
 pub mod policy;
 pub mod scenario;
 pub mod sim;
+pub mod study;
 pub mod world;

@@ -4,7 +4,8 @@
 //! that robot may know and returns the velocity it wants for the next unit of
 //! time (paper Sec. 2). The simulator owns the true state; a policy never sees
 //! its partner's maximum speed. ALG1 is given the partner's speed when it is
-//! built (it is "known", paper Sec. 3.1), ALG2 an estimate of it.
+//! built (it is "known", paper Sec. 3.1), ALG2 an estimate of it, ALG3
+//! (paper Sec. 4) nothing about it.
 //!
 //! # Adding a policy
 //!
@@ -28,9 +29,12 @@
 
 pub mod alg1;
 pub mod alg2;
+pub mod alg3;
+pub mod spline;
 
 pub use alg1::{Alg1, Alg1Params};
 pub use alg2::Alg2;
+pub use alg3::{Alg3, Alg3Params, RobotType};
 
 use crate::model::{Point, Side, Vector};
 use crate::world::World;

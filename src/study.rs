@@ -1,0 +1,481 @@
+//! The success-rate study of paper Sec. 4: ALG3 pairs through the corridor's corner.
+//!
+//! 100 pairs (front, rear) are drawn with replacement from the pool of robot
+//! types by a seeded RNG (ChaCha8); the same pairs are run for every ladder
+//! length l = 400, 410, ..., 490. Three variants:
+//!
+//! | variant | pool | adherence |
+//! |---|---|---|
+//! | `all` | the 36 types | high / low |
+//! | `noin` | the 24 types without `in` paths | high / low |
+//! | `noin.higher` | the same 24 types (the same pairs as `noin`) | "even higher" replaces high |
+//!
+//! A run succeeds when both robot centres are past the corner and out along
+//! the right leg ([`Corridor::past_corner`]) with no collision and the
+//! offset never above the radius 10, within [`StudyParams::step_limit`]
+//! steps. Failures are counted by cause: offset, robot-wall, ladder-wall,
+//! step limit. Runs are independent and deterministic, so the results do not
+//! depend on the number of rayon threads.
+//!
+//! Claims (tolerance 0.15 on rates):
+//!
+//! | id | paper |
+//! |---|---|
+//! | `alg3.l400.all` | 1.00 |
+//! | `alg3.l480.all` | 0.75 |
+//! | `alg3.l480.noin` | 1.00 |
+//! | `alg3.l480.noin.higher` | 0.57 |
+//! | `alg3.l490.all` | 0.00 ("the robots always fail when l = 490") |
+
+use crate::corridor::{Corridor, PathChoice};
+use crate::experiments::{Claim, Tolerance};
+use crate::model::Point;
+use crate::policy::alg3::{Alg3, Alg3Params, RobotType};
+use crate::sim::simulate;
+use crate::sim::{Instance, NoObserver, Outcome, RunSummary, SimConfig, SimError, Trace, run};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// One of the study's three variants.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Variant {
+    /// All paths allowed.
+    All,
+    /// No `in` paths.
+    NoIn,
+    /// No `in` paths, and high adherence replaced by "even higher".
+    NoInEvenHigher,
+}
+
+impl Variant {
+    /// The three variants in the paper's order.
+    pub const ALL: [Variant; 3] = [Variant::All, Variant::NoIn, Variant::NoInEvenHigher];
+
+    /// The id used in claim ids: `all`, `noin`, `noin.higher`.
+    ///
+    /// ```
+    /// use ladder::study::Variant;
+    /// assert_eq!(Variant::NoInEvenHigher.id(), "noin.higher");
+    /// ```
+    pub fn id(self) -> &'static str {
+        match self {
+            Variant::All => "all",
+            Variant::NoIn => "noin",
+            Variant::NoInEvenHigher => "noin.higher",
+        }
+    }
+
+    /// The robot types a pair is drawn from.
+    ///
+    /// ```
+    /// use ladder::study::Variant;
+    /// assert_eq!(Variant::All.pool().len(), 36);
+    /// assert_eq!(Variant::NoIn.pool().len(), 24);
+    /// ```
+    pub fn pool(self) -> Vec<RobotType> {
+        let all = RobotType::all();
+        match self {
+            Variant::All => all,
+            Variant::NoIn | Variant::NoInEvenHigher => all
+                .into_iter()
+                .filter(|t| t.path != PathChoice::In)
+                .collect(),
+        }
+    }
+
+    /// The ALG3 constants of the variant.
+    pub fn params(self, base: &Alg3Params) -> Alg3Params {
+        match self {
+            Variant::NoInEvenHigher => base.with_even_higher_adherence(),
+            _ => *base,
+        }
+    }
+
+    /// Seed stream of the variant's pairs: `noin` and `noin.higher` share theirs.
+    fn stream(self) -> u64 {
+        match self {
+            Variant::All => 0,
+            Variant::NoIn | Variant::NoInEvenHigher => 1,
+        }
+    }
+}
+
+/// Parameters of the study.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StudyParams {
+    /// Number of random pairs (default: `100`, paper Sec. 4).
+    pub pairs: usize,
+    /// Seed of the pair draws (default: `4`; ours).
+    pub seed: u64,
+    /// Ladder lengths (default: `400, 410, ..., 490`, paper Sec. 4).
+    pub lengths: Vec<f64>,
+    /// Steps before a run counts as a step-limit failure (default: `6000`;
+    /// ours: a slow pair needs about 1100).
+    pub step_limit: u64,
+    /// The corridor (default: [`Corridor::default`], width 200 as in paper Sec. 4).
+    pub corridor: Corridor,
+    /// The ALG3 constants (default: [`Alg3Params::default`]).
+    pub alg3: Alg3Params,
+}
+
+impl Default for StudyParams {
+    fn default() -> Self {
+        StudyParams {
+            pairs: 100,
+            seed: 4,
+            lengths: (0..10).map(|i| 400.0 + 10.0 * f64::from(i)).collect(),
+            step_limit: 6000,
+            corridor: Corridor::default(),
+            alg3: Alg3Params::default(),
+        }
+    }
+}
+
+/// Why a run failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Failure {
+    /// The offset exceeded 10.
+    Offset,
+    /// A robot's disk hit a wall.
+    RobotWall,
+    /// The ladder hit a wall.
+    LadderWall,
+    /// The step limit came first.
+    StepLimit,
+}
+
+impl Failure {
+    /// The cause of a finished run's failure; `None` if it succeeded.
+    ///
+    /// ```
+    /// use ladder::study::Failure;
+    /// use ladder::sim::Outcome;
+    /// assert_eq!(Failure::of(&Outcome::StepLimit { t: 5 }), Some(Failure::StepLimit));
+    /// assert_eq!(Failure::of(&Outcome::Reached { finish_time: 5 }), None);
+    /// ```
+    pub fn of(outcome: &Outcome) -> Option<Failure> {
+        match outcome {
+            Outcome::Reached { .. } => None,
+            Outcome::OffsetExceeded { .. } => Some(Failure::Offset),
+            Outcome::Collision { contact, .. } if contact.is_robot() => Some(Failure::RobotWall),
+            Outcome::Collision { .. } => Some(Failure::LadderWall),
+            Outcome::StepLimit { .. } => Some(Failure::StepLimit),
+        }
+    }
+}
+
+/// Draws `n` (front, rear) pairs with replacement from `pool` with ChaCha8 seeded by `seed`.
+///
+/// ```
+/// use ladder::study::{draw_pairs, Variant};
+/// let a = draw_pairs(&Variant::All.pool(), 100, 7);
+/// assert_eq!(a.len(), 100);
+/// assert_eq!(a, draw_pairs(&Variant::All.pool(), 100, 7));
+/// ```
+pub fn draw_pairs(pool: &[RobotType], n: usize, seed: u64) -> Vec<(RobotType, RobotType)> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..n)
+        .map(|_| {
+            let f = pool[rng.random_range(0..pool.len())];
+            let r = pool[rng.random_range(0..pool.len())];
+            (f, r)
+        })
+        .collect()
+}
+
+/// The pairs of a variant.
+pub fn variant_pairs(params: &StudyParams, v: Variant) -> Vec<(RobotType, RobotType)> {
+    draw_pairs(
+        &v.pool(),
+        params.pairs,
+        params.seed.wrapping_mul(2).wrapping_add(v.stream()),
+    )
+}
+
+/// One corridor run: the instance, the two ALG3 policies and the config.
+pub fn corridor_setup(
+    corridor: &Corridor,
+    alg3: &Alg3Params,
+    front: RobotType,
+    rear: RobotType,
+    ladder: f64,
+    step_limit: u64,
+) -> Result<(Instance, [Alg3; 2], SimConfig), SimError> {
+    let inst = corridor.instance(
+        (alg3.robot(front), front.path),
+        (alg3.robot(rear), rear.path),
+        &alg3.guide,
+        ladder,
+    )?;
+    let policies = [
+        Alg3::for_corridor(front, corridor, alg3),
+        Alg3::for_corridor(rear, corridor, alg3),
+    ];
+    let config = SimConfig {
+        step_limit,
+        finish_region: Some(corridor.past_corner()),
+        ..SimConfig::default()
+    };
+    Ok((inst, policies, config))
+}
+
+/// Runs one pair through the corner.
+///
+/// ```
+/// use ladder::study::run_pair;
+/// use ladder::corridor::Corridor;
+/// let s = run_pair(&Corridor::default(), &Default::default(),
+///     "out-high-low-high".parse().unwrap(), "out-low-low-nonlinear".parse().unwrap(),
+///     400.0, 6000).unwrap();
+/// assert!(s.outcome.finish_time().is_some(), "{}", s.outcome);
+/// ```
+pub fn run_pair(
+    corridor: &Corridor,
+    alg3: &Alg3Params,
+    front: RobotType,
+    rear: RobotType,
+    ladder: f64,
+    step_limit: u64,
+) -> Result<RunSummary, SimError> {
+    let (inst, [mut a, mut b], config) =
+        corridor_setup(corridor, alg3, front, rear, ladder, step_limit)?;
+    run(&inst, &config, [&mut a, &mut b], &mut NoObserver)
+}
+
+/// One run of the study.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// The variant.
+    pub variant: Variant,
+    /// Ladder length.
+    pub ladder: f64,
+    /// Index of the pair in the variant's draw.
+    pub pair: usize,
+    /// Front robot's type.
+    pub front: String,
+    /// Rear robot's type.
+    pub rear: String,
+    /// The cause of failure; `None` on success.
+    pub failure: Option<Failure>,
+    /// Steps simulated.
+    pub steps: u64,
+    /// Largest offset of the run.
+    pub max_offset: f64,
+}
+
+/// One row of the success table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SuccessRow {
+    /// The variant.
+    pub variant: Variant,
+    /// Ladder length.
+    pub ladder: f64,
+    /// Number of runs.
+    pub runs: usize,
+    /// Successful runs / runs.
+    pub rate: f64,
+    /// Failures with the offset above 10.
+    pub offset: usize,
+    /// Failures by a robot hitting a wall.
+    pub robot_wall: usize,
+    /// Failures by the ladder hitting a wall.
+    pub ladder_wall: usize,
+    /// Failures by the step limit.
+    pub step_limit: usize,
+}
+
+/// Runs the given variants at every length on all pairs, in parallel; the
+/// records come back ordered by variant, length and pair whatever the number of threads.
+pub fn run_study(params: &StudyParams, variants: &[Variant]) -> Result<Vec<RunRecord>, SimError> {
+    let mut jobs = Vec::new();
+    for &v in variants {
+        let pairs = variant_pairs(params, v);
+        for &l in &params.lengths {
+            for (i, &(f, r)) in pairs.iter().enumerate() {
+                jobs.push((v, l, i, f, r));
+            }
+        }
+    }
+    jobs.par_iter()
+        .map(|&(v, l, i, f, r)| {
+            let s = run_pair(
+                &params.corridor,
+                &v.params(&params.alg3),
+                f,
+                r,
+                l,
+                params.step_limit,
+            )?;
+            Ok(RunRecord {
+                variant: v,
+                ladder: l,
+                pair: i,
+                front: f.to_string(),
+                rear: r.to_string(),
+                failure: Failure::of(&s.outcome),
+                steps: s.steps,
+                max_offset: s.max_offset,
+            })
+        })
+        .collect()
+}
+
+/// The success table of a study's records, ordered as the records.
+pub fn success_table(records: &[RunRecord]) -> Vec<SuccessRow> {
+    let mut rows: Vec<SuccessRow> = Vec::new();
+    for r in records {
+        let row = match rows.last_mut() {
+            Some(row) if row.variant == r.variant && row.ladder == r.ladder => row,
+            _ => {
+                rows.push(SuccessRow {
+                    variant: r.variant,
+                    ladder: r.ladder,
+                    runs: 0,
+                    rate: 0.0,
+                    offset: 0,
+                    robot_wall: 0,
+                    ladder_wall: 0,
+                    step_limit: 0,
+                });
+                rows.last_mut().expect("just pushed")
+            }
+        };
+        row.runs += 1;
+        match r.failure {
+            None => row.rate += 1.0,
+            Some(Failure::Offset) => row.offset += 1,
+            Some(Failure::RobotWall) => row.robot_wall += 1,
+            Some(Failure::LadderWall) => row.ladder_wall += 1,
+            Some(Failure::StepLimit) => row.step_limit += 1,
+        }
+    }
+    for row in &mut rows {
+        row.rate /= row.runs as f64;
+    }
+    rows
+}
+
+/// The table as Markdown.
+pub fn table_markdown(rows: &[SuccessRow]) -> String {
+    let mut s = String::from(
+        "| variant | l | success | offset | robot-wall | ladder-wall | step-limit |\n|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {:.2} | {} | {} | {} | {} |\n",
+            r.variant.id(),
+            r.ladder,
+            r.rate,
+            r.offset,
+            r.robot_wall,
+            r.ladder_wall,
+            r.step_limit
+        ));
+    }
+    s
+}
+
+/// A Fig. 7-like run: the instance, the trace and the intended paths.
+#[derive(Debug, Clone)]
+pub struct CornerFigure {
+    /// File stem, `fig7_corner`.
+    pub name: String,
+    /// Caption.
+    pub title: String,
+    /// The instance.
+    pub instance: Instance,
+    /// Its summary.
+    pub summary: RunSummary,
+    /// Its trace.
+    pub trace: Trace,
+    /// The intended paths of A (front) and B (rear), as their spline's control points.
+    pub paths: [Vec<Point>; 2],
+    /// Outlines of the walls.
+    pub walls: Vec<Vec<Point>>,
+}
+
+/// The run of Fig. 7: both robots on the `out` path with low adherence; the
+/// front one fast with high reaction, the rear one slow with nonlinear reaction.
+pub fn fig7(params: &StudyParams, ladder: f64) -> Result<CornerFigure, SimError> {
+    let front: RobotType = "out-high-low-high".parse().expect("valid type");
+    let rear: RobotType = "out-low-low-nonlinear".parse().expect("valid type");
+    let (inst, [mut a, mut b], config) = corridor_setup(
+        &params.corridor,
+        &params.alg3,
+        front,
+        rear,
+        ladder,
+        params.step_limit,
+    )?;
+    let (summary, trace) = simulate(&inst, &config, [&mut a, &mut b])?;
+    let paths = [front, rear].map(|t| params.corridor.control_points(t.path, &params.alg3.guide));
+    Ok(CornerFigure {
+        name: "fig7_corner".into(),
+        title: format!("ALG3 through the corner, l = {ladder}: front {front}, rear {rear}"),
+        walls: inst.world.obstacle_outlines(),
+        instance: inst,
+        summary,
+        trace,
+        paths,
+    })
+}
+
+/// Everything `ladder reproduce` computes for paper Sec. 4.
+#[derive(Debug, Clone)]
+pub struct Section4 {
+    /// The checked claims.
+    pub claims: Vec<Claim>,
+    /// The success table (variants x lengths).
+    pub table: Vec<SuccessRow>,
+    /// Every run.
+    pub records: Vec<RunRecord>,
+    /// The Fig. 7-like run.
+    pub figure: CornerFigure,
+}
+
+fn rate(rows: &[SuccessRow], v: Variant, l: f64) -> f64 {
+    rows.iter()
+        .find(|r| r.variant == v && r.ladder == l)
+        .map_or(f64::NAN, |r| r.rate)
+}
+
+/// The claims of paper Sec. 4 from a success table (NaN where a row is missing).
+pub fn section4_claims(rows: &[SuccessRow]) -> Vec<Claim> {
+    [
+        ("alg3.l400.all", Variant::All, 400.0, 1.00),
+        ("alg3.l480.all", Variant::All, 480.0, 0.75),
+        ("alg3.l480.noin", Variant::NoIn, 480.0, 1.00),
+        (
+            "alg3.l480.noin.higher",
+            Variant::NoInEvenHigher,
+            480.0,
+            0.57,
+        ),
+        ("alg3.l490.all", Variant::All, 490.0, 0.00),
+    ]
+    .into_iter()
+    .map(|(id, v, l, paper)| {
+        Claim::against_paper(
+            id,
+            &format!("ALG3 success rate, variant {}, l = {l}", v.id()),
+            paper,
+            rate(rows, v, l),
+            Tolerance::Absolute(0.15),
+        )
+    })
+    .collect()
+}
+
+/// Runs the study of paper Sec. 4 (all three variants) and checks its claims.
+pub fn section4(params: &StudyParams) -> Result<Section4, SimError> {
+    let records = run_study(params, &Variant::ALL)?;
+    let table = success_table(&records);
+    Ok(Section4 {
+        claims: section4_claims(&table),
+        figure: fig7(params, 460.0)?,
+        table,
+        records,
+    })
+}
