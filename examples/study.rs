@@ -19,6 +19,22 @@ fn main() {
             .map(|a| a.parse().expect("a length"))
             .collect();
     }
+    if let Ok(seed) = std::env::var("STUDY_SEED") {
+        params.seed = seed.parse().expect("STUDY_SEED is a number");
+    }
+    // Calibration overrides: ALG3_SET="wall_margin=20,ladder_gain=2".
+    if let Ok(set) = std::env::var("ALG3_SET") {
+        let mut v = serde_json::to_value(params.alg3).expect("params serialize");
+        for kv in set.split(',').filter(|s| !s.is_empty()) {
+            let (k, x) = kv.split_once('=').expect("key=value");
+            let x: serde_json::Value = serde_json::from_str(x).expect("a JSON value");
+            match k.split_once('.') {
+                Some((a, b)) => v[a][b] = x,
+                None => v[k] = x,
+            }
+        }
+        params.alg3 = serde_json::from_value(v).expect("valid overrides");
+    }
     let t0 = std::time::Instant::now();
     let records = run_study(&params, &Variant::ALL).expect("study runs");
     let table = success_table(&records);

@@ -224,25 +224,33 @@ pub struct Alg3Params {
     /// The factor of Step 1 (default: `0.1`, paper Sec. 4 Step 1).
     pub scale: f64,
     /// Arc length from the projection to the target for high adherence
-    /// (default: `60`; issue 3's prototype, calibrated in `docs/alg3-calibration.md`).
+    /// (default: `60`; issue 3's prototype, kept by the calibration in `docs/alg3-calibration.md`).
     pub lookahead_high: f64,
-    /// The same for low adherence (default: `200`; issue 3's prototype, calibrated).
+    /// The same for low adherence (default: `100`; calibrated, the prototype's 200 let too many pairs through at l = 490).
     pub lookahead_low: f64,
     /// The same for the study's "even higher" adherence, which replaces
-    /// high adherence in that variant (default: `20`; issue 3's prototype, calibrated).
+    /// high adherence in that variant (default: `5`; calibrated, the prototype's 20 barely differed from high).
     pub lookahead_even_higher: f64,
     /// Gain of the low reaction (default: `0.5`, paper Sec. 4).
     pub low_reaction: f64,
     /// Offset below which the nonlinear reaction is zero (default: `5`, paper Sec. 4).
     pub nonlinear_threshold: f64,
-    /// Gap to a wall below which the robot's disk is pushed away (default: `15`; ours, calibrated).
+    /// Gap to a wall below which the robot's disk is pushed away (default: `24`; ours, calibrated).
     pub wall_margin: f64,
-    /// Push at contact with a wall, in units of 10 (default: `1`; ours, calibrated).
+    /// Push at contact with a wall, in units of 10; the push reaches 10
+    /// (and c is clamped there) at `wall_margin (1 - 1/wall_gain)` (default: `10`; ours, calibrated).
     pub wall_gain: f64,
-    /// Gap between the ladder and a wall below which both robots push away (default: `30`; ours, calibrated).
+    /// Gap between the ladder and a wall below which both robots push away (default: `12`; ours, calibrated).
     pub ladder_margin: f64,
-    /// Push at ladder contact, in units of 10 (default: `1`; ours, calibrated).
+    /// Push at ladder contact, in units of 10 (default: `10`; ours, calibrated).
     pub ladder_gain: f64,
+    /// Offset above which c also pulls along the offset vector, so that the
+    /// ladder's tip stays on the robot's disk (default: `7.5`; ours, calibrated:
+    /// without it the "known trap" pairs fail at every length, see
+    /// `docs/alg3-calibration.md`; `10` switches it off).
+    pub offset_guard: f64,
+    /// Pull along o at |o| = 10, in units of 10, growing linearly from the guard (default: `1`; ours).
+    pub offset_guard_gain: f64,
     /// Largest length of c (default: `10`; issue 3: |c| <= 10).
     pub max_correction: f64,
     /// Polyline pieces per spline segment (default: `8`; ours).
@@ -261,14 +269,16 @@ impl Default for Alg3Params {
             g_length: 10.0,
             scale: 0.1,
             lookahead_high: 60.0,
-            lookahead_low: 200.0,
-            lookahead_even_higher: 20.0,
+            lookahead_low: 100.0,
+            lookahead_even_higher: 5.0,
             low_reaction: 0.5,
             nonlinear_threshold: 5.0,
-            wall_margin: 15.0,
-            wall_gain: 1.0,
-            ladder_margin: 30.0,
-            ladder_gain: 1.0,
+            wall_margin: 24.0,
+            wall_gain: 10.0,
+            ladder_margin: 12.0,
+            ladder_gain: 10.0,
+            offset_guard: 7.5,
+            offset_guard_gain: 1.0,
             max_correction: 10.0,
             samples_per_segment: 8,
             guide: GuideParams::default(),
@@ -415,6 +425,11 @@ impl Alg3 {
         if let Some(w) = obs.world.nearest_to_segment(e0, e1, p.ladder_margin) {
             let depth = ((p.ladder_margin - w.distance) / p.ladder_margin).min(1.0);
             c += w.away * (p.ladder_gain * 10.0 * depth);
+        }
+        let o = obs.offset.norm();
+        if o > p.offset_guard && p.offset_guard < obs.radius {
+            let depth = ((o - p.offset_guard) / (obs.radius - p.offset_guard)).min(1.0);
+            c += obs.offset * (p.offset_guard_gain * 10.0 * depth / o);
         }
         let c = clamp_length(c, p.max_correction);
         let u = (g + f + c) * p.scale;
