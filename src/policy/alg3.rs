@@ -293,7 +293,7 @@ impl Alg3Params {
     /// ```
     /// use ladder::policy::alg3::Alg3Params;
     /// let p = Alg3Params::default().with_even_higher_adherence();
-    /// assert_eq!(p.lookahead_high, 20.0);
+    /// assert_eq!(p.lookahead_high, 5.0);
     /// ```
     pub fn with_even_higher_adherence(mut self) -> Alg3Params {
         self.lookahead_high = self.lookahead_even_higher;

@@ -1,0 +1,143 @@
+//! The success-rate study of paper Sec. 4.
+//!
+//! The dev profile is slow for 3000 runs, so the claims are tested on the
+//! three lengths they name (100 pairs each, 900 runs) and the trend on a
+//! 25-pair subset over all ten lengths; the whole study runs in
+//! `cargo run --release --example study` and in the `study` bench.
+
+use ladder::study::{
+    StudyParams, Variant, fig7, run_study, section4_claims, success_table, variant_pairs,
+};
+
+fn with_threads<T: Send>(n: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+#[test]
+fn study_is_deterministic_for_a_seed_on_any_thread_count() {
+    let params = StudyParams {
+        pairs: 12,
+        lengths: vec![470.0, 480.0],
+        ..StudyParams::default()
+    };
+    let one = with_threads(1, || run_study(&params, &Variant::ALL).unwrap());
+    let two = with_threads(2, || run_study(&params, &Variant::ALL).unwrap());
+    assert_eq!(one, two);
+    assert_eq!(one, run_study(&params, &Variant::ALL).unwrap());
+    let other = StudyParams {
+        seed: 99,
+        ..params.clone()
+    };
+    assert_ne!(
+        variant_pairs(&params, Variant::All),
+        variant_pairs(&other, Variant::All)
+    );
+}
+
+#[test]
+fn pairs_are_reused_across_lengths_and_noin_variants_share_them() {
+    let p = StudyParams::default();
+    let recs = run_study(
+        &StudyParams {
+            pairs: 5,
+            lengths: vec![400.0, 490.0],
+            ..p.clone()
+        },
+        &[Variant::NoIn, Variant::NoInEvenHigher],
+    )
+    .unwrap();
+    let names = |v: Variant, l: f64| -> Vec<(String, String)> {
+        recs.iter()
+            .filter(|r| r.variant == v && r.ladder == l)
+            .map(|r| (r.front.clone(), r.rear.clone()))
+            .collect()
+    };
+    assert_eq!(names(Variant::NoIn, 400.0), names(Variant::NoIn, 490.0));
+    assert_eq!(
+        names(Variant::NoIn, 400.0),
+        names(Variant::NoInEvenHigher, 490.0)
+    );
+    assert!(
+        variant_pairs(&p, Variant::NoIn)
+            .iter()
+            .all(|(f, r)| f.to_string().split('-').next() != Some("in")
+                && r.to_string().split('-').next() != Some("in"))
+    );
+}
+
+#[test]
+fn success_rates_fall_as_the_ladder_grows() {
+    let params = StudyParams {
+        pairs: 25,
+        ..StudyParams::default()
+    };
+    let table = success_table(&run_study(&params, &Variant::ALL).unwrap());
+    assert_eq!(table.len(), 30);
+    for v in Variant::ALL {
+        let rates: Vec<f64> = table
+            .iter()
+            .filter(|r| r.variant == v)
+            .map(|r| r.rate)
+            .collect();
+        assert!(
+            rates.windows(2).all(|w| w[1] <= w[0]),
+            "{}: {rates:?}",
+            v.id()
+        );
+        assert!(rates[0] > rates[9] + 0.5, "{}: {rates:?}", v.id());
+    }
+    for row in &table {
+        let failures = row.offset + row.robot_wall + row.ladder_wall + row.step_limit;
+        assert_eq!(
+            failures as f64,
+            ((1.0 - row.rate) * row.runs as f64).round()
+        );
+    }
+}
+
+#[test]
+fn section4_claims_hold_within_tolerance() {
+    let params = StudyParams {
+        lengths: vec![400.0, 480.0, 490.0],
+        ..StudyParams::default()
+    };
+    let table = success_table(&run_study(&params, &Variant::ALL).unwrap());
+    let claims = section4_claims(&table);
+    let ids: Vec<&str> = claims.iter().map(|c| c.id.as_str()).collect();
+    assert_eq!(
+        ids,
+        [
+            "alg3.l400.all",
+            "alg3.l480.all",
+            "alg3.l480.noin",
+            "alg3.l480.noin.higher",
+            "alg3.l490.all"
+        ]
+    );
+    for c in &claims {
+        assert!(
+            c.holds,
+            "{}: paper {:?}, measured {}",
+            c.id, c.paper, c.measured
+        );
+    }
+}
+
+#[test]
+fn fig7_run_goes_round_the_corner() {
+    let f = fig7(&StudyParams::default(), 460.0).unwrap();
+    assert!(
+        f.summary.outcome.finish_time().is_some(),
+        "{}",
+        f.summary.outcome
+    );
+    assert!(f.summary.max_offset <= 10.0);
+    assert_eq!(f.walls.len(), 5);
+    assert!(f.paths.iter().all(|p| p.len() > 50));
+    let last = f.trace.steps.last().unwrap();
+    assert!(last.pos.iter().all(|p| p.x >= 220.0));
+}
