@@ -19,11 +19,19 @@
 //! assert!((t as f64 - 205.0).abs() <= 0.02 * 205.0); // the paper reports 205
 //! ```
 
+pub mod cli;
 pub mod corridor;
 pub mod experiments;
 pub mod model;
 pub mod policy;
+pub mod render;
+pub mod reproduce;
 pub mod scenario;
 pub mod sim;
 pub mod study;
 pub mod world;
+
+/// The README's code blocks, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

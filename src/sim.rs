@@ -405,7 +405,7 @@ pub fn run(
                 clamps[i] += 1;
             }
             let vmax = instance.pair.robots[i].max_speed;
-            if v.norm() > vmax * (1.0 + 1e-12) {
+            if v.norm() > vmax * (1.0 + crate::policy::CLAMP_SLACK) {
                 v *= vmax / v.norm();
                 clamps[i] += 1;
             }
