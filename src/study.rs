@@ -396,11 +396,22 @@ pub struct CornerFigure {
     pub walls: Vec<Vec<Point>>,
 }
 
-/// The run of Fig. 7: both robots on the `out` path with low adherence; the
-/// front one fast with high reaction, the rear one slow with nonlinear reaction.
-pub fn fig7(params: &StudyParams, ladder: f64) -> Result<CornerFigure, SimError> {
-    let front: RobotType = "out-high-low-high".parse().expect("valid type");
-    let rear: RobotType = "out-low-low-nonlinear".parse().expect("valid type");
+/// One pair through the corner with its trace, intended paths and walls
+/// (what `ladder run --scenario corridor` runs and draws).
+///
+/// ```
+/// use ladder::study::{corner_run, StudyParams};
+/// let r = corner_run(&StudyParams::default(), "middle-low-low-high".parse().unwrap(),
+///     "middle-low-low-high".parse().unwrap(), 420.0).unwrap();
+/// assert!(r.summary.outcome.finish_time().is_some());
+/// assert_eq!(r.trace.steps.len() as u64, r.summary.steps + 1);
+/// ```
+pub fn corner_run(
+    params: &StudyParams,
+    front: RobotType,
+    rear: RobotType,
+    ladder: f64,
+) -> Result<CornerFigure, SimError> {
     let (inst, [mut a, mut b], config) = corridor_setup(
         &params.corridor,
         &params.alg3,
@@ -412,7 +423,7 @@ pub fn fig7(params: &StudyParams, ladder: f64) -> Result<CornerFigure, SimError>
     let (summary, trace) = simulate(&inst, &config, [&mut a, &mut b])?;
     let paths = [front, rear].map(|t| params.corridor.control_points(t.path, &params.alg3.guide));
     Ok(CornerFigure {
-        name: "fig7_corner".into(),
+        name: format!("corridor_{front}_{rear}_l{ladder}"),
         title: format!("ALG3 through the corner, l = {ladder}: front {front}, rear {rear}"),
         walls: inst.world.obstacle_outlines(),
         instance: inst,
@@ -420,6 +431,17 @@ pub fn fig7(params: &StudyParams, ladder: f64) -> Result<CornerFigure, SimError>
         trace,
         paths,
     })
+}
+
+/// The run of Fig. 7: both robots on the `out` path with low adherence; the
+/// front one fast with high reaction, the rear one slow with nonlinear
+/// reaction (paper Sec. 4; the paper does not give l).
+pub fn fig7(params: &StudyParams, ladder: f64) -> Result<CornerFigure, SimError> {
+    let front: RobotType = "out-high-low-high".parse().expect("valid type");
+    let rear: RobotType = "out-low-low-nonlinear".parse().expect("valid type");
+    let mut fig = corner_run(params, front, rear, ladder)?;
+    fig.name = "fig7_corner".into();
+    Ok(fig)
 }
 
 /// Everything `ladder reproduce` computes for paper Sec. 4.
