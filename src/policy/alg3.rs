@@ -229,7 +229,7 @@ pub struct Alg3Params {
     /// The same for low adherence (default: `100`; calibrated, the prototype's 200 let too many pairs through at l = 490).
     pub lookahead_low: f64,
     /// The same for the study's "even higher" adherence, which replaces
-    /// high adherence in that variant (default: `5`; calibrated, the prototype's 20 barely differed from high).
+    /// high adherence in that variant (default: `3`; calibrated, the prototype's 20 barely differed from high).
     pub lookahead_even_higher: f64,
     /// Gain of the low reaction (default: `0.5`, paper Sec. 4).
     pub low_reaction: f64,
@@ -240,7 +240,7 @@ pub struct Alg3Params {
     /// Push at contact with a wall, in units of 10; the push reaches 10
     /// (and c is clamped there) at `wall_margin (1 - 1/wall_gain)` (default: `10`; ours, calibrated).
     pub wall_gain: f64,
-    /// Gap between the ladder and a wall below which both robots push away (default: `12`; ours, calibrated).
+    /// Gap between the ladder and a wall below which both robots push away (default: `11.5`; ours, calibrated).
     pub ladder_margin: f64,
     /// Push at ladder contact, in units of 10 (default: `10`; ours, calibrated).
     pub ladder_gain: f64,
@@ -270,12 +270,12 @@ impl Default for Alg3Params {
             scale: 0.1,
             lookahead_high: 60.0,
             lookahead_low: 100.0,
-            lookahead_even_higher: 5.0,
+            lookahead_even_higher: 3.0,
             low_reaction: 0.5,
             nonlinear_threshold: 5.0,
             wall_margin: 24.0,
             wall_gain: 10.0,
-            ladder_margin: 12.0,
+            ladder_margin: 11.5,
             ladder_gain: 10.0,
             offset_guard: 7.5,
             offset_guard_gain: 1.0,
@@ -293,7 +293,7 @@ impl Alg3Params {
     /// ```
     /// use ladder::policy::alg3::Alg3Params;
     /// let p = Alg3Params::default().with_even_higher_adherence();
-    /// assert_eq!(p.lookahead_high, 5.0);
+    /// assert_eq!(p.lookahead_high, 3.0);
     /// ```
     pub fn with_even_higher_adherence(mut self) -> Alg3Params {
         self.lookahead_high = self.lookahead_even_higher;
