@@ -141,3 +141,35 @@ fn fig7_run_goes_round_the_corner() {
     let last = f.trace.steps.last().unwrap();
     assert!(last.pos.iter().all(|p| p.x >= 220.0));
 }
+
+#[test]
+fn known_trap_fast_low_reaction_leader_with_slow_partner() {
+    // A fast robot with low reaction leading a slow one settles at |o| = 10
+    // on a straight (2 (1 - 0.5 |o| / 10) = 1); in the turn the equilibrium
+    // moves above 10. The offset guard of c keeps it below 10; without it
+    // the pair fails by offset (docs/alg3-calibration.md, item 1).
+    use ladder::corridor::Corridor;
+    use ladder::policy::alg3::Alg3Params;
+    use ladder::study::{Failure, run_pair};
+    let front = "middle-high-high-low".parse().unwrap();
+    let rear = "middle-low-high-high".parse().unwrap();
+    let c = Corridor::default();
+    let guarded = run_pair(&c, &Alg3Params::default(), front, rear, 400.0, 6000).unwrap();
+    assert!(
+        guarded.outcome.finish_time().is_some(),
+        "{}",
+        guarded.outcome
+    );
+    assert!(guarded.max_offset <= 10.0);
+    let off = Alg3Params {
+        offset_guard: 10.0,
+        ..Alg3Params::default()
+    };
+    let unguarded = run_pair(&c, &off, front, rear, 400.0, 6000).unwrap();
+    assert_eq!(Failure::of(&unguarded.outcome), Some(Failure::Offset));
+    assert!(
+        unguarded.max_offset < 10.2,
+        "only just above 10: {}",
+        unguarded.max_offset
+    );
+}
