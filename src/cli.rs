@@ -37,6 +37,10 @@ pub enum Command {
     ///
     /// Example: ladder run --alpha 30 --length 200 --k 3 --policy alg1 --svg run.svg
     Run(RunArgs),
+    /// Run a planner on every row of a Moving AI scenario file.
+    ///
+    /// Example: ladder grid arena.map arena.map.scen --planner lss-lrta --lookahead 16 --json
+    Grid(crate::grid::GridArgs),
 }
 
 /// Arguments of `ladder reproduce`.

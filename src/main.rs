@@ -15,6 +15,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Reproduce(args) => reproduce(args),
         Command::Run(args) => run(args),
+        Command::Grid(args) => grid(args),
     };
     match result {
         Ok(code) => code,
@@ -41,6 +42,16 @@ fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
     } else {
         ExitCode::from(EXIT_FAILED)
     })
+}
+
+fn grid(args: &ladder::grid::GridArgs) -> anyhow::Result<ExitCode> {
+    let summary = ladder::grid::run_grid(args)?;
+    if args.json {
+        println!("{}", summary.to_json());
+    } else {
+        print!("{summary}");
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {

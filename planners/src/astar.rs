@@ -1,27 +1,6 @@
 //! A* as a stepping engine, plus one-call functions (A*, weighted A*).
 //!
-//! The engine is the one A* of the crate: the real-time planners
-//! ([`Lrta`](crate::Lrta), [`Rta`](crate::Rta), [`LssLrta`](crate::LssLrta),
-//! [`Rtaa`](crate::Rtaa)) all drive it and only differ in where they stop,
-//! what they learn and how far they move.
-//!
-//! **Tie-break** (one, documented): the open list pops the smallest
-//! `f = g + w * h` (compared with [`f64::total_cmp`]); among equal `f`, the
-//! larger `g` first (the node closer to the goal by its estimate); among
-//! equal `f` and `g`, the node generated first.
-//!
-//! **Pathmax** (Mérő 1984): a successor's estimate is raised to at least
-//! the parent's estimate minus the action cost, `h(s') >= h(s) - c(s, s')`.
-//! This is admissible whenever `h` is, changes nothing for consistent
-//! heuristics, and makes `f` non-decreasing along every search path, which
-//! the real-time planners need for their learned (inconsistent) values:
-//! LRTA* with lookahead relies on it to never learn less than
-//! `c(s, s1) + h(s1)` for the state `s1` it moves to (the invariant of
-//! Korf's completeness proof).
-//!
-//! Nodes whose `g` improves are re-opened (also when closed), so the result
-//! is optimal for admissible but inconsistent heuristics too, such as the
-//! learned values of RTA*.
+//! The tie-break and pathmax rules are documented on [`AStar`].
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -30,7 +9,26 @@ use std::collections::hash_map::Entry as MapEntry;
 use crate::hash::FastMap;
 use crate::{Budget, Domain, Heuristic, Outcome, SearchStats, Status, Successor};
 
-/// The index of a node in an [`AStar`] engine (valid until the next `init`).
+/// The index of a node in an [`AStar`] engine (valid until the next `init`;
+/// the root is node 0).
+///
+/// # Example
+///
+/// ```
+/// use planners::{AStar, NodeId, Zero};
+/// # use planners::{Domain, Successor};
+/// # struct Line;
+/// # impl Domain for Line {
+/// #     type State = i64; type Key = i64; type Action = i64;
+/// #     fn key(&self, s: &i64) -> i64 { *s }
+/// #     fn successors(&self, _: &i64, _: &mut Vec<Successor<i64, i64>>) {}
+/// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+/// # }
+/// let mut e = AStar::new();
+/// e.init(&Line, 9, &Zero);
+/// let root: NodeId = 0;
+/// assert_eq!(e.node(root).state, 9);
+/// ```
 pub type NodeId = usize;
 
 /// One search node: a state with its best known cost from the root.
@@ -60,7 +58,7 @@ pub struct Node<S, A> {
     /// The best known cost from the root.
     pub g: f64,
     /// The heuristic estimate, evaluated once when the node was generated
-    /// (raised by pathmax, see the module docs).
+    /// (raised by pathmax, see [`AStar`]).
     pub h: f64,
     /// The node this one was best reached from (`None` for the root).
     pub parent: Option<NodeId>,
@@ -193,6 +191,29 @@ impl<D: Domain, H: Heuristic<D::State> + ?Sized> Eval<D> for Plain<'_, H> {
 }
 
 /// The A* engine. Reusable: `init` clears it but keeps its allocations.
+///
+/// The engine is the one A* of the crate: the real-time planners
+/// ([`Lrta`](crate::Lrta), [`Rta`](crate::Rta), [`LssLrta`](crate::LssLrta),
+/// [`Rtaa`](crate::Rtaa)) all drive it and only differ in where they stop,
+/// what they learn and how far they move.
+///
+/// **Tie-break** (one, documented): the open list pops the smallest
+/// `f = g + w * h` (compared with [`f64::total_cmp`]); among equal `f`, the
+/// larger `g` first (the node closer to the goal by its estimate); among
+/// equal `f` and `g`, the node generated first.
+///
+/// **Pathmax** (Mérő 1984): a successor's estimate is raised to at least
+/// the parent's estimate minus the action cost, `h(s') >= h(s) - c(s, s')`.
+/// This is admissible whenever `h` is, changes nothing for consistent
+/// heuristics, and makes `f` non-decreasing along every search path, which
+/// the real-time planners need for their learned (inconsistent) values:
+/// LRTA* with lookahead relies on it to never learn less than
+/// `c(s, s1) + h(s1)` for the state `s1` it moves to (the invariant of
+/// Korf's completeness proof).
+///
+/// Nodes whose `g` improves are re-opened (also when closed), so the result
+/// is optimal for admissible but inconsistent heuristics too, such as the
+/// learned values of RTA*.
 ///
 /// Drive it with [`init`](AStar::init) then [`step`](AStar::step) or
 /// [`run`](AStar::run); read the lists with [`open`](AStar::open),
@@ -437,7 +458,24 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`Step`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Step};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 2, &h);
+    /// assert_eq!(e.step(&Line, &h), Step::Expanded(0));
+    /// assert!(matches!(e.step(&Line, &h), Step::Goal(_)));
+    /// ```
     pub fn step<H: Heuristic<D::State> + ?Sized>(&mut self, d: &D, h: &H) -> Step {
         self.step_eval(d, &Plain(h))
     }
@@ -464,7 +502,24 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`Stop`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Stop, Unlimited};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &h);
+    /// let Stop::Goal(id) = e.run(&Line, &h, &mut Unlimited) else { panic!() };
+    /// assert_eq!(e.node(id).state, 3);
+    /// ```
     pub fn run<H: Heuristic<D::State> + ?Sized>(
         &mut self,
         d: &D,
@@ -499,6 +554,22 @@ impl<D: Domain> AStar<D> {
             if budget.exhausted(&seen) {
                 return Stop::Budget;
             }
+            self.heap.pop();
+            self.expand(d, id, eval);
+        }
+    }
+
+    /// Removes the best open node from the open list without expanding it
+    /// (it stays marked open: a frontier node).
+    pub(crate) fn discard_best(&mut self) {
+        if self.best_open().is_some() {
+            self.heap.pop();
+        }
+    }
+
+    /// Expands the best open node regardless of goal or depth.
+    pub(crate) fn expand_best<E: Eval<D>>(&mut self, d: &D, eval: &E) {
+        if let Some(id) = self.best_open() {
             self.heap.pop();
             self.expand(d, id, eval);
         }
@@ -580,7 +651,22 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`Node`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 5, &Zero);
+    /// assert_eq!(e.node(0).state, 5);
+    /// ```
     pub fn node(&self, id: NodeId) -> &Node<D::State, D::Action> {
         &self.nodes[id]
     }
@@ -611,7 +697,23 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar::init`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// assert_eq!(e.len(), 3); // the root and its two successors
+    /// ```
     pub fn len(&self) -> usize {
         self.nodes.len()
     }
@@ -640,7 +742,24 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// let open: Vec<i64> = e.open().map(|id| e.node(id).state).collect();
+    /// assert_eq!(open, vec![-1, 1]);
+    /// ```
     pub fn open(&self) -> impl Iterator<Item = NodeId> + '_ {
         (0..self.nodes.len()).filter(|&i| !self.nodes[i].closed)
     }
@@ -649,7 +768,23 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// assert_eq!(e.closed().collect::<Vec<_>>(), vec![0]);
+    /// ```
     pub fn closed(&self) -> impl Iterator<Item = NodeId> + '_ {
         (0..self.nodes.len()).filter(|&i| self.nodes[i].closed)
     }
@@ -686,7 +821,23 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// assert_eq!((e.stats().expanded, e.stats().generated), (1, 2));
+    /// ```
     pub fn stats(&self) -> &SearchStats {
         &self.stats
     }
@@ -695,7 +846,24 @@ impl<D: Domain> AStar<D> {
     ///
     /// # Example
     ///
-    /// See [`AStar`].
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Stop, Unlimited};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 1, &h);
+    /// let Stop::Goal(id) = e.run(&Line, &h, &mut Unlimited) else { panic!() };
+    /// assert_eq!(e.path(id), vec![1, 1]);
+    /// ```
     pub fn path(&self, id: NodeId) -> Vec<D::Action> {
         let mut actions = Vec::with_capacity(self.nodes[id].depth as usize);
         let mut at = id;
