@@ -6,10 +6,12 @@
 
 use crate::experiments::{alg1_pair, alg2_pair};
 use crate::model::{ModelError, require_non_negative, require_positive};
+use crate::policy::alg3::RobotType;
 use crate::policy::{Alg1Params, Policy};
 use crate::render::{MotionFigure, motion_svg};
 use crate::scenario::Fig2;
 use crate::sim::{Perturbation, RunSummary, SimConfig, Trace, simulate};
+use crate::study::{StudyParams, corner_run};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -33,9 +35,11 @@ pub enum Command {
     ///
     /// Example: ladder reproduce --out out/
     Reproduce(ReproduceArgs),
-    /// Run one pair of policies on one instance of the paper's Fig. 2.
+    /// Run one pair of policies on one instance of the paper's Fig. 2, or
+    /// one ALG3 pair through the corridor's corner (paper Sec. 4).
     ///
-    /// Example: ladder run --alpha 30 --length 200 --k 3 --policy alg1 --svg run.svg
+    /// Examples: ladder run --alpha 30 --length 200 --k 3 --policy alg1 --svg run.svg
+    ///           ladder run --scenario corridor --ladder 460 --front out-high-low-high --rear out-low-low-nonlinear
     Run(RunArgs),
     /// Run a planner on every row of a Moving AI scenario file.
     ///
@@ -64,9 +68,28 @@ pub enum PolicyName {
     Alg2,
 }
 
+/// The instances `ladder run` offers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ScenarioName {
+    /// An obstacle-free instance of Fig. 2 (paper Sec. 3): --alpha, --length, --k, --policy.
+    Fig2,
+    /// The corridor with a 90-degree corner (paper Sec. 4), width 200: --front, --rear, --ladder; ALG3.
+    Corridor,
+}
+
 /// Arguments of `ladder run`.
 #[derive(Debug, Clone, Args)]
 pub struct RunArgs {
+    /// The instance: fig2 (paper Sec. 3) or corridor (paper Sec. 4).
+    #[arg(long, value_enum, default_value_t = ScenarioName::Fig2)]
+    pub scenario: ScenarioName,
+    /// Corridor: the front robot's type, path-speed-adherence-reaction, e.g. out-high-low-nonlinear.
+    #[arg(long, value_name = "TYPE")]
+    pub front: Option<RobotType>,
+    /// Corridor: the rear robot's type, e.g. out-low-low-nonlinear.
+    #[arg(long, value_name = "TYPE")]
+    pub rear: Option<RobotType>,
     /// Angle alpha of the ladder with the straight path at the start, degrees in [0, 180].
     #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
     pub alpha: f64,
@@ -76,7 +99,7 @@ pub struct RunArgs {
     /// Speed ratio k = v_B / v_A (robot A has speed 1).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub k: f64,
-    /// Ladder length l.
+    /// Ladder length l (the corridor study uses 400..490).
     #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
     pub ladder: f64,
     /// The policy both robots run.
@@ -127,6 +150,9 @@ pub struct RunConfig {
     pub params: Alg1Params,
     /// The simulator's settings.
     pub sim: SimConfig,
+    /// For `--scenario corridor`: the front and rear robot types; the
+    /// ladder length is `instance.ladder`, the step limit `sim.step_limit`.
+    pub corridor: Option<[RobotType; 2]>,
 }
 
 fn flag(e: ModelError) -> ModelError {
@@ -155,6 +181,19 @@ impl RunArgs {
     /// assert_eq!(err.to_string(), "--k: expected a finite number > 0, got -2");
     /// ```
     pub fn validate(&self) -> Result<RunConfig, ModelError> {
+        let corridor = match self.scenario {
+            ScenarioName::Fig2 => None,
+            ScenarioName::Corridor => {
+                let missing = |flag: &str| ModelError::Invalid {
+                    field: format!("--{flag}"),
+                    expected: "a robot type like out-high-low-nonlinear with --scenario corridor",
+                    value: f64::NAN,
+                };
+                let front = self.front.ok_or_else(|| missing("front"))?;
+                let rear = self.rear.ok_or_else(|| missing("rear"))?;
+                Some([front, rear])
+            }
+        };
         let instance = Fig2 {
             alpha_deg: self.alpha,
             length: self.length,
@@ -189,6 +228,7 @@ impl RunArgs {
             estimate,
             params,
             sim,
+            corridor,
         })
     }
 }
@@ -200,14 +240,14 @@ pub struct RunReport {
     pub outcome: &'static str,
     /// The outcome in words.
     pub detail: String,
-    /// The finish time, if reached.
+    /// The finish time, if reached (corridor: the first t with both robots past the corner).
     pub finish_time: Option<u64>,
     /// The largest offset.
     pub max_offset: f64,
     /// The number of steps simulated.
     pub steps: u64,
-    /// The lower bound max(L_A / v_A, L_B / v_B).
-    pub lower_bound: f64,
+    /// The lower bound max(L_A / v_A, L_B / v_B) (Fig. 2; `null` for the corridor).
+    pub lower_bound: Option<f64>,
     /// Names of the policies of A and B.
     pub policies: [String; 2],
     /// Velocity clamps of A and B (a correct policy needs none).
@@ -225,6 +265,27 @@ impl RunConfig {
     /// assert_eq!(report.finish_time, Some(204));
     /// ```
     pub fn execute(&self) -> Result<(RunReport, Trace), crate::sim::SimError> {
+        if let Some([front, rear]) = self.corridor {
+            let params = StudyParams {
+                step_limit: self.sim.step_limit,
+                ..StudyParams::default()
+            };
+            let run = corner_run(&params, front, rear, self.instance.ladder)?;
+            let s = &run.summary;
+            return Ok((
+                RunReport {
+                    outcome: s.outcome.label(),
+                    detail: s.outcome.to_string(),
+                    finish_time: s.outcome.finish_time(),
+                    max_offset: s.max_offset,
+                    steps: s.steps,
+                    lower_bound: None,
+                    policies: [format!("ALG3({front})"), format!("ALG3({rear})")],
+                    clamps: s.clamps,
+                },
+                run.trace,
+            ));
+        }
         let inst = self.instance.instance()?;
         let (summary, trace, names): (RunSummary, Trace, [String; 2]) = match self.policy {
             PolicyName::Alg1 => {
@@ -247,7 +308,7 @@ impl RunConfig {
                 finish_time: summary.outcome.finish_time(),
                 max_offset: summary.max_offset,
                 steps: summary.steps,
-                lower_bound: self.instance.lower_bound(),
+                lower_bound: Some(self.instance.lower_bound()),
                 policies: names,
                 clamps: summary.clamps,
             },
@@ -257,6 +318,14 @@ impl RunConfig {
 
     /// The SVG picture of a run of this configuration.
     pub fn svg(&self, report: &RunReport, trace: &Trace) -> Result<String, crate::sim::SimError> {
+        if let Some([front, rear]) = self.corridor {
+            let params = StudyParams {
+                step_limit: self.sim.step_limit,
+                ..StudyParams::default()
+            };
+            let run = corner_run(&params, front, rear, self.instance.ladder)?;
+            return Ok(crate::reproduce::corner_svg(&run));
+        }
         let inst = self.instance.instance()?;
         let f = &self.instance;
         Ok(motion_svg(&MotionFigure::new(

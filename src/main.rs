@@ -66,9 +66,12 @@ fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     } else {
         println!("policies: {} | {}", report.policies[0], report.policies[1]);
         println!("outcome: {}", report.detail);
+        let bound = report
+            .lower_bound
+            .map_or(String::new(), |b| format!(", lower bound: {b:.3}"));
         println!(
-            "steps: {}, max offset: {:.3}, lower bound: {:.3}, clamps: {:?}",
-            report.steps, report.max_offset, report.lower_bound, report.clamps
+            "steps: {}, max offset: {:.3}{bound}, clamps: {:?}",
+            report.steps, report.max_offset, report.clamps
         );
     }
     Ok(ExitCode::SUCCESS)

@@ -8,6 +8,7 @@ use crate::experiments::{Claim, Fig5Row, Section3, section3};
 use crate::policy::Alg1Params;
 use crate::render::{LineChart, MotionFigure, Series, line_chart_svg, motion_svg};
 use crate::sim::SimError;
+use crate::study::{CornerFigure, Section4, StudyParams, SuccessRow, section4};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -69,6 +70,8 @@ pub enum ReproduceError {
 pub struct Report {
     /// Paper Sec. 3: ALG1 and ALG2 in free space.
     pub section3: Section3,
+    /// Paper Sec. 4: ALG3 through the corridor's corner.
+    pub section4: Section4,
 }
 
 /// Runs every experiment.
@@ -80,13 +83,18 @@ pub struct Report {
 pub fn reproduce() -> Result<Report, ReproduceError> {
     Ok(Report {
         section3: section3(&Alg1Params::default())?,
+        section4: section4(&StudyParams::default())?,
     })
 }
 
 impl Report {
     /// Every claim, in a stable order.
     pub fn claims(&self) -> Vec<&Claim> {
-        self.section3.claims.iter().collect()
+        self.section3
+            .claims
+            .iter()
+            .chain(&self.section4.claims)
+            .collect()
     }
 
     /// The claims as records.
@@ -132,6 +140,24 @@ impl Report {
             f.exact_instances,
             f.mean_steps_above_exact
         );
+        let _ = writeln!(
+            s,
+            "\nSec. 4 study (ALG3, {} runs, 100 pairs per variant and length): success rate and failures (offset / robot-wall / ladder-wall / step-limit)",
+            self.section4.records.len()
+        );
+        for r in &self.section4.table {
+            let _ = writeln!(
+                s,
+                "  {:<12} l = {}: {:.2}  ({} / {} / {} / {})",
+                r.variant.id(),
+                r.ladder,
+                r.rate,
+                r.offset,
+                r.robot_wall,
+                r.ladder_wall,
+                r.step_limit
+            );
+        }
         s
     }
 
@@ -140,9 +166,10 @@ impl Report {
         serde_json::to_string_pretty(&self.records()).expect("claims serialize")
     }
 
-    /// Writes `claims.csv`, `fig5.csv`, the motion figures (`fig3_L200.svg`, ...)
-    /// and the Fig. 5 curves (`fig5_L200.svg`, `fig5_L400.svg`) into `dir`,
-    /// creating it if needed. Returns the files written.
+    /// Writes `claims.csv`, `fig5.csv`, the motion figures (`fig3_L200.svg`, ...),
+    /// the Fig. 5 curves (`fig5_L200.svg`, `fig5_L400.svg`), the Sec. 4
+    /// success table (`alg3_success.csv`) and the Fig. 7-like run
+    /// (`fig7_corner.svg`) into `dir`, creating it if needed. Returns the files written.
     pub fn write_out(&self, dir: &Path) -> Result<Vec<PathBuf>, ReproduceError> {
         let mut files: Vec<(PathBuf, String)> = Vec::new();
         let mut claims_csv = String::from("id,paper,measured,tolerance,tolerance_kind,holds\n");
@@ -176,6 +203,14 @@ impl Report {
             ));
             files.push((dir.join(format!("{}.svg", run.name)), svg));
         }
+        files.push((
+            dir.join("alg3_success.csv"),
+            success_csv(&self.section4.table),
+        ));
+        files.push((
+            dir.join(format!("{}.svg", self.section4.figure.name)),
+            corner_svg(&self.section4.figure),
+        ));
         std::fs::create_dir_all(dir).map_err(|source| ReproduceError::Io {
             path: dir.to_path_buf(),
             source,
@@ -198,6 +233,61 @@ fn format_measured(x: f64) -> String {
     } else {
         format!("{x:.4}")
     }
+}
+
+/// The Sec. 4 success table as CSV.
+///
+/// ```
+/// let csv = ladder::reproduce::success_csv(&[]);
+/// assert_eq!(csv, "variant,ladder,runs,rate,offset,robot_wall,ladder_wall,step_limit\n");
+/// ```
+pub fn success_csv(rows: &[SuccessRow]) -> String {
+    let mut s = String::from("variant,ladder,runs,rate,offset,robot_wall,ladder_wall,step_limit\n");
+    for r in rows {
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{}",
+            r.variant.id(),
+            r.ladder,
+            r.runs,
+            r.rate,
+            r.offset,
+            r.robot_wall,
+            r.ladder_wall,
+            r.step_limit
+        );
+    }
+    s
+}
+
+/// A corridor run drawn like the paper's Fig. 7: the walls, the robots and
+/// the ladder every few steps, and the intended paths as small circles. The
+/// dashed pose is the last one of the run (the goals lie far down the right
+/// leg; the run ends when both robots are past the corner).
+///
+/// ```
+/// use ladder::study::{corner_run, StudyParams};
+/// let run = corner_run(&StudyParams::default(), "out-high-low-high".parse().unwrap(),
+///     "out-low-low-nonlinear".parse().unwrap(), 400.0).unwrap();
+/// let svg = ladder::reproduce::corner_svg(&run);
+/// assert!(svg.starts_with("<svg") && svg.contains("corner"));
+/// ```
+pub fn corner_svg(fig: &CornerFigure) -> String {
+    let mut m = MotionFigure::new(
+        format!("{} ({})", fig.title, fig.summary.outcome),
+        &fig.instance.pair,
+        &fig.trace,
+        fig.trace
+            .steps
+            .last()
+            .map_or(fig.instance.goal, |s| crate::model::PairState {
+                pos: s.pos,
+            }),
+    );
+    m.obstacles = fig.walls.clone();
+    m.paths = fig.paths.to_vec();
+    m.every = (fig.trace.steps.len() / 16).max(1);
+    motion_svg(&m)
 }
 
 /// The Fig. 5 sweep as CSV.
