@@ -171,6 +171,11 @@ impl Corridor {
     }
 
     /// The inner corner `(w, 0)`.
+    ///
+    /// ```
+    /// use ladder::corridor::Corridor;
+    /// assert_eq!(Corridor::default().inner_corner().x, 200.0);
+    /// ```
     pub fn inner_corner(&self) -> Point {
         Point::new(self.width, 0.0)
     }
@@ -178,6 +183,14 @@ impl Corridor {
     /// The walls as a world without bounds: the inner block first
     /// ([`INNER_BLOCK`]), then the outer left wall, the outer top wall, the
     /// bottom cap and the right cap.
+    ///
+    /// ```
+    /// use ladder::corridor::{Corridor, INNER_BLOCK};
+    /// use ladder::model::Point;
+    /// let w = Corridor::default().world();
+    /// let p = w.nearest_to_disk(Point::new(150.0, -50.0), 10.0, 100.0).unwrap();
+    /// assert_eq!(p.obstacle, INNER_BLOCK);
+    /// ```
     pub fn world(&self) -> World {
         let (w, t) = (self.width, self.wall);
         let (bottom, right) = (-self.lower_leg, w + self.right_leg);
@@ -219,6 +232,13 @@ impl Corridor {
     /// inner wall `y = 0`), every [`GuideParams::spacing`] units of arc length from
     /// the bottom of the lower leg (`y = -lower_leg`) to the end of the right leg.
     /// The last point is the end of the guide.
+    ///
+    /// ```
+    /// use ladder::corridor::{Corridor, PathChoice};
+    /// let pts = Corridor::default().control_points(PathChoice::In, &Default::default());
+    /// assert_eq!(pts[0].x, 160.0); // 40 from the inner wall x = 200
+    /// assert_eq!(pts.last().unwrap().y, 40.0); // 40 from the inner wall y = 0
+    /// ```
     pub fn control_points(&self, choice: PathChoice, guide: &GuideParams) -> Vec<Point> {
         let (d, r) = (guide.distance[index(choice)], guide.radius[index(choice)]);
         let w = self.width;

@@ -86,6 +86,14 @@ impl Variant {
     }
 
     /// The ALG3 constants of the variant.
+    ///
+    /// ```
+    /// use ladder::study::Variant;
+    /// use ladder::policy::Alg3Params;
+    /// let base = Alg3Params::default();
+    /// assert_eq!(Variant::NoIn.params(&base), base);
+    /// assert_eq!(Variant::NoInEvenHigher.params(&base).lookahead_high, base.lookahead_even_higher);
+    /// ```
     pub fn params(self, base: &Alg3Params) -> Alg3Params {
         match self {
             Variant::NoInEvenHigher => base.with_even_higher_adherence(),
@@ -185,7 +193,13 @@ pub fn draw_pairs(pool: &[RobotType], n: usize, seed: u64) -> Vec<(RobotType, Ro
         .collect()
 }
 
-/// The pairs of a variant.
+/// The pairs of a variant: `noin` and `noin.higher` get the same ones.
+///
+/// ```
+/// use ladder::study::{variant_pairs, StudyParams, Variant};
+/// let p = StudyParams::default();
+/// assert_eq!(variant_pairs(&p, Variant::NoIn), variant_pairs(&p, Variant::NoInEvenHigher));
+/// ```
 pub fn variant_pairs(params: &StudyParams, v: Variant) -> Vec<(RobotType, RobotType)> {
     draw_pairs(
         &v.pool(),
@@ -194,7 +208,18 @@ pub fn variant_pairs(params: &StudyParams, v: Variant) -> Vec<(RobotType, RobotT
     )
 }
 
-/// One corridor run: the instance, the two ALG3 policies and the config.
+/// One corridor run: the instance (A in front), the two ALG3 policies and
+/// the config (finish region past the corner, the step limit).
+///
+/// ```
+/// use ladder::study::corridor_setup;
+/// use ladder::corridor::Corridor;
+/// let (inst, [a, b], cfg) = corridor_setup(&Corridor::default(), &Default::default(),
+///     "in-high-high-low".parse().unwrap(), "out-low-low-high".parse().unwrap(), 450.0, 6000).unwrap();
+/// assert_eq!(inst.pair.robots[0].max_speed, 2.0);
+/// assert_eq!((a.ty.to_string(), b.ty.to_string()), ("in-high-high-low".into(), "out-low-low-high".into()));
+/// assert!(cfg.finish_region.is_some());
+/// ```
 pub fn corridor_setup(
     corridor: &Corridor,
     alg3: &Alg3Params,
@@ -288,6 +313,16 @@ pub struct SuccessRow {
 
 /// Runs the given variants at every length on all pairs, in parallel; the
 /// records come back ordered by variant, length and pair whatever the number of threads.
+///
+/// ```
+/// use ladder::study::{run_study, success_table, table_markdown, StudyParams, Variant};
+/// let p = StudyParams { pairs: 3, lengths: vec![400.0], ..Default::default() };
+/// let recs = run_study(&p, &[Variant::All]).unwrap();
+/// assert_eq!(recs.len(), 3);
+/// let table = success_table(&recs);
+/// assert_eq!((table.len(), table[0].runs), (1, 3));
+/// assert!(table_markdown(&table).contains("| all | 400 |"));
+/// ```
 pub fn run_study(params: &StudyParams, variants: &[Variant]) -> Result<Vec<RunRecord>, SimError> {
     let mut jobs = Vec::new();
     for &v in variants {
@@ -436,6 +471,11 @@ pub fn corner_run(
 /// The run of Fig. 7: both robots on the `out` path with low adherence; the
 /// front one fast with high reaction, the rear one slow with nonlinear
 /// reaction (paper Sec. 4; the paper does not give l).
+///
+/// ```
+/// let f = ladder::study::fig7(&Default::default(), 420.0).unwrap();
+/// assert_eq!(f.name, "fig7_corner");
+/// ```
 pub fn fig7(params: &StudyParams, ladder: f64) -> Result<CornerFigure, SimError> {
     let front: RobotType = "out-high-low-high".parse().expect("valid type");
     let rear: RobotType = "out-low-low-nonlinear".parse().expect("valid type");
@@ -463,7 +503,15 @@ fn rate(rows: &[SuccessRow], v: Variant, l: f64) -> f64 {
         .map_or(f64::NAN, |r| r.rate)
 }
 
-/// The claims of paper Sec. 4 from a success table (NaN where a row is missing).
+/// The claims of paper Sec. 4 from a success table (NaN where a row is
+/// missing, so the claim does not hold).
+///
+/// ```
+/// use ladder::study::section4_claims;
+/// let claims = section4_claims(&[]);
+/// assert_eq!(claims.len(), 5);
+/// assert!(claims.iter().all(|c| !c.holds));
+/// ```
 pub fn section4_claims(rows: &[SuccessRow]) -> Vec<Claim> {
     [
         ("alg3.l400.all", Variant::All, 400.0, 1.00),
@@ -490,7 +538,13 @@ pub fn section4_claims(rows: &[SuccessRow]) -> Vec<Claim> {
     .collect()
 }
 
-/// Runs the study of paper Sec. 4 (all three variants) and checks its claims.
+/// Runs the study of paper Sec. 4 (all three variants) and checks its
+/// claims; the figure is the Fig. 7 pair at l = 460 (the paper gives no l).
+///
+/// ```no_run
+/// let s = ladder::study::section4(&Default::default()).unwrap();
+/// assert_eq!(s.records.len(), 3000);
+/// ```
 pub fn section4(params: &StudyParams) -> Result<Section4, SimError> {
     let records = run_study(params, &Variant::ALL)?;
     let table = success_table(&records);

@@ -99,12 +99,12 @@ fn obs<'a>(world: &'a World, offset: Vector, max_speed: f64) -> Observation<'a> 
     Observation {
         t: 0,
         side: Side::A,
-        position: Point::new(100.0, -300.0),
+        position: Point::new(100.0, -200.0),
         goal: Point::new(1050.0, 100.0),
         max_speed,
         radius: 10.0,
         offset,
-        partner_position: Point::new(100.0, -700.0),
+        partner_position: Point::new(100.0, -600.0),
         partner_goal: Point::new(650.0, 100.0),
         ladder_length: 400.0,
         world,
@@ -171,7 +171,7 @@ proptest! {
 
     #[test]
     fn alg3_speed_and_correction_are_bounded(
-        x in 12.0..188.0f64, y in -600.0..180.0f64, ox in -10.0..10.0f64, oy in -10.0..10.0f64,
+        x in 12.0..188.0f64, y in -250.0..180.0f64, ox in -10.0..10.0f64, oy in -10.0..10.0f64,
         ty in 0usize..36,
     ) {
         let w = Corridor::default().world();

@@ -301,6 +301,11 @@ impl Alg3Params {
     }
 
     /// The maximum speed of a speed class.
+    ///
+    /// ```
+    /// use ladder::policy::alg3::{Alg3Params, Speed};
+    /// assert_eq!(Alg3Params::default().speed(Speed::High), 2.0);
+    /// ```
     pub fn speed(&self, s: Speed) -> f64 {
         match s {
             Speed::High => self.high_speed,
@@ -309,6 +314,12 @@ impl Alg3Params {
     }
 
     /// The robot (radius 10) of a type.
+    ///
+    /// ```
+    /// use ladder::policy::alg3::Alg3Params;
+    /// let r = Alg3Params::default().robot("in-low-high-high".parse().unwrap());
+    /// assert_eq!((r.radius, r.max_speed), (10.0, 1.0));
+    /// ```
     pub fn robot(&self, ty: RobotType) -> Robot {
         Robot {
             max_speed: self.speed(ty.speed),
@@ -317,6 +328,12 @@ impl Alg3Params {
     }
 
     /// The look-ahead of an adherence level.
+    ///
+    /// ```
+    /// use ladder::policy::alg3::{Adherence, Alg3Params};
+    /// let p = Alg3Params::default();
+    /// assert!(p.lookahead(Adherence::High) < p.lookahead(Adherence::Low));
+    /// ```
     pub fn lookahead(&self, a: Adherence) -> f64 {
         match a {
             Adherence::High => self.lookahead_high,
@@ -354,6 +371,13 @@ impl Alg3Params {
 
     /// The intended path of `choice` in `corridor`: the spline through the
     /// guide's control points, sampled as a polyline.
+    ///
+    /// ```
+    /// use ladder::corridor::{Corridor, PathChoice};
+    /// use ladder::policy::alg3::Alg3Params;
+    /// let path = Alg3Params::default().path(&Corridor::default(), PathChoice::Middle);
+    /// assert!(path.length() > 1500.0);
+    /// ```
     pub fn path(&self, corridor: &Corridor, choice: PathChoice) -> Polyline {
         let pts = corridor.control_points(choice, &self.guide);
         let spline = KochanekBartels::new(pts, self.spline).expect("a guide has many points");
@@ -387,6 +411,15 @@ pub struct Alg3Terms {
 
 impl Alg3 {
     /// ALG3 for a robot of type `ty` following `path`.
+    ///
+    /// ```
+    /// use ladder::policy::alg3::Alg3;
+    /// use ladder::policy::spline::Polyline;
+    /// use ladder::model::Point;
+    /// let line = Polyline::new(vec![Point::new(0.0, 0.0), Point::new(0.0, 1000.0)]);
+    /// let a = Alg3::new("out-low-low-high".parse().unwrap(), line, Default::default());
+    /// assert_eq!(a.path.length(), 1000.0);
+    /// ```
     pub fn new(ty: RobotType, path: Polyline, params: Alg3Params) -> Alg3 {
         Alg3 { ty, params, path }
     }
@@ -397,6 +430,24 @@ impl Alg3 {
     }
 
     /// Steps 1-3 with their terms.
+    ///
+    /// ```
+    /// use ladder::corridor::Corridor;
+    /// use ladder::model::{Point, Side, Vector};
+    /// use ladder::policy::alg3::{Alg3, Alg3Params};
+    /// use ladder::policy::Observation;
+    /// let c = Corridor::default();
+    /// let w = c.world();
+    /// let a = Alg3::for_corridor("middle-low-high-high".parse().unwrap(), &c, &Alg3Params::default());
+    /// let obs = Observation { t: 0, side: Side::A, position: Point::new(100.0, -200.0),
+    ///     goal: Point::new(1050.0, 100.0), max_speed: 1.0, radius: 10.0, offset: Vector::zeros(),
+    ///     partner_position: Point::new(100.0, -600.0), partner_goal: Point::new(650.0, 100.0),
+    ///     ladder_length: 400.0, world: &w };
+    /// let t = a.terms(&obs);
+    /// // On its path, far from walls, at rest: straight up the leg at full speed.
+    /// assert_eq!((t.c, t.f), (Vector::zeros(), Vector::zeros()));
+    /// assert!((t.v - Vector::new(0.0, 1.0)).norm() < 1e-9);
+    /// ```
     pub fn terms(&self, obs: &Observation<'_>) -> Alg3Terms {
         let p = &self.params;
         // g: towards the target on the path, `lookahead` ahead of the projection.

@@ -1,4 +1,4 @@
-//! Kochanek-Bartels splines (paper Sec. 4, ref. [6]: Hearn and Baker,
+//! Kochanek-Bartels splines (paper Sec. 4, ref. \[6\]: Hearn and Baker,
 //! *Computer Graphics*, 1996) and the arc-length polylines ALG3 follows.
 //!
 //! A Kochanek-Bartels spline is a cubic Hermite curve through control points
@@ -196,6 +196,13 @@ pub struct Projection {
 
 impl Polyline {
     /// A polyline through `points` (at least one).
+    ///
+    /// ```
+    /// use ladder::policy::spline::Polyline;
+    /// use ladder::model::Point;
+    /// let l = Polyline::new(vec![Point::new(0.0, 0.0), Point::new(3.0, 4.0)]);
+    /// assert_eq!((l.length(), l.points().len()), (5.0, 2));
+    /// ```
     ///
     /// # Panics
     ///
