@@ -218,3 +218,36 @@ fn alg3_uses_no_partner_type() {
     assert_eq!(b.decide(&obs(&w, Vector::new(3.0, -2.0), 2.0)), v);
     assert_eq!(a.name(), "ALG3(out-high-low-high)");
 }
+
+/// The plain scan `Polyline::project` must agree with: the first nearest segment point.
+fn brute_force_projection(pts: &[Point], p: Point) -> (f64, f64) {
+    let mut best = ((p - pts[0]).norm(), 0.0);
+    let mut s = 0.0;
+    for w in pts.windows(2) {
+        let d = w[1] - w[0];
+        let len2 = d.norm_squared();
+        let u = if len2 > 0.0 {
+            ((p - w[0]).dot(&d) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let dist = (p - (w[0] + d * u)).norm();
+        if dist < best.0 {
+            best = (dist, s + u * len2.sqrt());
+        }
+        s += len2.sqrt();
+    }
+    best
+}
+
+proptest! {
+    #[test]
+    fn chunked_projection_equals_a_plain_scan(x in -50.0..1200.0f64, y in -750.0..250.0f64, path in 0usize..3) {
+        let c = Corridor::default();
+        let poly = Alg3Params::default().path(&c, PathChoice::ALL[path]);
+        let pr = poly.project(Point::new(x, y));
+        let (d, s) = brute_force_projection(poly.points(), Point::new(x, y));
+        prop_assert_eq!(pr.distance, d);
+        prop_assert_eq!(pr.arc_length, s);
+    }
+}

@@ -181,7 +181,21 @@ pub struct Polyline {
     points: Vec<Point>,
     /// Arc length from the start to each point.
     cumulative: Vec<f64>,
+    /// Runs of consecutive segments with their bounding boxes, for [`Polyline::project`].
+    chunks: Vec<Chunk>,
 }
+
+/// Segments `start..end` of a polyline and their bounding box.
+#[derive(Debug, Clone, PartialEq)]
+struct Chunk {
+    start: usize,
+    end: usize,
+    min: Point,
+    max: Point,
+}
+
+/// Segments per chunk of [`Polyline::project`]'s search.
+const CHUNK: usize = 8;
 
 /// The projection of a point onto a [`Polyline`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -216,7 +230,27 @@ impl Polyline {
             s += (w[1] - w[0]).norm();
             cumulative.push(s);
         }
-        Polyline { points, cumulative }
+        let segments = points.len() - 1;
+        let chunks = (0..segments)
+            .step_by(CHUNK)
+            .map(|start| {
+                let end = (start + CHUNK).min(segments);
+                let pts = &points[start..=end];
+                let min = pts.iter().fold(pts[0], |m, q| m.inf(q));
+                let max = pts.iter().fold(pts[0], |m, q| m.sup(q));
+                Chunk {
+                    start,
+                    end,
+                    min,
+                    max,
+                }
+            })
+            .collect();
+        Polyline {
+            points,
+            cumulative,
+            chunks,
+        }
     }
 
     /// The vertices.
@@ -239,30 +273,63 @@ impl Polyline {
     /// assert_eq!((pr.arc_length, pr.distance), (14.0, 2.0));
     /// ```
     pub fn project(&self, p: Point) -> Projection {
-        let mut best = Projection {
-            arc_length: 0.0,
-            point: self.points[0],
-            distance: (p - self.points[0]).norm(),
+        // Exact first nearest point, found chunk by chunk: a chunk whose
+        // bounding box is farther than the best distance so far is skipped.
+        // Candidates are ordered by (distance, segment index), so the result
+        // is the one a plain scan in order would give.
+        let mut best = (
+            (p - self.points[0]).norm(),
+            -1isize,
+            Projection {
+                arc_length: 0.0,
+                point: self.points[0],
+                distance: (p - self.points[0]).norm(),
+            },
+        );
+        let bound = |c: &Chunk| {
+            let dx = (c.min.x - p.x).max(0.0).max(p.x - c.max.x);
+            let dy = (c.min.y - p.y).max(0.0).max(p.y - c.max.y);
+            (dx * dx + dy * dy).sqrt()
         };
-        for (k, w) in self.points.windows(2).enumerate() {
-            let d = w[1] - w[0];
+        let nearest = (0..self.chunks.len())
+            .min_by(|&a, &b| bound(&self.chunks[a]).total_cmp(&bound(&self.chunks[b])));
+        let Some(first) = nearest else {
+            return best.2;
+        };
+        self.scan(p, &self.chunks[first], &mut best);
+        for (i, c) in self.chunks.iter().enumerate() {
+            if i != first && bound(c) <= best.0 {
+                self.scan(p, c, &mut best);
+            }
+        }
+        best.2
+    }
+
+    fn scan(&self, p: Point, c: &Chunk, best: &mut (f64, isize, Projection)) {
+        for k in c.start..c.end {
+            let (a, b) = (self.points[k], self.points[k + 1]);
+            let d = b - a;
             let len2 = d.norm_squared();
             let u = if len2 > 0.0 {
-                ((p - w[0]).dot(&d) / len2).clamp(0.0, 1.0)
+                ((p - a).dot(&d) / len2).clamp(0.0, 1.0)
             } else {
                 0.0
             };
-            let q = w[0] + d * u;
+            let q = a + d * u;
             let dist = (p - q).norm();
-            if dist < best.distance {
-                best = Projection {
-                    arc_length: self.cumulative[k] + u * len2.sqrt(),
-                    point: q,
-                    distance: dist,
-                };
+            let k = k as isize;
+            if dist < best.0 || (dist == best.0 && k < best.1) {
+                *best = (
+                    dist,
+                    k,
+                    Projection {
+                        arc_length: self.cumulative[k as usize] + u * len2.sqrt(),
+                        point: q,
+                        distance: dist,
+                    },
+                );
             }
         }
-        best
     }
 
     /// The point at arc length `s`, clamped to the ends.
