@@ -31,6 +31,7 @@ pub mod reproduce;
 pub mod scenario;
 pub mod search;
 pub mod sim;
+pub mod study;
 pub mod world;
 
 /// The README's code blocks, compiled and run as doc tests.
