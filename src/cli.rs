@@ -56,6 +56,11 @@ pub struct ReproduceArgs {
     /// Print the claims as a JSON array instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Only these parts, comma-separated: `sec3` (ALG1/ALG2), `sec4` (the
+    /// ALG3 study), `search` (search against the vector algorithms; the
+    /// slow part). Default: all.
+    #[arg(long, value_name = "LIST")]
+    pub sections: Option<String>,
 }
 
 /// The policies `ladder run` offers.

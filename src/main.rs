@@ -27,7 +27,12 @@ fn main() -> ExitCode {
 }
 
 fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
-    let report = ladder::reproduce::reproduce()?;
+    let sections = match &args.sections {
+        Some(list) => ladder::reproduce::Sections::parse(list)
+            .map_err(|e| anyhow::anyhow!("--sections: {e}"))?,
+        None => ladder::reproduce::Sections::ALL,
+    };
+    let report = ladder::reproduce::reproduce_sections(sections)?;
     if let Some(dir) = &args.out {
         let files = report.write_out(dir)?;
         eprintln!("wrote {} files into {}", files.len(), dir.display());

@@ -7,6 +7,7 @@
 use crate::experiments::{Claim, Fig5Row, Section3, section3};
 use crate::policy::Alg1Params;
 use crate::render::{LineChart, MotionFigure, Series, line_chart_svg, motion_svg};
+use crate::search::compare::{Comparison, Record, compare};
 use crate::sim::SimError;
 use crate::study::{CornerFigure, Section4, StudyParams, SuccessRow, section4};
 use serde::Serialize;
@@ -69,9 +70,59 @@ pub enum ReproduceError {
 #[derive(Debug, Clone)]
 pub struct Report {
     /// Paper Sec. 3: ALG1 and ALG2 in free space.
-    pub section3: Section3,
+    pub section3: Option<Section3>,
     /// Paper Sec. 4: ALG3 through the corridor's corner.
-    pub section4: Section4,
+    pub section4: Option<Section4>,
+    /// Paper Sec. 5 made real: search against the vector algorithms.
+    pub search: Option<Comparison>,
+}
+
+/// Which parts of the report to compute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Sections {
+    /// Paper Sec. 3 (ALG1, ALG2; about a second).
+    pub sec3: bool,
+    /// Paper Sec. 4 (the ALG3 study; seconds).
+    pub sec4: bool,
+    /// The search comparison (minutes).
+    pub search: bool,
+}
+
+impl Sections {
+    /// Everything (the default of `ladder reproduce`).
+    pub const ALL: Sections = Sections {
+        sec3: true,
+        sec4: true,
+        search: true,
+    };
+
+    /// Parses a comma-separated list of `sec3`, `sec4`, `search`.
+    ///
+    /// ```
+    /// use ladder::reproduce::Sections;
+    /// assert_eq!(Sections::parse("sec3,search").unwrap(), Sections { sec3: true, sec4: false, search: true });
+    /// assert!(Sections::parse("sec5").is_err());
+    /// ```
+    pub fn parse(list: &str) -> Result<Sections, String> {
+        let mut s = Sections {
+            sec3: false,
+            sec4: false,
+            search: false,
+        };
+        for part in list.split(',').map(str::trim) {
+            match part {
+                "sec3" => s.sec3 = true,
+                "sec4" => s.sec4 = true,
+                "search" => s.search = true,
+                other => {
+                    return Err(format!(
+                        "unknown section `{other}`: expected sec3, sec4 or search"
+                    ));
+                }
+            }
+        }
+        Ok(s)
+    }
 }
 
 /// Runs every experiment.
@@ -81,20 +132,32 @@ pub struct Report {
 /// assert!(report.claims().iter().all(|c| c.holds));
 /// ```
 pub fn reproduce() -> Result<Report, ReproduceError> {
+    reproduce_sections(Sections::ALL)
+}
+
+/// Runs the chosen parts of the report.
+pub fn reproduce_sections(which: Sections) -> Result<Report, ReproduceError> {
     Ok(Report {
-        section3: section3(&Alg1Params::default())?,
-        section4: section4(&StudyParams::default())?,
+        section3: which
+            .sec3
+            .then(|| section3(&Alg1Params::default()))
+            .transpose()?,
+        section4: which
+            .sec4
+            .then(|| section4(&StudyParams::default()))
+            .transpose()?,
+        search: which.search.then(compare).transpose()?,
     })
 }
 
 impl Report {
     /// Every claim, in a stable order.
     pub fn claims(&self) -> Vec<&Claim> {
-        self.section3
-            .claims
-            .iter()
-            .chain(&self.section4.claims)
-            .collect()
+        let none: &[Claim] = &[];
+        let c3 = self.section3.as_ref().map_or(none, |x| &x.claims);
+        let c4 = self.section4.as_ref().map_or(none, |x| &x.claims);
+        let c5 = self.search.as_ref().map_or(none, |x| &x.claims);
+        c3.iter().chain(c4).chain(c5).collect()
     }
 
     /// The claims as records.
@@ -127,38 +190,109 @@ impl Report {
                 if c.holds { "yes" } else { "NO" }
             );
         }
-        let f = &self.section3.fig5_summary;
-        let _ = writeln!(
-            s,
-            "\nFig. 5 sweep (ALG1, {} runs): {} reached, max offset {:.3}, mean ratio to the lower bound {:.4} (max {:.4}); \
-             bound exact on {} instances, ALG1 {:.2} steps above it on average",
-            f.runs,
-            f.reached,
-            f.max_offset,
-            f.mean_ratio,
-            f.max_ratio,
-            f.exact_instances,
-            f.mean_steps_above_exact
-        );
-        let _ = writeln!(
-            s,
-            "\nSec. 4 study (ALG3, {} runs, 100 pairs per variant and length): success rate and failures (offset / robot-wall / ladder-wall / step-limit)",
-            self.section4.records.len()
-        );
-        for r in &self.section4.table {
+        if let Some(sec3) = &self.section3 {
+            let f = &sec3.fig5_summary;
             let _ = writeln!(
                 s,
-                "  {:<12} l = {}: {:.2}  ({} / {} / {} / {})",
-                r.variant.id(),
-                r.ladder,
-                r.rate,
-                r.offset,
-                r.robot_wall,
-                r.ladder_wall,
-                r.step_limit
+                "\nFig. 5 sweep (ALG1, {} runs): {} reached, max offset {:.3}, mean ratio to the lower bound {:.4} (max {:.4}); \
+             bound exact on {} instances, ALG1 {:.2} steps above it on average",
+                f.runs,
+                f.reached,
+                f.max_offset,
+                f.mean_ratio,
+                f.max_ratio,
+                f.exact_instances,
+                f.mean_steps_above_exact
             );
         }
+        if let Some(sec4) = &self.section4 {
+            let _ = writeln!(
+                s,
+                "\nSec. 4 study (ALG3, {} runs, 100 pairs per variant and length): success rate and failures (offset / robot-wall / ladder-wall / step-limit)",
+                sec4.records.len()
+            );
+            for r in &sec4.table {
+                let _ = writeln!(
+                    s,
+                    "  {:<12} l = {}: {:.2}  ({} / {} / {} / {})",
+                    r.variant.id(),
+                    r.ladder,
+                    r.rate,
+                    r.offset,
+                    r.robot_wall,
+                    r.ladder_wall,
+                    r.step_limit
+                );
+            }
+        }
+        if self.search.is_some() {
+            let _ = writeln!(
+                s,
+                "\nSearch against the vector algorithms (planning time per move over both robots, ms; expansions per move):"
+            );
+            let _ = writeln!(
+                s,
+                "  {:<13} {:<18} {:<11} {:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}",
+                "scenario",
+                "driver",
+                "outcome",
+                "finish",
+                "/bound",
+                "/offline",
+                "median",
+                "p99",
+                "max",
+                "exp/move"
+            );
+            for r in self.search_records() {
+                let p = r.planning.unwrap_or_default();
+                let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.3}"));
+                let _ = writeln!(
+                    s,
+                    "  {:<13} {:<18} {:<11} {:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}",
+                    r.scenario,
+                    r.driver,
+                    r.outcome,
+                    r.finish_time.map_or("-".to_string(), |t| t.to_string()),
+                    opt(r.ratio_to_bound),
+                    opt(r.ratio_to_offline),
+                    if r.planning.is_some() {
+                        format!("{:.3}", p.median_ms)
+                    } else {
+                        "-".into()
+                    },
+                    if r.planning.is_some() {
+                        format!("{:.3}", p.p99_ms)
+                    } else {
+                        "-".into()
+                    },
+                    if r.planning.is_some() {
+                        format!("{:.3}", p.max_ms)
+                    } else {
+                        "-".into()
+                    },
+                    if r.planning.is_some() {
+                        format!("{:.1}", p.mean_expansions)
+                    } else {
+                        "-".into()
+                    },
+                );
+            }
+        }
         s
+    }
+
+    /// Every record of the search comparison, in a stable order.
+    pub fn search_records(&self) -> Vec<&Record> {
+        let Some(c) = &self.search else {
+            return Vec::new();
+        };
+        c.obstacle_runs
+            .iter()
+            .chain(&c.corridor_runs)
+            .chain(&c.fig6_runs)
+            .map(|r| &r.record)
+            .collect()
     }
 
     /// The claims as a JSON array.
@@ -186,31 +320,71 @@ impl Report {
             );
         }
         files.push((dir.join("claims.csv"), claims_csv));
-        files.push((dir.join("fig5.csv"), fig5_csv(&self.section3.fig5)));
-        for length in [200.0, 400.0] {
+        if let Some(sec3) = &self.section3 {
+            files.push((dir.join("fig5.csv"), fig5_csv(&sec3.fig5)));
+            for length in [200.0, 400.0] {
+                files.push((
+                    dir.join(format!("fig5_L{length}.svg")),
+                    fig5_chart(&sec3.fig5, length),
+                ));
+            }
+            for run in &sec3.figures {
+                let inst = run.instance.instance().map_err(SimError::from)?;
+                let svg = motion_svg(&MotionFigure::new(
+                    format!("{}: {} ({})", run.name, run.title, run.summary.outcome),
+                    &inst.pair,
+                    &run.trace,
+                    inst.goal,
+                ));
+                files.push((dir.join(format!("{}.svg", run.name)), svg));
+            }
+        }
+        if let Some(search) = &self.search {
+            let mut jsonl = String::new();
+            for r in self.search_records() {
+                let _ = writeln!(
+                    jsonl,
+                    "{}",
+                    serde_json::to_string(r).expect("records serialize")
+                );
+            }
+            files.push((dir.join("search_vs_vector.jsonl"), jsonl));
+            files.push((dir.join("search_fig5.csv"), search_fig5_csv(&search.fig5)));
+            for (name, runs) in [
+                ("fig8", &search.obstacle_runs),
+                ("fig8-rotate", &search.obstacle_runs),
+                ("corridor-500", &search.corridor_runs),
+            ] {
+                let Some(run) = runs
+                    .iter()
+                    .find(|r| r.record.scenario == name && r.record.driver == "LSS-LRTA*(16)")
+                else {
+                    continue;
+                };
+                let inst = match name {
+                    "fig8" => crate::search::scenarios::fig8(),
+                    "fig8-rotate" => crate::search::scenarios::fig8_rotate(),
+                    _ => crate::search::scenarios::corridor(500.0).map_err(SimError::from)?,
+                };
+                let mut fig = MotionFigure::new(
+                    format!("{name}: distributed LSS-LRTA*(16), {}", run.record.detail),
+                    &inst.pair,
+                    &run.trace,
+                    inst.goal,
+                );
+                fig.bounds = inst.world.bounds;
+                fig.obstacles = inst.world.obstacle_outlines();
+                fig.every = (run.trace.steps.len() / 24).max(1);
+                files.push((dir.join(format!("search_{name}.svg")), motion_svg(&fig)));
+            }
+        }
+        if let Some(sec4) = &self.section4 {
+            files.push((dir.join("alg3_success.csv"), success_csv(&sec4.table)));
             files.push((
-                dir.join(format!("fig5_L{length}.svg")),
-                fig5_chart(&self.section3.fig5, length),
+                dir.join(format!("{}.svg", sec4.figure.name)),
+                corner_svg(&sec4.figure),
             ));
         }
-        for run in &self.section3.figures {
-            let inst = run.instance.instance().map_err(SimError::from)?;
-            let svg = motion_svg(&MotionFigure::new(
-                format!("{}: {} ({})", run.name, run.title, run.summary.outcome),
-                &inst.pair,
-                &run.trace,
-                inst.goal,
-            ));
-            files.push((dir.join(format!("{}.svg", run.name)), svg));
-        }
-        files.push((
-            dir.join("alg3_success.csv"),
-            success_csv(&self.section4.table),
-        ));
-        files.push((
-            dir.join(format!("{}.svg", self.section4.figure.name)),
-            corner_svg(&self.section4.figure),
-        ));
         std::fs::create_dir_all(dir).map_err(|source| ReproduceError::Io {
             path: dir.to_path_buf(),
             source,
@@ -225,6 +399,26 @@ impl Report {
         }
         Ok(written)
     }
+}
+
+/// The Fig. 5 grid of the search comparison as CSV.
+pub fn search_fig5_csv(rows: &[crate::search::compare::Fig5Pair]) -> String {
+    let mut s = String::from("L,alpha,k,alg1,search,lower_bound,bound_exact\n");
+    for r in rows {
+        let t = |x: Option<u64>| x.map_or(String::new(), |v| v.to_string());
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{:.6},{}",
+            r.length,
+            r.alpha_deg,
+            r.k,
+            t(r.alg1),
+            t(r.search),
+            r.lower_bound,
+            r.bound_exact
+        );
+    }
+    s
 }
 
 fn format_measured(x: f64) -> String {

@@ -16,7 +16,7 @@ fn ladder(args: &[&str]) -> (i32, String, String) {
 
 #[test]
 fn reproduce_prints_every_claim_and_they_hold() {
-    let (code, out, _) = ladder(&["reproduce"]);
+    let (code, out, _) = ladder(&["reproduce", "--sections", "sec3,sec4"]);
     assert_eq!(code, 0, "{out}");
     for id in [
         "alg1.a30.L200.k1",
@@ -36,7 +36,7 @@ fn reproduce_prints_every_claim_and_they_hold() {
 
 #[test]
 fn reproduce_json_has_the_documented_fields() {
-    let (code, out, _) = ladder(&["reproduce", "--json"]);
+    let (code, out, _) = ladder(&["reproduce", "--json", "--sections", "sec3"]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let claims = v.as_array().unwrap();
@@ -49,11 +49,32 @@ fn reproduce_json_has_the_documented_fields() {
 }
 
 #[test]
+/// The whole main job, once: every claim of every section holds, and the
+/// tables and figures are written.
 fn reproduce_out_writes_tables_and_figures() {
     let dir = std::env::temp_dir().join(format!("ladder-cli-test-{}", std::process::id()));
-    let (code, _, err) = ladder(&["reproduce", "--out", dir.to_str().unwrap()]);
-    assert_eq!(code, 0, "{err}");
+    let (code, out, err) = ladder(&["reproduce", "--out", dir.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}\n{out}");
+    for id in [
+        "search.fig8.success",
+        "search.fig8-rotate.success",
+        "search.corridor.max_ladder",
+        "search.fig5.mean_ratio",
+        "search.fig5.at_most_alg1",
+        "search.fig6.unknown_speed",
+    ] {
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(id))
+            .unwrap_or_else(|| panic!("{id} missing:\n{out}"));
+        assert!(line.ends_with("yes"), "{line}");
+    }
     for f in [
+        "search_vs_vector.jsonl",
+        "search_fig5.csv",
+        "search_fig8.svg",
+        "search_fig8-rotate.svg",
+        "search_corridor-500.svg",
         "claims.csv",
         "fig5.csv",
         "fig5_L200.svg",

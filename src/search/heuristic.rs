@@ -276,7 +276,9 @@ impl PairBound {
 /// neighbour to be free as well; and the direction bins must be fine
 /// enough that the ladder's tips move at most a cell from one bin to the
 /// next. If the start cannot be connected to the goal with the clearance,
-/// the clearance is halved, then dropped, before the lattice is used.
+/// the clearance is halved, then dropped, then the robots are shrunk to
+/// points (the ladder alone must be free), before the lattice is used; if
+/// even that fails, the estimate is the admissible bound alone.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LatticeParams {
     /// Cell size of the midpoint lattice; `None` picks `max(10, l / 25)` (default: `None`).
@@ -349,7 +351,8 @@ impl Lattice {
         );
         if let [a, b, ..] = region {
             let start = PairState::new(*a, *b);
-            for c in [params.clearance * cell / 2.0, 0.0] {
+            let shrink = -pair.robots[0].radius.min(pair.robots[1].radius);
+            for c in [params.clearance * cell / 2.0, 0.0, shrink] {
                 if lattice.estimate(&start).is_finite() {
                     break;
                 }
@@ -382,7 +385,7 @@ impl Lattice {
         let da = std::f64::consts::TAU / na as f64;
         let mut probe = *pair;
         for r in &mut probe.robots {
-            r.radius += clearance;
+            r.radius = (r.radius + clearance).max(1e-3);
         }
         let config = |ix: usize, iy: usize, ia: usize| {
             let m = Point::new(lo.x + ix as f64 * cell, lo.y + iy as f64 * cell);
@@ -604,8 +607,13 @@ impl PairHeuristic {
             HeuristicKind::Lattice => true,
             HeuristicKind::Auto => !world.obstacles.is_empty(),
         };
-        let lattice =
-            use_lattice.then(|| Arc::new(Lattice::new(pair, world, goal, region, &params.lattice)));
+        let lattice = use_lattice
+            .then(|| Lattice::new(pair, world, goal, region, &params.lattice))
+            .filter(|l| match region {
+                [a, b, ..] => l.estimate(&PairState::new(*a, *b)).is_finite(),
+                _ => true,
+            })
+            .map(Arc::new);
         PairHeuristic {
             bound,
             lattice,

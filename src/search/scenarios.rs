@@ -54,14 +54,21 @@ pub fn fig8_rotate() -> Instance {
 }
 
 /// The corridor with a ladder of length `ladder`, both robots of speed 1
-/// starting and ending on the middle line (A in front).
+/// starting and ending on the middle line (A in front). The right leg is
+/// `ladder + 150` long (ALG3's study uses 900), so that the goal lies just
+/// past the corner for both robots: the search comparison is about the
+/// corner, not the straight.
 ///
 /// ```
 /// let i = ladder::search::scenarios::corridor(450.0).unwrap();
 /// assert!(i.validate().is_ok());
 /// ```
 pub fn corridor(ladder: f64) -> Result<Instance, crate::model::ModelError> {
-    Corridor::default().instance(
+    Corridor {
+        right_leg: ladder + 150.0,
+        ..Corridor::default()
+    }
+    .instance(
         (Robot::default(), PathChoice::Middle),
         (Robot::default(), PathChoice::Middle),
         &Default::default(),

@@ -1,0 +1,547 @@
+//! The `search-vs-vector` comparison (issue: "search against ALG1-ALG3"):
+//! the paper's vector algorithms and real-time search on the same
+//! scenarios, with finish times against the lower bound and against the
+//! offline plan of the same model, and planning time per move.
+//!
+//! All planners run with expansion budgets, so every outcome is
+//! deterministic; the planning *times* are measured and vary from run to run.
+
+use super::heuristic::PairBound;
+use super::policy::{
+    OfflineParams, OpenLoop, PlannerKind, SearchConfig, SearchPolicy, central_pair, offline_plan,
+};
+use super::scenarios;
+use crate::experiments::{Claim, Tolerance, alg1_pair, fig5_instances};
+use crate::model::Side;
+use crate::policy::{Alg1, Alg1Params, PlanningStats, PlanningSummary, Policy};
+use crate::scenario::Fig2;
+use crate::sim::{Instance, RunSummary, SimConfig, SimError, Trace, simulate};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::sync::Arc;
+
+/// Who drives the pair in one run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Driver {
+    /// ALG1 on both robots (speeds known).
+    Alg1,
+    /// ALG2 on both robots with the given estimates of the partner's speed (A's, B's).
+    Alg2 {
+        /// A's estimate of B's speed and B's estimate of A's.
+        estimates: [f64; 2],
+    },
+    /// Two distributed search robots; `beliefs` are their initial beliefs of the partner's speed.
+    Search {
+        /// The planner.
+        planner: PlannerKind,
+        /// Its budget.
+        budget: u64,
+        /// A's belief of B's speed and B's belief of A's.
+        beliefs: [f64; 2],
+    },
+    /// One planner commanding both robots.
+    Central {
+        /// The planner.
+        planner: PlannerKind,
+        /// Its budget.
+        budget: u64,
+    },
+    /// The offline plan of the model, executed open loop.
+    Offline,
+}
+
+impl Driver {
+    /// A short label, e.g. `LSS-LRTA*(16)`.
+    pub fn label(&self) -> String {
+        let short = |p: PlannerKind| match p {
+            PlannerKind::Lrta => "LRTA*",
+            PlannerKind::Rta => "RTA*",
+            PlannerKind::LssLrta => "LSS-LRTA*",
+            PlannerKind::Rtaa => "RTAA*",
+        };
+        match self {
+            Driver::Alg1 => "ALG1".into(),
+            Driver::Alg2 { .. } => "ALG2".into(),
+            Driver::Search {
+                planner, budget, ..
+            } => format!("{}({budget})", short(*planner)),
+            Driver::Central { planner, budget } => format!("central {}({budget})", short(*planner)),
+            Driver::Offline => "offline wA*".into(),
+        }
+    }
+}
+
+/// One scenario of the comparison.
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// Name, e.g. `fig8` or `corridor-500`.
+    pub name: String,
+    /// The instance.
+    pub instance: Instance,
+    /// The simulator's settings.
+    pub sim: SimConfig,
+    /// The true speeds (A's, B's), for drivers that know them.
+    pub speeds: [f64; 2],
+}
+
+impl Case {
+    fn new(name: impl Into<String>, instance: Instance, step_limit: u64) -> Case {
+        let speeds = [
+            instance.pair.robots[0].max_speed,
+            instance.pair.robots[1].max_speed,
+        ];
+        Case {
+            name: name.into(),
+            instance,
+            sim: SimConfig {
+                step_limit,
+                ..SimConfig::default()
+            },
+            speeds,
+        }
+    }
+
+    /// The admissible lower bound on the finish time from the start.
+    pub fn lower_bound(&self) -> f64 {
+        let i = &self.instance;
+        PairBound::new(
+            &i.pair,
+            &i.world,
+            &i.goal,
+            self.sim.finish_tolerance,
+            5.0,
+            &i.start.pos,
+        )
+        .estimate(&i.start)
+    }
+}
+
+/// The record of one run.
+#[derive(Debug, Clone, Serialize)]
+pub struct Record {
+    /// The scenario.
+    pub scenario: String,
+    /// Who drove.
+    pub driver: String,
+    /// The budget (expansions per move), for search drivers.
+    pub budget: Option<u64>,
+    /// `reached`, `offset`, `collision` or `step-limit`.
+    pub outcome: String,
+    /// The outcome in words.
+    pub detail: String,
+    /// The finish time, if reached.
+    pub finish_time: Option<u64>,
+    /// The admissible lower bound from the start.
+    pub lower_bound: f64,
+    /// finish_time / lower_bound.
+    pub ratio_to_bound: Option<f64>,
+    /// finish_time / the offline plan's length, where both exist.
+    pub ratio_to_offline: Option<f64>,
+    /// The largest offset.
+    pub max_offset: f64,
+    /// Planning statistics over the moves of both robots (search drivers).
+    pub planning: Option<PlanningSummary>,
+}
+
+/// A finished run: its record and trace.
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// The record.
+    pub record: Record,
+    /// The trace.
+    pub trace: Trace,
+}
+
+fn merged(a: Option<&PlanningStats>, b: Option<&PlanningStats>) -> Option<PlanningSummary> {
+    let mut all = PlanningStats::default();
+    let mut any = false;
+    for s in [a, b].into_iter().flatten() {
+        any = true;
+        for (e, ms) in s.expansions().iter().zip(s.millis()) {
+            all.record(*e, *ms);
+        }
+    }
+    any.then(|| all.summary())
+}
+
+/// The offline plan used as the reference: weighted A* (w = 1.5) on the
+/// default model. Plain A* (w = 1) exhausts 400,000 expansions on `fig8`
+/// (the heuristic is nearly flat along the detour), so the reference is
+/// bounded-suboptimal, not the proven optimum of the discretization.
+pub fn offline_params() -> OfflineParams {
+    OfflineParams {
+        weight: 1.5,
+        ..OfflineParams::default()
+    }
+}
+
+/// Runs `driver` on `case`; `offline` is the length of the offline plan, if known.
+pub fn run_case(case: &Case, driver: &Driver, offline: Option<u64>) -> Result<Run, SimError> {
+    let inst = &case.instance;
+    let config = |planner: PlannerKind, budget: u64| SearchConfig {
+        planner,
+        budget,
+        ..SearchConfig::default()
+    };
+    let go = |a: &mut dyn Policy,
+              b: &mut dyn Policy|
+     -> Result<(RunSummary, Trace, Option<PlanningSummary>), SimError> {
+        let (s, t) = simulate(inst, &case.sim, [a, b])?;
+        Ok((s, t, None))
+    };
+    let (summary, trace, planning) = match driver {
+        Driver::Alg1 => {
+            let mut a = Alg1::new(Alg1Params::default(), case.speeds[1]);
+            let mut b = Alg1::new(Alg1Params::default(), case.speeds[0]);
+            go(&mut a, &mut b)?
+        }
+        Driver::Alg2 { estimates } => {
+            let mut a = crate::policy::Alg2::new(Alg1Params::default(), estimates[0]);
+            let mut b = crate::policy::Alg2::new(Alg1Params::default(), estimates[1]);
+            go(&mut a, &mut b)?
+        }
+        Driver::Search {
+            planner,
+            budget,
+            beliefs,
+        } => {
+            let mut a = SearchPolicy::new(config(*planner, *budget), beliefs[0]);
+            let mut b = SearchPolicy::new(config(*planner, *budget), beliefs[1]);
+            let (s, t) = simulate(inst, &case.sim, [&mut a, &mut b])?;
+            let p = merged(a.planning_stats(), b.planning_stats());
+            (s, t, p)
+        }
+        Driver::Central { planner, budget } => {
+            let (mut a, mut b) = central_pair(config(*planner, *budget), case.speeds);
+            let (s, t) = simulate(inst, &case.sim, [&mut a, &mut b])?;
+            // Both handles record the one planning call of each step.
+            let p = a.planning_stats().map(|s| s.summary());
+            (s, t, p)
+        }
+        Driver::Offline => {
+            let plan = offline_plan(inst, &SearchConfig::default(), &offline_params());
+            match plan.actions {
+                Some(actions) => {
+                    let actions = Arc::new(actions);
+                    let mut a = OpenLoop {
+                        actions: actions.clone(),
+                        side: Side::A,
+                    };
+                    let mut b = OpenLoop {
+                        actions,
+                        side: Side::B,
+                    };
+                    let (s, t) = simulate(inst, &case.sim, [&mut a, &mut b])?;
+                    let mut stats = PlanningStats::default();
+                    stats.record(plan.expanded, plan.millis);
+                    (s, t, Some(stats.summary()))
+                }
+                None => {
+                    let mut stats = PlanningStats::default();
+                    stats.record(plan.expanded, plan.millis);
+                    let summary = RunSummary {
+                        outcome: crate::sim::Outcome::StepLimit { t: 0 },
+                        steps: 0,
+                        max_offset: inst.start.offset(inst.pair.ladder_length),
+                        clamps: [0, 0],
+                    };
+                    (summary, Trace::default(), Some(stats.summary()))
+                }
+            }
+        }
+    };
+    let lb = case.lower_bound();
+    let ft = summary.outcome.finish_time();
+    let budget = match driver {
+        Driver::Search { budget, .. } | Driver::Central { budget, .. } => Some(*budget),
+        _ => None,
+    };
+    Ok(Run {
+        record: Record {
+            scenario: case.name.clone(),
+            driver: driver.label(),
+            budget,
+            outcome: summary.outcome.label().into(),
+            detail: summary.outcome.to_string(),
+            finish_time: ft,
+            lower_bound: lb,
+            ratio_to_bound: ft.map(|t| t as f64 / lb),
+            ratio_to_offline: ft.zip(offline).map(|(t, o)| t as f64 / o as f64),
+            max_offset: summary.max_offset,
+            planning,
+        },
+        trace,
+    })
+}
+
+/// The default search driver (distributed LSS-LRTA*, budget 16, true speeds as beliefs).
+pub fn default_search(case: &Case) -> Driver {
+    let d = SearchConfig::default();
+    Driver::Search {
+        planner: d.planner,
+        budget: d.budget,
+        beliefs: [case.speeds[1], case.speeds[0]],
+    }
+}
+
+/// The obstacle scenarios `fig8` and `fig8-rotate`.
+pub fn obstacle_cases() -> Vec<Case> {
+    vec![
+        Case::new("fig8", scenarios::fig8(), 3_000),
+        Case::new("fig8-rotate", scenarios::fig8_rotate(), 3_000),
+    ]
+}
+
+/// The corridor with ladder lengths 400, 410, ..., 520.
+pub fn corridor_cases() -> Result<Vec<Case>, SimError> {
+    (0..=12)
+        .map(|i| {
+            let l = 400.0 + 10.0 * f64::from(i);
+            Ok(Case::new(
+                format!("corridor-{l}"),
+                scenarios::corridor(l)?,
+                6_000,
+            ))
+        })
+        .collect()
+}
+
+/// The obstacle-free Fig. 2 case of Fig. 6 (k = 1/3, alpha = 30, L = 200).
+pub fn fig6_case() -> Result<Case, SimError> {
+    Ok(Case::new(
+        "fig6",
+        Fig2::paper(30.0, 200.0, 1.0 / 3.0).instance()?,
+        3_000,
+    ))
+}
+
+/// Every record of the comparison, and the claims drawn from it.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// Runs on `fig8` and `fig8-rotate` (with traces, for the figures).
+    pub obstacle_runs: Vec<Run>,
+    /// Default search on the corridor lengths (with traces).
+    pub corridor_runs: Vec<Run>,
+    /// The Fig. 6 runs with an unknown partner speed (ALG2 and search).
+    pub fig6_runs: Vec<Run>,
+    /// The Fig. 5 grid: ALG1 and default search on every instance.
+    pub fig5: Vec<Fig5Pair>,
+    /// The claims.
+    pub claims: Vec<Claim>,
+}
+
+/// ALG1 and the default search on one Fig. 5 instance.
+#[derive(Debug, Clone, Serialize)]
+pub struct Fig5Pair {
+    /// L.
+    pub length: f64,
+    /// alpha, degrees.
+    pub alpha_deg: f64,
+    /// k.
+    pub k: f64,
+    /// ALG1's finish time.
+    pub alg1: Option<u64>,
+    /// The default search's finish time.
+    pub search: Option<u64>,
+    /// max(L_A / v_A, L_B / v_B).
+    pub lower_bound: f64,
+    /// Whether the bound is the exact optimum (tan(alpha/2) >= exp(-L/l)).
+    pub bound_exact: bool,
+}
+
+/// The drivers of the obstacle scenarios: ALG1, the three planners at budgets 4, 16, 64,
+/// centralized LSS-LRTA*(16), and the offline plan.
+pub fn obstacle_drivers(case: &Case) -> Vec<Driver> {
+    let mut v = vec![Driver::Alg1];
+    for planner in [PlannerKind::LssLrta, PlannerKind::Rtaa, PlannerKind::Lrta] {
+        for budget in [4, 16, 64] {
+            v.push(Driver::Search {
+                planner,
+                budget,
+                beliefs: [case.speeds[1], case.speeds[0]],
+            });
+        }
+    }
+    v.push(Driver::Central {
+        planner: PlannerKind::LssLrta,
+        budget: 16,
+    });
+    v.push(Driver::Offline);
+    v
+}
+
+fn fig5_pairs() -> Result<Vec<Fig5Pair>, SimError> {
+    fig5_instances()
+        .par_iter()
+        .map(|f| {
+            let case = Case::new("fig5", f.instance()?, 3_000);
+            let (mut a, mut b) = alg1_pair(f, &Alg1Params::default());
+            let alg1 = simulate(&case.instance, &case.sim, [&mut a, &mut b])?
+                .0
+                .outcome
+                .finish_time();
+            let search = run_case(&case, &default_search(&case), None)?
+                .record
+                .finish_time;
+            Ok(Fig5Pair {
+                length: f.length,
+                alpha_deg: f.alpha_deg,
+                k: f.k,
+                alg1,
+                search,
+                lower_bound: f.lower_bound(),
+                bound_exact: f.bound_is_exact(),
+            })
+        })
+        .collect()
+}
+
+/// Mean of finish / bound over the pairs where `pick` gives a time (unreached count as `None`).
+fn mean_ratio(rows: &[Fig5Pair], pick: impl Fn(&Fig5Pair) -> Option<u64>) -> f64 {
+    let v: Vec<f64> = rows
+        .iter()
+        .filter_map(|r| pick(r).map(|t| t as f64 / r.lower_bound))
+        .collect();
+    if v.len() < rows.len() {
+        f64::INFINITY
+    } else {
+        v.iter().sum::<f64>() / v.len() as f64
+    }
+}
+
+/// Runs the whole comparison (in parallel; outcomes do not depend on the thread count).
+pub fn compare() -> Result<Comparison, SimError> {
+    let cases = obstacle_cases();
+    // Offline references first: their lengths enter the other records.
+    let offline: Vec<Run> = cases
+        .par_iter()
+        .map(|c| run_case(c, &Driver::Offline, None))
+        .collect::<Result<_, _>>()?;
+    let jobs: Vec<(usize, Driver)> = cases
+        .iter()
+        .enumerate()
+        .flat_map(|(i, c)| {
+            obstacle_drivers(c)
+                .into_iter()
+                .filter(|d| *d != Driver::Offline)
+                .map(move |d| (i, d))
+        })
+        .collect();
+    let mut obstacle_runs: Vec<Run> = jobs
+        .par_iter()
+        .map(|(i, d)| run_case(&cases[*i], d, offline[*i].record.finish_time))
+        .collect::<Result<_, _>>()?;
+    for mut o in offline {
+        o.record.ratio_to_offline = o.record.finish_time.map(|_| 1.0);
+        obstacle_runs.push(o);
+    }
+    let corridors = corridor_cases()?;
+    let corridor_runs: Vec<Run> = corridors
+        .par_iter()
+        .map(|c| run_case(c, &default_search(c), None))
+        .collect::<Result<_, _>>()?;
+    let f6 = fig6_case()?;
+    let fig6_drivers = [
+        Driver::Alg1,
+        Driver::Alg2 {
+            estimates: [3.0, 1.0 / 9.0],
+        },
+        Driver::Search {
+            planner: PlannerKind::LssLrta,
+            budget: 16,
+            beliefs: [3.0, 1.0 / 9.0],
+        },
+    ];
+    let fig6_runs: Vec<Run> = fig6_drivers
+        .par_iter()
+        .map(|d| run_case(&f6, d, None))
+        .collect::<Result<_, _>>()?;
+    let fig5 = fig5_pairs()?;
+
+    let mut claims = Vec::new();
+    for name in ["fig8", "fig8-rotate"] {
+        let find = |label: &str| {
+            obstacle_runs
+                .iter()
+                .find(|r| r.record.scenario == name && r.record.driver == label)
+        };
+        let search = find("LSS-LRTA*(16)").expect("default search ran");
+        let alg1 = find("ALG1").expect("ALG1 ran");
+        let reached = search.record.finish_time.is_some();
+        let within = search.record.ratio_to_offline.is_some_and(|r| r <= 1.15);
+        claims.push(Claim {
+            id: format!("search.{name}.success"),
+            description: format!(
+                "default distributed LSS-LRTA*(16) reaches the goal on {name} ({}; ALG1: {}), within 15% of the offline plan (ratio {})",
+                search.record.detail,
+                alg1.record.outcome,
+                search.record.ratio_to_offline.map_or("-".into(), |r| format!("{r:.3}"))
+            ),
+            paper: None,
+            measured: f64::from(u8::from(reached)),
+            tolerance: Tolerance::Absolute(0.0),
+            holds: reached && within && alg1.record.outcome == "collision",
+        });
+    }
+    let max_ladder = corridor_runs
+        .iter()
+        .zip(&corridors)
+        .filter(|(r, _)| r.record.finish_time.is_some())
+        .map(|(_, c)| c.instance.pair.ladder_length)
+        .fold(f64::NAN, f64::max);
+    claims.push(Claim {
+        id: "search.corridor.max_ladder".into(),
+        description: "largest ladder (400..520 step 10) the default search carries around the corner (bar: at least 500)".into(),
+        paper: None,
+        measured: max_ladder,
+        tolerance: Tolerance::Absolute(0.0),
+        holds: max_ladder >= 500.0,
+    });
+    let search_ratio = mean_ratio(&fig5, |r| r.search);
+    let alg1_ratio = mean_ratio(&fig5, |r| r.alg1);
+    claims.push(Claim {
+        id: "search.fig5.mean_ratio".into(),
+        description: format!("mean finish time over the lower bound of the default search on the Fig. 5 grid (bar: below ALG1's {alg1_ratio:.4})"),
+        paper: None,
+        measured: search_ratio,
+        tolerance: Tolerance::Absolute(0.0),
+        holds: search_ratio < alg1_ratio,
+    });
+    let at_most = fig5
+        .iter()
+        .filter(|r| matches!((r.search, r.alg1), (Some(s), Some(a)) if s <= a))
+        .count();
+    let share = at_most as f64 / fig5.len() as f64;
+    claims.push(Claim {
+        id: "search.fig5.at_most_alg1".into(),
+        description: format!("share of Fig. 5 instances where the default search finishes no later than ALG1 ({at_most} of {}; bar: 0.9)", fig5.len()),
+        paper: None,
+        measured: share,
+        tolerance: Tolerance::Absolute(0.0),
+        holds: share >= 0.9,
+    });
+    let fig6_search = fig6_runs
+        .iter()
+        .find(|r| r.record.driver.starts_with("LSS"))
+        .expect("search ran");
+    claims.push(Claim {
+        id: "search.fig6.unknown_speed".into(),
+        description: format!(
+            "two search robots with partner speeds off by a factor of 9 finish the Fig. 6 instance ({}; ALG2: {})",
+            fig6_search.record.detail,
+            fig6_runs[1].record.detail
+        ),
+        paper: None,
+        measured: fig6_search.record.finish_time.map_or(f64::NAN, |t| t as f64),
+        tolerance: Tolerance::Absolute(0.0),
+        holds: fig6_search.record.finish_time.is_some(),
+    });
+    Ok(Comparison {
+        obstacle_runs,
+        corridor_runs,
+        fig6_runs,
+        fig5,
+        claims,
+    })
+}
