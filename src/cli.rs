@@ -10,11 +10,13 @@
 use crate::harness;
 use crate::model::{ModelError, require_non_negative, require_positive};
 use crate::policy::PlanningSummary;
+use crate::policy::alg3::RobotType;
 use crate::registry::PolicySpec;
 use crate::render::{MotionFigure, motion_svg};
 use crate::scenario::Fig2;
 use crate::scenario_file::{Scenario, ScenarioError};
 use crate::sim::{Instance, Perturbation, SimConfig, Trace};
+use crate::study::{StudyParams, corner_run};
 use crate::trace_file::SavedRun;
 use clap::{Args, Parser, Subcommand};
 use serde::Serialize;
@@ -91,6 +93,21 @@ pub struct ReproduceArgs {
     /// Print the claims as a JSON array instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Only these parts, comma-separated: `sec3` (ALG1/ALG2), `sec4` (the
+    /// ALG3 study), `search` (search against the vector algorithms; the
+    /// slow part). Default: all.
+    #[arg(long, value_name = "LIST")]
+    pub sections: Option<String>,
+}
+
+/// The instance families of the flag form of `ladder run`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ScenarioName {
+    /// An obstacle-free instance of Fig. 2 (paper Sec. 3): --alpha, --length, --k, --policy.
+    Fig2,
+    /// The corridor with a 90-degree corner (paper Sec. 4), width 200: --front, --rear, --ladder; ALG3.
+    Corridor,
 }
 
 /// Arguments of `ladder run`.
@@ -99,14 +116,29 @@ pub struct RunArgs {
     /// A scenario file (TOML, or JSON by extension) or a built-in name (see
     /// `ladder scenarios`). Without it, the Fig. 2 instance of the flags
     /// --alpha, --length, --k and --ladder is run in free space.
-    #[arg(value_name = "SCENARIO")]
+    #[arg(value_name = "SCENARIO", id = "scenario_file")]
     pub scenario: Option<String>,
+    /// The flag form's instance: fig2 (paper Sec. 3, the default) or
+    /// corridor (paper Sec. 4: an ALG3 pair of the study's robot types).
+    #[arg(
+        long = "scenario",
+        value_enum,
+        conflicts_with = "scenario_file",
+        value_name = "FAMILY"
+    )]
+    pub family: Option<ScenarioName>,
+    /// Corridor: the front robot's type, path-speed-adherence-reaction, e.g. out-high-low-nonlinear.
+    #[arg(long, value_name = "TYPE", conflicts_with = "scenario_file")]
+    pub front: Option<RobotType>,
+    /// Corridor: the rear robot's type, e.g. out-low-low-nonlinear.
+    #[arg(long, value_name = "TYPE", conflicts_with = "scenario_file")]
+    pub rear: Option<RobotType>,
     /// Angle alpha of the ladder with the straight path at the start, degrees in [0, 180].
     #[arg(
         long,
         default_value_t = 30.0,
         allow_negative_numbers = true,
-        conflicts_with = "scenario"
+        conflicts_with = "scenario_file"
     )]
     pub alpha: f64,
     /// Length L of robot A's straight path.
@@ -114,7 +146,7 @@ pub struct RunArgs {
         long,
         default_value_t = 200.0,
         allow_negative_numbers = true,
-        conflicts_with = "scenario"
+        conflicts_with = "scenario_file"
     )]
     pub length: f64,
     /// Speed ratio k = v_B / v_A (robot A has speed 1).
@@ -122,7 +154,7 @@ pub struct RunArgs {
         long,
         default_value_t = 1.0,
         allow_negative_numbers = true,
-        conflicts_with = "scenario"
+        conflicts_with = "scenario_file"
     )]
     pub k: f64,
     /// Ladder length l.
@@ -130,12 +162,12 @@ pub struct RunArgs {
         long,
         default_value_t = 100.0,
         allow_negative_numbers = true,
-        conflicts_with = "scenario"
+        conflicts_with = "scenario_file"
     )]
     pub ladder: f64,
     /// Robot A's policy, NAME[:PARAM=VALUE]...: alg1, alg2[:estimate=K],
-    /// lss-lrta[:budget=N], rtaa[:budget=N], lrta[:depth=N], rta[:depth=N], greedy
-    /// (default: the scenario's, else alg1).
+    /// alg3:TYPE, lss-lrta[:budget=N], rtaa[:budget=N], lrta[:depth=N],
+    /// rta[:depth=N], greedy (default: the scenario's, else alg1).
     #[arg(long, value_name = "NAME[:PARAMS]")]
     pub policy: Option<String>,
     /// Robot B's policy (default: the scenario's partner, else the same as A's).
@@ -208,6 +240,9 @@ pub struct RunConfig {
     pub policies: [PolicySpec; 2],
     /// The simulator's settings.
     pub sim: SimConfig,
+    /// `--scenario corridor`: the front and rear ALG3 robot types and the
+    /// ladder length, run as the Sec. 4 study runs them.
+    pub corridor: Option<([RobotType; 2], f64)>,
 }
 
 fn flag(e: ModelError) -> ModelError {
@@ -256,6 +291,9 @@ impl RunArgs {
     /// assert_eq!(err.to_string(), "--k: expected a finite number > 0, got -2");
     /// ```
     pub fn validate(&self) -> Result<RunConfig, CliError> {
+        if self.family == Some(ScenarioName::Corridor) {
+            return self.validate_corridor();
+        }
         let (scenario, fig2) = match &self.scenario {
             Some(s) => (crate::scenario_file::resolve(s)?, None),
             None => {
@@ -341,6 +379,45 @@ impl RunArgs {
             fig2,
             policies,
             sim,
+            corridor: None,
+        })
+    }
+
+    fn validate_corridor(&self) -> Result<RunConfig, CliError> {
+        let missing = |flag: &str| {
+            CliError::Usage(format!(
+                "--{flag}: expected a robot type like out-high-low-nonlinear with --scenario corridor"
+            ))
+        };
+        let front = self.front.ok_or_else(|| missing("front"))?;
+        let rear = self.rear.ok_or_else(|| missing("rear"))?;
+        require_positive("--ladder", self.ladder)?;
+        let params = StudyParams::default();
+        let step_limit = self.step_limit.unwrap_or(params.step_limit);
+        let (instance, _, sim) = crate::study::corridor_setup(
+            &params.corridor,
+            &params.alg3,
+            front,
+            rear,
+            self.ladder,
+            step_limit,
+        )
+        .map_err(|e| CliError::Usage(format!("--ladder: {e}")))?;
+        let policies = [front, rear].map(|t| {
+            PolicySpec::parse(&format!("alg3:{t}")).expect("a parsed type is a valid alg3 policy")
+        });
+        Ok(RunConfig {
+            scenario: Scenario {
+                name: "corridor".into(),
+                source: PathBuf::from("corridor"),
+                instance,
+                run: Default::default(),
+                finish_region: sim.finish_region,
+            },
+            fig2: None,
+            policies,
+            sim,
+            corridor: Some(([front, rear], self.ladder)),
         })
     }
 }
@@ -360,8 +437,9 @@ pub struct RunReport {
     pub max_offset: f64,
     /// The number of steps simulated.
     pub steps: u64,
-    /// The lower bound max(L_A / v_A, L_B / v_B) of the straight paths.
-    pub lower_bound: f64,
+    /// The lower bound max(L_A / v_A, L_B / v_B) of the straight paths;
+    /// none when the scenario finishes in a region (the corridor).
+    pub lower_bound: Option<f64>,
     /// The workspace-aware bound of the pair (`search::PairBound`), none when
     /// the scenario finishes in a region.
     pub pair_bound: Option<f64>,
@@ -388,6 +466,32 @@ impl RunConfig {
     /// assert_eq!(report.finish_time, Some(204));
     /// ```
     pub fn execute(&self) -> Result<(RunReport, Trace), crate::sim::SimError> {
+        if let Some(([front, rear], ladder)) = self.corridor {
+            let params = StudyParams {
+                step_limit: self.sim.step_limit,
+                ..StudyParams::default()
+            };
+            let run = corner_run(&params, front, rear, ladder)?;
+            let s = &run.summary;
+            return Ok((
+                RunReport {
+                    scenario: self.scenario.name.clone(),
+                    outcome: s.outcome.label(),
+                    detail: s.outcome.to_string(),
+                    finish_time: s.outcome.finish_time(),
+                    max_offset: s.max_offset,
+                    steps: s.steps,
+                    lower_bound: None,
+                    pair_bound: None,
+                    ratio: None,
+                    policies: [format!("ALG3({front})"), format!("ALG3({rear})")],
+                    specs: self.policies.clone().map(|p| p.to_string()),
+                    clamps: s.clamps,
+                    planning: [None, None],
+                },
+                run.trace,
+            ));
+        }
         let mut trace = Trace::default();
         let r = harness::run_pair(&self.scenario, &self.policies, &self.sim, &mut trace)?;
         let ratio = r.ratio();
@@ -424,8 +528,21 @@ impl RunConfig {
     }
 
     /// The SVG picture of a run of this configuration.
-    pub fn svg(&self, report: &RunReport, trace: &Trace) -> String {
-        motion_picture(&self.title(report), &self.scenario.instance, trace)
+    pub fn svg(&self, report: &RunReport, trace: &Trace) -> Result<String, crate::sim::SimError> {
+        if let Some(([front, rear], ladder)) = self.corridor {
+            // The study's picture, with the intended paths.
+            let params = StudyParams {
+                step_limit: self.sim.step_limit,
+                ..StudyParams::default()
+            };
+            let run = corner_run(&params, front, rear, ladder)?;
+            return Ok(crate::reproduce::corner_svg(&run));
+        }
+        Ok(motion_picture(
+            &self.title(report),
+            &self.scenario.instance,
+            trace,
+        ))
     }
 
     /// The saved run, for `--trace`.

@@ -45,8 +45,9 @@ pub struct PairRun {
     pub expansions_per_move: Option<f64>,
     /// Mean planning milliseconds per move over both robots (`None` without search).
     pub ms_per_move: Option<f64>,
-    /// The straight-line bound max(|g_i - s_i| / v_i).
-    pub lower_bound: f64,
+    /// The straight-line bound max(|g_i - s_i| / v_i); `None` for a
+    /// scenario that finishes in a region.
+    pub lower_bound: Option<f64>,
     /// The workspace-aware pair bound ([`PairBound`]); `None` for a
     /// scenario that finishes in a region (the bound is to the goals).
     pub pair_bound: Option<f64>,
@@ -101,9 +102,11 @@ pub fn run_pair(
     }
     let searched = planning.iter().any(Option::is_some);
     let per = |x: f64| (searched && moves > 0).then(|| x / moves as f64);
-    let lower_bound = (0..2)
-        .map(|i| (inst.goal.pos[i] - inst.start.pos[i]).norm() / inst.pair.robots[i].max_speed)
-        .fold(0.0, f64::max);
+    let lower_bound = scn.finish_region.is_none().then(|| {
+        (0..2)
+            .map(|i| (inst.goal.pos[i] - inst.start.pos[i]).norm() / inst.pair.robots[i].max_speed)
+            .fold(0.0, f64::max)
+    });
     let pair_bound = scn.finish_region.is_none().then(|| {
         PairBound::new(
             &inst.pair,
@@ -150,7 +153,7 @@ pub struct Record {
     /// Steps simulated.
     pub steps: u64,
     /// The straight-line bound.
-    pub lower_bound: f64,
+    pub lower_bound: Option<f64>,
     /// The pair bound.
     pub pair_bound: Option<f64>,
     /// Finish time / pair bound.
@@ -450,7 +453,7 @@ impl Results {
                 r.outcome,
                 opt(&r.finish_time),
                 r.steps,
-                r.lower_bound,
+                opt(&r.lower_bound),
                 opt(&r.pair_bound),
                 opt(&r.ratio),
                 r.max_offset,
@@ -816,7 +819,12 @@ pub const SUITES: &[Suite] = &[
             "corridor-460",
             "corridor-490",
         ],
-        policies: &["alg1", "lss-lrta:budget=8", "rtaa:budget=8"],
+        policies: &[
+            "alg1",
+            "alg3:out-high-low-high+alg3:out-low-low-nonlinear",
+            "lss-lrta:budget=8",
+            "rtaa:budget=8",
+        ],
         budgets: &[],
         seeds: 1,
         noise: 0.0,

@@ -35,6 +35,7 @@ pub mod scenario;
 pub mod scenario_file;
 pub mod search;
 pub mod sim;
+pub mod study;
 pub mod trace_file;
 pub mod world;
 

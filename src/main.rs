@@ -33,7 +33,12 @@ fn main() -> ExitCode {
 }
 
 fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
-    let report = ladder::reproduce::reproduce()?;
+    let sections = match &args.sections {
+        Some(list) => ladder::reproduce::Sections::parse(list)
+            .map_err(|e| anyhow::anyhow!("--sections: {e}"))?,
+        None => ladder::reproduce::Sections::ALL,
+    };
+    let report = ladder::reproduce::reproduce_sections(sections)?;
     if let Some(dir) = &args.out {
         let files = report.write_out(dir)?;
         eprintln!("wrote {} files into {}", files.len(), dir.display());
@@ -68,7 +73,7 @@ fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let config = args.validate()?;
     let (report, trace) = config.execute()?;
     if let Some(path) = &args.svg {
-        write(path, &config.svg(&report, &trace))?;
+        write(path, &config.svg(&report, &trace)?)?;
     }
     if let Some(path) = &args.html {
         let html =
@@ -84,9 +89,12 @@ fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
         println!("scenario: {}", report.scenario);
         println!("policies: {} | {}", report.policies[0], report.policies[1]);
         println!("outcome: {}", report.detail);
+        let bound = report
+            .lower_bound
+            .map_or(String::new(), |b| format!(", lower bound: {b:.3}"));
         println!(
-            "steps: {}, max offset: {:.3}, lower bound: {:.3}, clamps: {:?}",
-            report.steps, report.max_offset, report.lower_bound, report.clamps
+            "steps: {}, max offset: {:.3}{bound}, clamps: {:?}",
+            report.steps, report.max_offset, report.clamps
         );
         if let (Some(b), Some(r)) = (report.pair_bound, report.ratio) {
             println!("pair bound: {b:.3}, finish time / bound: {r:.4}");

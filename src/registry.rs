@@ -7,11 +7,20 @@
 //! | `alg2` | `c1`, `c2`, `s`, `estimate` (k* = v_B / v_A, default: the true ratio), `partner_speed` | an estimate (paper Sec. 3.1, Fig. 6) |
 //! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms` | the true speed as its first belief, or `partner_speed` |
 //! | `lrta`, `rta` | `depth` (alias `budget`, default 16), as above | as above |
+//! | `alg3:TYPE` | the robot type `path-speed-adherence-reaction`, e.g. `alg3:out-high-low-nonlinear` | nothing (paper Sec. 4) |
 //! | `greedy` | none | nothing: straight to its goal at full speed, ignoring the ladder (a baseline) |
 //!
 //! ALG2's `estimate` is the speed ratio k* both robots assume, as in the
 //! paper: robot A believes `v_B = k* v_A`, robot B believes `v_A = v_B / k*`,
 //! each from its own speed. `partner_speed` sets the belief directly.
+//!
+//! ALG3 follows an intended path: in the corridor of paper Sec. 4 (a
+//! scenario whose walls are those of [`Corridor::default`], such as
+//! `corridor-460`) the path of its type (`in`, `middle`, `out`); elsewhere
+//! the straight segment from the robot's start to its goal. Its adherence and
+//! reaction come from the type; its speed class does not apply here, since
+//! the scenario gives the robots' speeds (`ladder run --scenario corridor
+//! --front TYPE --rear TYPE` runs the Sec. 4 study's robots, speeds included).
 //!
 //! Adding a policy is one arm in [`PolicySpec::parse`] (its parameters) and
 //! one in [`PolicySpec::build`].
@@ -27,13 +36,24 @@
 //! assert!(err.to_string().contains("unknown policy `dijkstra`"));
 //! ```
 
+use crate::corridor::Corridor;
 use crate::model::{Side, Vector};
-use crate::policy::{Alg1, Alg1Params, Alg2, Observation, Policy};
+use crate::policy::spline::Polyline;
+use crate::policy::{Alg1, Alg1Params, Alg2, Alg3, Alg3Params, Observation, Policy, RobotType};
 use crate::search::{PlannerKind, SearchConfig, SearchPolicy};
 use crate::sim::Instance;
 
 /// The policy names [`PolicySpec::parse`] knows, for messages and `--help`.
-pub const NAMES: &[&str] = &["alg1", "alg2", "lss-lrta", "rtaa", "lrta", "rta", "greedy"];
+pub const NAMES: &[&str] = &[
+    "alg1",
+    "alg2",
+    "alg3:TYPE",
+    "lss-lrta",
+    "rtaa",
+    "lrta",
+    "rta",
+    "greedy",
+];
 
 /// A policy string that does not parse.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -57,6 +77,7 @@ enum Kind {
         config: SearchConfig,
         partner_speed: Option<f64>,
     },
+    Alg3(RobotType),
     Greedy,
 }
 
@@ -169,6 +190,23 @@ impl PolicySpec {
             spec: text,
             pairs: Vec::new(),
         };
+        if name == "alg3" {
+            let ty = match (parts.next(), parts.next()) {
+                (Some(t), None) => t
+                    .trim()
+                    .parse::<RobotType>()
+                    .map_err(|e| params.err(e.to_string()))?,
+                _ => {
+                    return Err(params.err(
+                        "expected alg3:TYPE with TYPE = path-speed-adherence-reaction, e.g. alg3:out-high-low-nonlinear".into(),
+                    ));
+                }
+            };
+            return Ok(PolicySpec {
+                text: text.trim().to_string(),
+                kind: Kind::Alg3(ty),
+            });
+        }
         for p in parts {
             let Some((k, v)) = p.split_once('=') else {
                 return Err(params.err(format!("parameter `{p}`: expected KEY=VALUE")));
@@ -318,9 +356,36 @@ impl PolicySpec {
                 config.clone(),
                 partner_speed.unwrap_or(partner),
             )),
+            Kind::Alg3(ty) => {
+                let params = Alg3Params::default();
+                if let Some(corridor) = corridor_of(&instance.world) {
+                    Box::new(Alg3::for_corridor(*ty, &corridor, &params))
+                } else {
+                    let i = side.index();
+                    let path = Polyline::new(vec![instance.start.pos[i], instance.goal.pos[i]]);
+                    Box::new(Alg3::new(*ty, path, params))
+                }
+            }
             Kind::Greedy => Box::new(Greedy),
         }
     }
+}
+
+/// The corridor whose walls `world` has: [`Corridor::default`] with any
+/// length of the right leg (the search comparison shortens it).
+fn corridor_of(world: &crate::world::World) -> Option<Corridor> {
+    let d = Corridor::default();
+    let cap = world.obstacles.get(4)?;
+    let right = cap
+        .vertices()
+        .iter()
+        .map(|p| p.x)
+        .fold(f64::INFINITY, f64::min);
+    let c = Corridor {
+        right_leg: right - d.width,
+        ..d
+    };
+    (c.right_leg > 0.0 && c.world().obstacles == world.obstacles).then_some(c)
 }
 
 /// Drives straight to its goal at full speed and ignores the ladder: the
@@ -366,8 +431,11 @@ mod tests {
     #[test]
     fn every_listed_name_parses() {
         for n in NAMES {
-            assert!(PolicySpec::parse(n).is_ok(), "{n}");
+            let n = n.replace("TYPE", "out-high-low-nonlinear");
+            assert!(PolicySpec::parse(&n).is_ok(), "{n}");
         }
+        assert!(PolicySpec::parse("alg3").is_err());
+        assert!(PolicySpec::parse("alg3:out-fast-low-high").is_err());
         assert!(PolicySpec::parse("alg1:c9=1").is_err());
         assert!(PolicySpec::parse("lrta:depth=0").is_err());
         assert!(PolicySpec::parse("greedy:x=1").is_err());

@@ -646,8 +646,8 @@ pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
 }
 
 /// The corridor of paper Sec. 4 with ladder length `l` (`corridor-L` on the
-/// command line): [`crate::search::scenarios::corridor`], finishing once
-/// both robots are past the corner. `corridor-460.toml` is the same for 460.
+/// command line): [`crate::search::scenarios::corridor`], whose goals lie
+/// just past the corner. `corridor-460.toml` is the same for 460.
 ///
 /// ```
 /// let s = ladder::scenario_file::corridor(430.0).unwrap();
@@ -680,7 +680,7 @@ pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {
             step_limit: Some(4000),
             ..RunDefaults::default()
         },
-        finish_region: Some(crate::corridor::Corridor::default().past_corner()),
+        finish_region: None,
     })
 }
 

@@ -39,9 +39,14 @@ fn corridor_file_equals_the_corridor_builder() {
         s.instance,
         ladder::search::scenarios::corridor(460.0).unwrap()
     );
+    assert_eq!(s.finish_region, None);
+    let generated = ladder::scenario_file::resolve("corridor-460").unwrap();
+    assert_eq!(generated.name, "corridor-460");
+    assert_eq!(generated.instance, s.instance);
+    let other = ladder::scenario_file::resolve("corridor-430").unwrap();
     assert_eq!(
-        s.finish_region,
-        Some(ladder::corridor::Corridor::default().past_corner())
+        other.instance,
+        ladder::search::scenarios::corridor(430.0).unwrap()
     );
 }
 

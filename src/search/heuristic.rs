@@ -276,7 +276,9 @@ impl PairBound {
 /// neighbour to be free as well; and the direction bins must be fine
 /// enough that the ladder's tips move at most a cell from one bin to the
 /// next. If the start cannot be connected to the goal with the clearance,
-/// the clearance is halved, then dropped, before the lattice is used.
+/// the clearance is halved, then dropped, then the robots are shrunk to
+/// points (the ladder alone must be free), before the lattice is used; if
+/// even that fails, the estimate is the admissible bound alone.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LatticeParams {
     /// Cell size of the midpoint lattice; `None` picks `max(10, l / 25)` (default: `None`).
@@ -349,7 +351,8 @@ impl Lattice {
         );
         if let [a, b, ..] = region {
             let start = PairState::new(*a, *b);
-            for c in [params.clearance * cell / 2.0, 0.0] {
+            let shrink = -pair.robots[0].radius.min(pair.robots[1].radius);
+            for c in [params.clearance * cell / 2.0, 0.0, shrink] {
                 if lattice.estimate(&start).is_finite() {
                     break;
                 }
@@ -382,7 +385,7 @@ impl Lattice {
         let da = std::f64::consts::TAU / na as f64;
         let mut probe = *pair;
         for r in &mut probe.robots {
-            r.radius += clearance;
+            r.radius = (r.radius + clearance).max(1e-3);
         }
         let config = |ix: usize, iy: usize, ia: usize| {
             let m = Point::new(lo.x + ix as f64 * cell, lo.y + iy as f64 * cell);
@@ -540,8 +543,16 @@ pub struct HeuristicParams {
     /// Which estimate (default: `Auto`).
     pub kind: HeuristicKind,
     /// Weight of the tie-break term `sum(parts) - max(parts)` added to the
-    /// estimate (default: `0.01`; `0` keeps [`PairBound`] admissible).
+    /// estimate (default: `0.001`; `0` keeps [`PairBound`] admissible).
     pub tie_break: f64,
+    /// Factor on the rotation bound inside the estimate (default: `2.5`;
+    /// `1` is admissible). The rotation bound assumes both robots turn the
+    /// ladder at full speed while it also translates; real motions turn
+    /// slower, and a search that learns this only at the goal pays for it in
+    /// long detours. The default was calibrated on the Fig. 5 grid
+    /// (`docs/search.md`): 1 gives 160 of 190 instances at or below ALG1's
+    /// finish time, 2 gives 174, 2.5 gives 182, 3 gives 178.
+    pub rotation_gain: f64,
     /// Cell size of the per-robot and midpoint fields (default: `5`).
     pub field_cell: f64,
     /// The lattice, when used.
@@ -552,7 +563,8 @@ impl Default for HeuristicParams {
     fn default() -> Self {
         HeuristicParams {
             kind: HeuristicKind::Auto,
-            tie_break: 0.01,
+            tie_break: 0.001,
+            rotation_gain: 2.5,
             field_cell: 5.0,
             lattice: LatticeParams::default(),
         }
@@ -568,6 +580,8 @@ pub struct PairHeuristic {
     pub lattice: Option<Arc<Lattice>>,
     /// The tie-break weight.
     pub tie_break: f64,
+    /// The factor on the rotation bound.
+    pub rotation_gain: f64,
 }
 
 impl PairHeuristic {
@@ -593,19 +607,26 @@ impl PairHeuristic {
             HeuristicKind::Lattice => true,
             HeuristicKind::Auto => !world.obstacles.is_empty(),
         };
-        let lattice =
-            use_lattice.then(|| Arc::new(Lattice::new(pair, world, goal, region, &params.lattice)));
+        let lattice = use_lattice
+            .then(|| Lattice::new(pair, world, goal, region, &params.lattice))
+            .filter(|l| match region {
+                [a, b, ..] => l.estimate(&PairState::new(*a, *b)).is_finite(),
+                _ => true,
+            })
+            .map(Arc::new);
         PairHeuristic {
             bound,
             lattice,
             tie_break: params.tie_break,
+            rotation_gain: params.rotation_gain,
         }
     }
 }
 
 impl planners::Heuristic<PairState> for PairHeuristic {
     fn estimate(&self, s: &PairState) -> f64 {
-        let parts = self.bound.parts(s);
+        let mut parts = self.bound.parts(s);
+        parts.rotation *= self.rotation_gain;
         let mut h = parts.max();
         if let Some(l) = &self.lattice {
             h = h.max(l.estimate(s));
