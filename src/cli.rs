@@ -307,6 +307,7 @@ impl RunArgs {
                 let instance = f.instance().map_err(flag)?;
                 let scn = Scenario {
                     name: "fig2".into(),
+                    description: None,
                     source: PathBuf::from("fig2"),
                     instance,
                     run: Default::default(),
@@ -409,6 +410,7 @@ impl RunArgs {
         Ok(RunConfig {
             scenario: Scenario {
                 name: "corridor".into(),
+                description: None,
                 source: PathBuf::from("corridor"),
                 instance,
                 run: Default::default(),

@@ -201,6 +201,7 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
             .map(|s| {
                 serde_json::json!({
                     "name": s.name,
+                    "description": s.description,
                     "ladder": s.instance.pair.ladder_length,
                     "obstacles": s.instance.world.obstacles.len(),
                     "policy": s.run.policy,
@@ -219,15 +220,7 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
     }
     println!("scenarios (use the name, or scenarios/NAME.toml):");
     for s in &list {
-        let desc = ladder::scenario_file::BUILTIN
-            .iter()
-            .find(|(n, _)| *n == s.name)
-            .and_then(|(_, t)| {
-                t.lines()
-                    .find_map(|l| l.strip_prefix("description = "))
-                    .map(|d| d.trim_matches('"').to_string())
-            })
-            .unwrap_or_default();
+        let desc = s.description.as_deref().unwrap_or_default();
         println!(
             "  {:<16} l = {:<5} {:>3} obstacles  {desc}",
             s.name,

@@ -441,4 +441,13 @@ mod tests {
         assert!(PolicySpec::parse("greedy:x=1").is_err());
         assert!(PolicySpec::parse("alg1:c1").is_err());
     }
+
+    #[test]
+    fn alg3_finds_the_corridor_of_any_right_leg() {
+        let long = crate::corridor::Corridor::default();
+        assert_eq!(corridor_of(&long.world()), Some(long));
+        let short = crate::search::scenarios::corridor(460.0).unwrap();
+        assert_eq!(corridor_of(&short.world).map(|c| c.right_leg), Some(610.0));
+        assert_eq!(corridor_of(&crate::search::scenarios::fig8().world), None);
+    }
 }

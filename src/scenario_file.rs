@@ -260,7 +260,9 @@ pub struct ScenarioSpec {
 pub struct Scenario {
     /// Its name.
     pub name: String,
-    /// Where it came from (a path, or `builtin:NAME`), for messages.
+    /// One line on what it shows.
+    pub description: Option<String>,
+    /// Where it came from (a path, or the built-in's path), for messages.
     pub source: PathBuf,
     /// The instance.
     pub instance: Instance,
@@ -432,9 +434,13 @@ impl ScenarioSpec {
             for (x0, x1, y0, y1) in grid_rectangles(&grid) {
                 let lo = Point::new(origin.x + x0 as f64 * c, origin.y + (h - y1) as f64 * c);
                 let hi = Point::new(origin.x + x1 as f64 * c, origin.y + (h - y0) as f64 * c);
-                world
-                    .obstacles
-                    .push(Obstacle::rectangle(lo, hi).expect("a cell run has positive size"));
+                let cell = Obstacle::rectangle(lo, hi).ok_or_else(|| {
+                    field(
+                        "workspace.map.cell",
+                        format!("expected a cell size that gives cells of positive area, got {c}"),
+                    )
+                })?;
+                world.obstacles.push(cell);
             }
             world.bounds = Bounds::new(
                 origin,
@@ -451,8 +457,11 @@ impl ScenarioSpec {
             let name = format!("workspace.obstacles[{i}]");
             let obstacle = match o {
                 ObstacleSpec::Rectangle(b) => {
-                    let b = boxed(&format!("{name}.rectangle"), *b)?;
-                    Obstacle::rectangle(b.min, b.max).expect("checked bounds")
+                    let name = format!("{name}.rectangle");
+                    let b = boxed(&name, *b)?;
+                    Obstacle::rectangle(b.min, b.max).ok_or_else(|| {
+                        field(&name, "expected a rectangle of positive area".into())
+                    })?
                 }
                 ObstacleSpec::Circle(c) => {
                     let centre = finite(&format!("{name}.circle.center"), c.center)?;
@@ -465,7 +474,12 @@ impl ScenarioSpec {
                             format!("expected an integer in [3, 1024], got {n}"),
                         ));
                     }
-                    circle_polygon(centre, c.radius, n)
+                    circle_polygon(centre, c.radius, n).ok_or_else(|| {
+                        field(
+                            &format!("{name}.circle"),
+                            "expected a circle of positive area".into(),
+                        )
+                    })?
                 }
                 ObstacleSpec::Polygon(pts) => {
                     let name = format!("{name}.polygon");
@@ -550,6 +564,7 @@ impl ScenarioSpec {
         });
         Ok(Scenario {
             name,
+            description: self.description,
             source: file.to_path_buf(),
             instance,
             run: self.run,
@@ -566,7 +581,7 @@ fn side_key(side: Side) -> &'static str {
 }
 
 /// The regular `n`-gon circumscribing the circle (edges tangent to it).
-fn circle_polygon(centre: Point, radius: f64, n: usize) -> Obstacle {
+fn circle_polygon(centre: Point, radius: f64, n: usize) -> Option<Obstacle> {
     let r = radius / (std::f64::consts::PI / n as f64).cos();
     let pts: Vec<Point> = (0..n)
         .map(|i| {
@@ -574,7 +589,7 @@ fn circle_polygon(centre: Point, radius: f64, n: usize) -> Obstacle {
             Point::new(centre.x + r * a.cos(), centre.y + r * a.sin())
         })
         .collect();
-    Obstacle::convex_hull(&pts).expect("a regular polygon has area")
+    Obstacle::convex_hull(&pts)
 }
 
 /// Parses and validates a scenario from its text; `file` is used for
@@ -673,6 +688,9 @@ pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {
         })?;
     Ok(Scenario {
         name: name.clone(),
+        description: Some(format!(
+            "Paper Sec. 4: the corridor's corner, ladder {l} (the search comparison's corridor)"
+        )),
         source: PathBuf::from(name),
         instance,
         run: RunDefaults {
@@ -729,7 +747,7 @@ mod tests {
 
     #[test]
     fn a_circle_polygon_contains_the_circle() {
-        let o = circle_polygon(Point::new(1.0, 2.0), 5.0, 8);
+        let o = circle_polygon(Point::new(1.0, 2.0), 5.0, 8).unwrap();
         let w = World::with_obstacles(vec![o]);
         let near = w.nearest_to_disk(Point::new(1.0, 2.0 + 5.0 + 1e-9), 0.0, 1.0);
         assert!(near.is_some_and(|p| p.distance <= 0.0));

@@ -135,9 +135,29 @@ impl Obstacle {
     /// let tri = Obstacle::convex_hull(&[Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(0.0, 1.0)]);
     /// assert_eq!(tri.unwrap().vertices().len(), 3);
     /// assert!(Obstacle::convex_hull(&[Point::new(0.0, 0.0), Point::new(1.0, 1.0)]).is_none());
+    /// // Too small or too flat to be a wall (parry's hull would panic on these).
+    /// assert!(Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(1e-320, 1e-320)).is_none());
+    /// assert!(Obstacle::convex_hull(&[Point::new(0.0, 0.0), Point::new(1.0, 1.0), Point::new(2.0, 2.0 + 1e-13)]).is_none());
     /// ```
     pub fn convex_hull(points: &[Point]) -> Option<Obstacle> {
         if !points.iter().all(|p| p.x.is_finite() && p.y.is_finite()) {
+            return None;
+        }
+        // parry's hull panics (index out of bounds) on nearly flat or tiny
+        // inputs, e.g. a rectangle of side 1e-320: require a spread that is
+        // clearly two-dimensional first.
+        let p0 = *points.first()?;
+        let far = points.iter().max_by(|a, b| {
+            (**a - p0)
+                .norm_squared()
+                .total_cmp(&(**b - p0).norm_squared())
+        })?;
+        let axis = far - p0;
+        let spread = points
+            .iter()
+            .map(|p| (axis.x * (p.y - p0.y) - axis.y * (p.x - p0.x)).abs())
+            .fold(0.0, f64::max);
+        if !(axis.norm_squared() > 1e-18 && spread > 1e-9 * axis.norm_squared()) {
             return None;
         }
         let shape = ConvexPolygon::from_convex_hull(points)?;

@@ -473,3 +473,26 @@ fn every_command_has_help_with_examples() {
         );
     }
 }
+
+#[test]
+fn alg3_runs_from_the_registry_in_a_corridor_scenario() {
+    let (code, out, err) = ladder(&[
+        "run",
+        "corridor-460",
+        "--policy",
+        "alg3:out-high-low-high",
+        "--partner",
+        "alg3:out-low-low-nonlinear",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(
+        v["policies"][0].as_str().unwrap().starts_with("ALG3"),
+        "{v}"
+    );
+    assert!(v["planning"][0].is_null());
+    let (code, _, err) = ladder(&["run", "fig8", "--policy", "alg3:out-fast-low-high"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("speed `fast`: expected high or low"), "{err}");
+}
