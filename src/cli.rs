@@ -645,8 +645,7 @@ impl BenchArgs {
             if let Some(s) = harness::SUITES.iter().find(|s| s.name == item) {
                 suite = suite.or(Some(s));
                 for n in s.scenarios {
-                    scenarios
-                        .push(crate::scenario_file::builtin(n).expect("suites name built-ins")?);
+                    scenarios.push(crate::scenario_file::resolve(n)?);
                 }
             } else {
                 scenarios.push(crate::scenario_file::resolve(item)?);

@@ -538,41 +538,36 @@ impl Results {
     /// The plots: (file name, SVG).
     pub fn plots(&self) -> Vec<(String, String)> {
         let mut plots = Vec::new();
-        // Series per (scenario, pair without budget) over the budget.
-        let mut by_budget: BTreeMap<String, Vec<(f64, f64, f64)>> = BTreeMap::new();
-        for ((scn, a, b, budget), idx) in self.groups() {
-            let Some(budget) = budget else { continue };
-            let name = format!("{scn}: {}+{}", strip_budget(&a), strip_budget(&b));
-            let fin: Vec<f64> = idx
-                .iter()
-                .filter_map(|&i| self.records[i].finish_time.map(|t| t as f64))
-                .collect();
-            let ms: Vec<f64> = idx
-                .iter()
-                .filter_map(|&i| self.timings[i].ms_per_move)
-                .collect();
-            let mean = |v: &[f64]| {
-                if v.is_empty() {
-                    f64::NAN
-                } else {
-                    v.iter().sum::<f64>() / v.len() as f64
-                }
-            };
-            by_budget
-                .entry(name)
+        // One series per policy pair (budget stripped), averaged over the
+        // scenarios: the finish time relative to each scenario's pair bound,
+        // and the planning time per move.
+        let pair_name = |a: &str, b: &str| {
+            let (a, b) = (strip_budget(a), strip_budget(b));
+            if a == b { a } else { format!("{a}+{b}") }
+        };
+        let mut by_budget: BTreeMap<String, BTreeMap<u64, RatiosAndTimes>> = BTreeMap::new();
+        for (r, t) in self.records.iter().zip(&self.timings) {
+            let Some(budget) = r.budget else { continue };
+            let e = by_budget
+                .entry(pair_name(&r.policy_a, &r.policy_b))
                 .or_default()
-                .push((budget as f64, mean(&fin), mean(&ms)));
+                .entry(budget)
+                .or_default();
+            e.0.extend(r.ratio);
+            e.1.extend(t.ms_per_move);
         }
         if !by_budget.is_empty() {
+            let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
             let series = |k: usize| -> Vec<Series> {
                 by_budget
                     .iter()
-                    .map(|(n, v)| Series {
+                    .map(|(n, m)| Series {
                         name: n.clone(),
-                        points: v
+                        points: m
                             .iter()
-                            .map(|p| (p.0, if k == 0 { p.1 } else { p.2 }))
-                            .filter(|p| p.1.is_finite())
+                            .filter_map(|(b, (ratio, ms))| {
+                                mean(if k == 0 { ratio } else { ms }).map(|y| (*b as f64, y))
+                            })
                             .collect(),
                     })
                     .collect()
@@ -580,18 +575,20 @@ impl Results {
             plots.push((
                 "finish_time_vs_budget.svg".into(),
                 line_chart_svg(&LineChart {
-                    title: "Finish time against the search budget (reached runs)".into(),
+                    title:
+                        "Finish time against the search budget (reached runs, mean over scenarios)"
+                            .into(),
                     x_label: "budget (expansions per move)".into(),
-                    y_label: "mean finish time".into(),
+                    y_label: "finish time / pair bound".into(),
                     series: series(0),
                 }),
             ));
             plots.push((
                 "planning_ms_vs_budget.svg".into(),
                 line_chart_svg(&LineChart {
-                    title: "Planning time per move against the budget".into(),
+                    title: "Planning time per move against the budget (mean over runs)".into(),
                     x_label: "budget (expansions per move)".into(),
-                    y_label: "mean ms per move".into(),
+                    y_label: "ms per move".into(),
                     series: series(1),
                 }),
             ));
@@ -599,7 +596,11 @@ impl Results {
         // Success rate against ladder length, one series per policy pair and budget.
         let mut by_ladder: BTreeMap<String, BTreeMap<u64, (usize, usize)>> = BTreeMap::new();
         for r in &self.records {
-            let name = format!("{}+{}", r.policy_a, r.policy_b);
+            let name = if r.policy_a == r.policy_b {
+                r.policy_a.clone()
+            } else {
+                format!("{}+{}", r.policy_a, r.policy_b)
+            };
             let e = by_ladder
                 .entry(name)
                 .or_default()
@@ -766,6 +767,9 @@ impl Results {
         })
     }
 }
+
+/// Per budget: the ratios of reached runs and the planning times per move.
+type RatiosAndTimes = (Vec<f64>, Vec<f64>);
 
 fn strip_budget(spec: &str) -> String {
     spec.split(':')

@@ -280,6 +280,13 @@ pub struct LineChart {
     pub series: Vec<Series>,
 }
 
+/// A tick's label without the floating-point noise of its computation
+/// (`1.2000000000000002` is drawn as `1.2`).
+fn tick_label(t: f64) -> String {
+    let r = (t * 1e9).round() / 1e9;
+    format!("{}", if r == 0.0 { 0.0 } else { r })
+}
+
 fn nice_ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
     let span = (hi - lo).max(1e-9);
     let raw = span / target.max(1) as f64;
@@ -387,7 +394,7 @@ pub fn line_chart_svg(chart: &LineChart) -> String {
                     .set("y2", h - bottom + 4.0)
                     .set("stroke", "black"),
             )
-            .add(text(&format!("{t}"), px(t), h - bottom + 16.0, "middle"));
+            .add(text(&tick_label(t), px(t), h - bottom + 16.0, "middle"));
     }
     for t in nice_ticks(y0, y1, 6) {
         doc = doc
@@ -407,7 +414,7 @@ pub fn line_chart_svg(chart: &LineChart) -> String {
                     .set("y2", py(t))
                     .set("stroke", "#eee"),
             )
-            .add(text(&format!("{t}"), left - 6.0, py(t) + 4.0, "end"));
+            .add(text(&tick_label(t), left - 6.0, py(t) + 4.0, "end"));
     }
     for (i, s) in chart.series.iter().enumerate() {
         let colour = SERIES_COLOURS[i % SERIES_COLOURS.len()];
@@ -450,4 +457,32 @@ pub fn line_chart_svg(chart: &LineChart) -> String {
             ));
     }
     doc.to_string()
+}
+
+#[cfg(test)]
+mod tick_tests {
+    use super::*;
+
+    /// Regression: tick labels were printed raw, e.g. `1.5999999999999999`.
+    #[test]
+    fn tick_labels_carry_no_floating_point_noise() {
+        let c = LineChart {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: vec![Series {
+                name: "s".into(),
+                points: vec![(8.0, 0.79), (32.0, 1.63)],
+            }],
+        };
+        let svg = line_chart_svg(&c);
+        for label in svg.split("</text>").filter_map(|t| t.rsplit('>').next()) {
+            assert!(
+                !label.contains("0000") && !label.contains("9999"),
+                "{label}"
+            );
+        }
+        assert_eq!(tick_label(0.1 + 0.2), "0.3");
+        assert_eq!(tick_label(-0.0), "0");
+    }
 }

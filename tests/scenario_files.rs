@@ -83,3 +83,25 @@ fn map_scenarios_turn_cells_into_few_rectangles() {
     let b = s.instance.world.bounds.unwrap();
     assert_eq!((b.max.x, b.max.y), (650.0, 810.0));
 }
+
+#[test]
+fn every_suite_names_scenarios_and_policies_that_resolve() {
+    for suite in ladder::harness::SUITES {
+        for n in suite.scenarios {
+            ladder::scenario_file::resolve(n).unwrap_or_else(|e| panic!("{}: {e}", suite.name));
+        }
+        for p in suite.policies {
+            ladder::harness::parse_pair(p).unwrap_or_else(|e| panic!("{}: {e}", suite.name));
+        }
+    }
+}
+
+#[test]
+fn a_json_scenario_equals_its_toml() {
+    let toml = std::fs::read_to_string(builtin_dir().join("fig8.toml")).unwrap();
+    let spec = ladder::scenario_file::parse_spec(&toml, std::path::Path::new("fig8.toml")).unwrap();
+    let json = serde_json::to_string_pretty(&spec).unwrap();
+    let from_json =
+        ladder::scenario_file::parse_scenario(&json, std::path::Path::new("fig8.json")).unwrap();
+    assert_eq!(from_json.instance, ladder::search::scenarios::fig8());
+}
