@@ -225,7 +225,12 @@ impl Report {
                 );
             }
         }
-        if self.search.is_some() {
+        if let Some(search) = &self.search {
+            let (n, alg1, srch) = crate::search::compare::steps_above_exact(&search.fig5);
+            let _ = writeln!(
+                s,
+                "\nFig. 5 grid, where the lower bound is the exact optimum ({n} instances): ALG1 {alg1:.2} steps above it on average, the default search {srch:.2}"
+            );
             let _ = writeln!(
                 s,
                 "\nSearch against the vector algorithms (planning time per move over both robots, ms; expansions per move):"

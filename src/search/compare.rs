@@ -397,6 +397,31 @@ fn fig5_pairs() -> Result<Vec<Fig5Pair>, SimError> {
         .collect()
 }
 
+/// On the instances where the lower bound is the exact optimum: their number
+/// and the mean number of steps ALG1 and the default search finish above it.
+///
+/// ```
+/// use ladder::search::compare::{Fig5Pair, steps_above_exact};
+/// let row = Fig5Pair { length: 200.0, alpha_deg: 90.0, k: 1.0, alg1: Some(201), search: Some(200),
+///     lower_bound: 200.0, bound_exact: true };
+/// assert_eq!(steps_above_exact(&[row]), (1, 1.0, 0.0));
+/// ```
+pub fn steps_above_exact(rows: &[Fig5Pair]) -> (usize, f64, f64) {
+    let exact: Vec<&Fig5Pair> = rows.iter().filter(|r| r.bound_exact).collect();
+    let mean = |pick: &dyn Fn(&Fig5Pair) -> Option<u64>| {
+        let v: Vec<f64> = exact
+            .iter()
+            .filter_map(|r| pick(r).map(|t| t as f64 - r.lower_bound))
+            .collect();
+        if v.is_empty() {
+            f64::NAN
+        } else {
+            v.iter().sum::<f64>() / v.len() as f64
+        }
+    };
+    (exact.len(), mean(&|r| r.alg1), mean(&|r| r.search))
+}
+
 /// Mean of finish / bound over the pairs where `pick` gives a time (unreached count as `None`).
 fn mean_ratio(rows: &[Fig5Pair], pick: impl Fn(&Fig5Pair) -> Option<u64>) -> f64 {
     let v: Vec<f64> = rows
