@@ -816,19 +816,14 @@ pub const SUITES: &[Suite] = &[
     },
     Suite {
         name: "corridor",
-        about: "paper Sec. 4: the corner of the corridor for ladder lengths 400 to 490 (slow: several minutes)",
+        about: "paper Sec. 4: the corner of the corridor for ladder lengths 400 to 490 (slow: about a minute)",
         scenarios: &[
             "corridor-400",
             "corridor-430",
             "corridor-460",
             "corridor-490",
         ],
-        policies: &[
-            "alg1",
-            "alg3:out-high-low-high+alg3:out-low-low-nonlinear",
-            "lss-lrta:budget=8",
-            "rtaa:budget=8",
-        ],
+        policies: &["alg1", "lss-lrta:budget=8", "rtaa:budget=8"],
         budgets: &[],
         seeds: 1,
         noise: 0.0,

@@ -21,6 +21,9 @@
 //! reaction come from the type; its speed class does not apply here, since
 //! the scenario gives the robots' speeds (`ladder run --scenario corridor
 //! --front TYPE --rear TYPE` runs the Sec. 4 study's robots, speeds included).
+//! In the search comparison's corridors (`corridor-L`, goals just before the
+//! right cap, no finish region) ALG3 follows its path to the end of the leg
+//! and touches the cap: use the study's form for ALG3 in the corridor.
 //!
 //! Adding a policy is one arm in [`PolicySpec::parse`] (its parameters) and
 //! one in [`PolicySpec::build`].
