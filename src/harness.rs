@@ -129,6 +129,9 @@ pub fn run_pair(
     })
 }
 
+/// Policy A, policy B and budget: one configuration of a sweep.
+type PairKey = (String, String, Option<u64>);
+
 /// One record of a sweep: everything deterministic about a run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Record {
@@ -532,6 +535,57 @@ impl Results {
                 f(mean(&ms), 3),
             ));
         }
+        out.push_str(&self.largest_corridor_md());
+        out
+    }
+
+    /// For sweeps over `corridor-L` scenarios: the largest ladder length each
+    /// policy pair and budget carried around the corner (every seed reached),
+    /// as a Markdown table; empty without corridor scenarios.
+    pub fn largest_corridor_md(&self) -> String {
+        let mut best: BTreeMap<PairKey, (f64, usize, usize)> = BTreeMap::new();
+        let mut by_run: BTreeMap<(PairKey, String), (f64, bool)> = BTreeMap::new();
+        for r in &self.records {
+            if !r.scenario.starts_with("corridor-") {
+                continue;
+            }
+            let e = by_run
+                .entry((
+                    (r.policy_a.clone(), r.policy_b.clone(), r.budget),
+                    r.scenario.clone(),
+                ))
+                .or_insert((r.ladder, true));
+            e.1 &= r.finish_time.is_some();
+        }
+        if by_run.is_empty() {
+            return String::new();
+        }
+        for ((key, _), (ladder, ok)) in by_run {
+            let e = best.entry(key).or_insert((f64::NAN, 0, 0));
+            e.2 += 1;
+            if ok {
+                e.1 += 1;
+                e.0 = if e.0.is_nan() {
+                    ladder
+                } else {
+                    e.0.max(ladder)
+                };
+            }
+        }
+        let mut out = String::from(
+            "\n## Largest ladder carried around the corner\n\n| policy A | policy B | budget | largest ladder reached | lengths reached |\n|---|---|---|---|---|\n",
+        );
+        for ((a, b, budget), (ladder, ok, all)) in best {
+            out.push_str(&format!(
+                "| `{a}` | `{b}` | {} | {} | {ok} of {all} |\n",
+                budget.map_or("-".into(), |b| b.to_string()),
+                if ladder.is_nan() {
+                    "none".to_string()
+                } else {
+                    format!("{ladder}")
+                },
+            ));
+        }
         out
     }
 
@@ -825,6 +879,26 @@ pub const SUITES: &[Suite] = &[
         ],
         policies: &["alg1", "lss-lrta:budget=8", "rtaa:budget=8"],
         budgets: &[],
+        seeds: 1,
+        noise: 0.0,
+    },
+    Suite {
+        name: "search-vs-vector",
+        about: "search against the vector algorithms: fig8, fig8-rotate, Fig. 6 and the corridor 400..520; ALG1, ALG2 and three planners at budgets 4, 16, 64 (slow: tens of minutes on 2 cores)",
+        scenarios: &[
+            "fig8",
+            "fig8-rotate",
+            "fig6",
+            "corridor-400",
+            "corridor-420",
+            "corridor-440",
+            "corridor-460",
+            "corridor-480",
+            "corridor-500",
+            "corridor-520",
+        ],
+        policies: &["alg1", "alg2:estimate=3", "lss-lrta", "rtaa", "lrta"],
+        budgets: &[4, 16, 64],
         seeds: 1,
         noise: 0.0,
     },
