@@ -498,7 +498,7 @@ pub fn compare() -> Result<Comparison, SimError> {
         claims.push(Claim {
             id: format!("search.{name}.success"),
             description: format!(
-                "default distributed LSS-LRTA*(16) reaches the goal on {name} ({}; ALG1: {}), within 15% of the offline plan (ratio {})",
+                "default distributed LSS-LRTA*(16) reaches the goal on {name} ({}; ALG1: {}), within 15% of the offline weighted-A* (w = 1.5) plan (ratio {})",
                 search.record.detail,
                 alg1.record.outcome,
                 search.record.ratio_to_offline.map_or("-".into(), |r| format!("{r:.3}"))
