@@ -1,18 +1,7 @@
 //! End-to-end tests of the `ladder` binary.
 
-use std::process::Command;
-
-fn ladder(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ladder"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::ladder;
 
 #[test]
 fn reproduce_prints_every_claim_and_they_hold() {

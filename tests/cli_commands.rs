@@ -2,19 +2,9 @@
 //! `scenarios`: outputs, exit codes, and every class of bad input.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn ladder(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ladder"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::ladder;
 
 /// A fresh directory for one test.
 fn scratch(name: &str) -> PathBuf {

@@ -1,18 +1,7 @@
 //! `ladder run --scenario corridor` and the Sec. 4 part of `ladder reproduce`, end to end.
 
-use std::process::Command;
-
-fn ladder(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ladder"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod common;
+use common::ladder;
 
 #[test]
 fn corridor_run_json_reports_the_outcome_and_draws_the_corner() {

@@ -4,7 +4,7 @@
 //! its partner's, then clamps the result to its own maximum speed (Step 2).
 
 use crate::model::Vector;
-use crate::policy::alg1::{Alg1Params, alg1_velocities};
+use crate::policy::alg1::{Alg1, Alg1Params};
 use crate::policy::{Observation, Policy, clamp_length};
 
 /// ALG2 as one robot's policy.
@@ -46,15 +46,8 @@ impl Policy for Alg2 {
 
     fn decide(&mut self, obs: &Observation<'_>) -> Vector {
         // Step 1: ALG1 with the own true speed and the partner's estimate.
-        let speeds = obs.by_side(obs.max_speed, self.partner_estimate);
-        let v = alg1_velocities(
-            &self.params,
-            obs.positions(),
-            obs.goals(),
-            speeds,
-            obs.ladder_length,
-        );
+        let v = Alg1::new(self.params, self.partner_estimate).decide(obs);
         // Step 2: clamp to the own maximum speed.
-        clamp_length(v[obs.side.index()], obs.max_speed)
+        clamp_length(v, obs.max_speed)
     }
 }
