@@ -1,7 +1,7 @@
-//! Grid search on the shared Moving AI maps.
+//! Grid search on the bundled Moving AI maps (`data/movingai`).
 //!
 //! * `astar/ours` vs `astar/pathfinding`: the same problems (every 4th row
-//!   of every shared scenario file), the same semantics (8-connected, no
+//!   of every bundled scenario file), the same semantics (8-connected, no
 //!   corner cutting, diagonal sqrt(2), octile heuristic, `f64` costs; the
 //!   `pathfinding` crate needs `Ord` costs, so it gets `OrderedFloat<f64>`),
 //!   and inside the timed loop every answer is checked against the
@@ -19,7 +19,7 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use heuristics::{Connectivity, OccupancyGrid};
 use ladder::grid::{Cell, GridDomain, PlannerKind, matches_optimal};
-use ladder::movingai::{ScenarioRow, load_map, load_scen, shared_data_dir, shared_pairs};
+use ladder::movingai::{ScenarioRow, benchmark_pairs, data_dir, load_map, load_scen};
 use ordered_float::OrderedFloat;
 use planners::{AStar, Status, Unlimited};
 
@@ -28,13 +28,9 @@ struct Problems {
 }
 
 fn problems(every: usize) -> Problems {
-    let dir = shared_data_dir();
-    let pairs = shared_pairs(&dir).unwrap_or_else(|e| {
-        panic!(
-            "the shared Moving AI data must be at {}: {e}",
-            dir.display()
-        )
-    });
+    let dir = data_dir();
+    let pairs = benchmark_pairs(&dir)
+        .unwrap_or_else(|e| panic!("the Moving AI data must be at {}: {e}", dir.display()));
     let maps = pairs
         .iter()
         .map(|(map, scen)| {
@@ -108,7 +104,7 @@ fn bench_astar(c: &mut Criterion) {
 }
 
 fn bench_first_move(c: &mut Criterion) {
-    let dir = shared_data_dir();
+    let dir = data_dir();
     let grid = load_map(&dir.join("maps/den312d.map")).unwrap();
     let rows: Vec<ScenarioRow> = load_scen(&dir.join("scen/den312d.map.scen"))
         .unwrap()

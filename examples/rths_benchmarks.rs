@@ -1,14 +1,14 @@
 //! Produces the tables of `docs/rths-benchmarks.md`: suboptimality and
 //! expansions per move against the lookahead (1, 4, 16, 64, 256) for
-//! LRTA*, LSS-LRTA* and RTAA* on all 1,422 rows of the shared Moving AI
+//! LRTA*, LSS-LRTA* and RTAA* on all 1,422 rows of the bundled Moving AI
 //! scenarios, as Markdown on stdout.
 //!
 //! Run: `cargo run --release --example rths_benchmarks`.
-//! The data comes from `LADDER_MOVINGAI_DIR` or `shared/movingai` beside
+//! The data comes from `LADDER_MOVINGAI_DIR` or `data/movingai` in
 //! the repository.
 
 use ladder::grid::{GridArgs, GridSummary, PlannerKind, run_grid};
-use ladder::movingai::{shared_data_dir, shared_pairs};
+use ladder::movingai::{benchmark_pairs, data_dir};
 
 const LOOKAHEADS: [u64; 5] = [1, 4, 16, 64, 256];
 const PLANNERS: [PlannerKind; 3] = [PlannerKind::Lrta, PlannerKind::LssLrta, PlannerKind::Rtaa];
@@ -47,8 +47,8 @@ impl Total {
 }
 
 fn main() {
-    let dir = shared_data_dir();
-    let pairs = shared_pairs(&dir).expect("the shared Moving AI data");
+    let dir = data_dir();
+    let pairs = benchmark_pairs(&dir).expect("the Moving AI data in data/movingai");
     let mut results = Vec::new();
     for kind in PLANNERS {
         for lookahead in LOOKAHEADS {

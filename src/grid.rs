@@ -248,7 +248,7 @@ pub enum GridError {
 ///
 /// ```
 /// use ladder::grid::{run_grid, GridArgs, PlannerKind};
-/// let dir = ladder::movingai::shared_data_dir();
+/// let dir = ladder::movingai::data_dir();
 /// let args = GridArgs::new(dir.join("maps/maze-32-32-2.map"), dir.join("scen/maze-32-32-2-even-1.scen"), PlannerKind::Astar);
 /// let s = run_grid(&args).unwrap();
 /// assert_eq!((s.problems, s.solved, s.optimal_matches), (230, 230, 230));
@@ -292,7 +292,7 @@ impl GridSummary {
     ///
     /// ```
     /// use ladder::grid::{run_grid, GridArgs, PlannerKind};
-    /// let dir = ladder::movingai::shared_data_dir();
+    /// let dir = ladder::movingai::data_dir();
     /// let mut args = GridArgs::new(dir.join("maps/empty-32-32.map"), dir.join("scen/empty-32-32-even-1.scen"), PlannerKind::Lrta);
     /// args.lookahead = 1;
     /// let json = run_grid(&args).unwrap().to_json();

@@ -190,11 +190,23 @@ fn render(args: &RenderArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
+    // List every scenario that loads; report each one that does not on its
+    // own line (stderr) and exit 2 at the end, so one broken file does not
+    // hide the others.
     let mut list = Vec::new();
+    let mut broken = Vec::new();
     for (name, _) in ladder::scenario_file::BUILTIN {
-        let s = ladder::scenario_file::builtin(name).expect("listed")?;
-        list.push(s);
+        match ladder::scenario_file::builtin(name) {
+            Some(Ok(s)) => list.push(s),
+            Some(Err(e)) => broken.push(format!("{name}: {e}")),
+            None => broken.push(format!("{name}: listed but not built in")),
+        }
     }
+    let status = if broken.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(EXIT_BAD_INPUT)
+    };
     if args.json {
         let v: Vec<serde_json::Value> = list
             .iter()
@@ -214,9 +226,14 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
             .collect();
         println!(
             "{}",
-            serde_json::to_string_pretty(&serde_json::json!({"scenarios": v, "suites": suites}))?
+            serde_json::to_string_pretty(
+                &serde_json::json!({"scenarios": v, "suites": suites, "errors": broken})
+            )?
         );
-        return Ok(ExitCode::SUCCESS);
+        for b in &broken {
+            eprintln!("error: {b}");
+        }
+        return Ok(status);
     }
     println!("scenarios (use the name, or scenarios/NAME.toml):");
     for s in &list {
@@ -232,5 +249,8 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
     for s in ladder::harness::SUITES {
         println!("  {:<16} {}", s.name, s.about);
     }
-    Ok(ExitCode::SUCCESS)
+    for b in &broken {
+        eprintln!("error: {b}");
+    }
+    Ok(status)
 }

@@ -276,7 +276,7 @@ pub fn parse_scen(text: &str, file: &Path) -> Result<Vec<ScenarioRow>, MovingAiE
 /// # Example
 ///
 /// ```
-/// let dir = ladder::movingai::shared_data_dir();
+/// let dir = ladder::movingai::data_dir();
 /// let rows = ladder::movingai::load_scen(&dir.join("scen/arena.map.scen")).unwrap();
 /// assert_eq!(rows.len(), 160);
 /// ```
@@ -284,26 +284,26 @@ pub fn load_scen(path: &Path) -> Result<Vec<ScenarioRow>, MovingAiError> {
     parse_scen(&read(path)?, path)
 }
 
-/// The shared Moving AI data (`maps/` and `scen/`): the environment
-/// variable `LADDER_MOVINGAI_DIR` if set, otherwise `shared/movingai`
-/// beside the repository (the root package's manifest directory joined
-/// with `../shared/movingai`, where CI puts a copy of `shared/`). For tests,
-/// benches and examples; the CLI takes explicit paths.
+/// The Moving AI benchmark data shipped with the project (`data/movingai`:
+/// `maps/` and `scen/`, with its provenance in `data/movingai/README.md`):
+/// the environment variable `LADDER_MOVINGAI_DIR` if set, otherwise
+/// `data/movingai` in the repository (the root package's manifest
+/// directory). For tests, benches and examples; the CLI takes explicit paths.
 ///
 /// # Example
 ///
 /// ```
-/// let dir = ladder::movingai::shared_data_dir();
+/// let dir = ladder::movingai::data_dir();
 /// assert!(dir.ends_with("movingai"));
 /// ```
-pub fn shared_data_dir() -> PathBuf {
+pub fn data_dir() -> PathBuf {
     match std::env::var_os("LADDER_MOVINGAI_DIR") {
         Some(dir) => PathBuf::from(dir),
-        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/movingai"),
+        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("data/movingai"),
     }
 }
 
-/// The map files and scenario files of the shared data, paired by the map
+/// The map files and scenario files of a Moving AI data directory, paired by the map
 /// each scenario names (resolved by basename in `maps/`), sorted by map.
 ///
 /// # Errors
@@ -314,10 +314,10 @@ pub fn shared_data_dir() -> PathBuf {
 /// # Example
 ///
 /// ```
-/// let pairs = ladder::movingai::shared_pairs(&ladder::movingai::shared_data_dir()).unwrap();
+/// let pairs = ladder::movingai::benchmark_pairs(&ladder::movingai::data_dir()).unwrap();
 /// assert_eq!(pairs.len(), 5);
 /// ```
-pub fn shared_pairs(dir: &Path) -> Result<Vec<(PathBuf, PathBuf)>, MovingAiError> {
+pub fn benchmark_pairs(dir: &Path) -> Result<Vec<(PathBuf, PathBuf)>, MovingAiError> {
     let scen_dir = dir.join("scen");
     let entries = std::fs::read_dir(&scen_dir).map_err(|source| MovingAiError::Io {
         file: scen_dir.clone(),
@@ -424,10 +424,10 @@ mod tests {
     }
 
     #[test]
-    fn shared_data_is_present() {
-        let dir = shared_data_dir();
+    fn bundled_data_is_present() {
+        let dir = data_dir();
         let pairs =
-            shared_pairs(&dir).unwrap_or_else(|e| panic!("shared Moving AI data missing: {e}"));
+            benchmark_pairs(&dir).unwrap_or_else(|e| panic!("bundled Moving AI data missing: {e}"));
         let rows: usize = pairs.iter().map(|(_, s)| load_scen(s).unwrap().len()).sum();
         assert_eq!(rows, 1422);
     }

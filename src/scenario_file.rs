@@ -13,7 +13,7 @@
 //!     { polygon = [[0.0, 0.0], [30.0, 0.0], [0.0, 30.0]] },
 //! ]
 //! # or a Moving AI grid, `cell` world units per cell, its lower-left corner at `origin`:
-//! # map = { file = "../../shared/movingai/maps/den312d.map", cell = 10.0, origin = [0.0, 0.0] }
+//! # map = { file = "../data/movingai/maps/den312d.map", cell = 10.0, origin = [0.0, 0.0] }
 //!
 //! [robots]
 //! a = { radius = 10.0, max_speed = 1.0 }
@@ -363,8 +363,20 @@ pub fn grid_rectangles(grid: &heuristics::OccupancyGrid) -> Vec<(usize, usize, u
 
 impl ScenarioSpec {
     /// Builds and validates the scenario; `file` names it in errors and
-    /// anchors the map path.
+    /// anchors the map path, which is read from disk.
     pub fn into_scenario(self, file: &Path) -> Result<Scenario, ScenarioError> {
+        self.into_scenario_with(file, &|path: &Path| std::fs::read_to_string(path))
+    }
+
+    /// As [`ScenarioSpec::into_scenario`], with the map file's text given by
+    /// `read_map` (called with the map path resolved against `file`): the
+    /// built-in scenarios read their maps from the copies embedded in the
+    /// binary ([`BUILTIN_MAPS`]).
+    pub fn into_scenario_with(
+        self,
+        file: &Path,
+        read_map: &dyn Fn(&Path) -> std::io::Result<String>,
+    ) -> Result<Scenario, ScenarioError> {
         let field = |field: &str, message: String| ScenarioError::Field {
             file: file.to_path_buf(),
             field: field.to_string(),
@@ -423,13 +435,14 @@ impl ScenarioSpec {
             let origin = finite("workspace.map.origin", map.origin)?;
             let base = file.parent().unwrap_or(Path::new(""));
             let path = base.join(&map.file);
-            let grid = crate::movingai::load_map(&path).map_err(|e| match e {
-                crate::movingai::MovingAiError::Io { source, .. } => field(
+            let text = read_map(&path).map_err(|source| {
+                field(
                     "workspace.map.file",
                     format!("cannot read {}: {source}", path.display()),
-                ),
-                other => field("workspace.map.file", other.to_string()),
+                )
             })?;
+            let grid = crate::movingai::parse_map(&text, &path)
+                .map_err(|e| field("workspace.map.file", e.to_string()))?;
             let (c, h) = (map.cell, grid.height());
             for (x0, x1, y0, y1) in grid_rectangles(&grid) {
                 let lo = Point::new(origin.x + x0 as f64 * c, origin.y + (h - y1) as f64 * c);
@@ -641,9 +654,48 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ),
 ];
 
+/// The Moving AI maps the shipped scenarios use, embedded in the binary:
+/// (path relative to the repository, file text). A built-in scenario reads
+/// its map from here, so `ladder run den312d-room` needs no file on disk.
+pub const BUILTIN_MAPS: &[(&str, &str)] = &[(
+    "data/movingai/maps/den312d.map",
+    include_str!("../data/movingai/maps/den312d.map"),
+)];
+
 /// The directory of the shipped scenario files (map paths are relative to it).
 pub fn builtin_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")
+}
+
+/// The embedded text of a map that a built-in scenario names (its path
+/// resolved against [`builtin_dir`]); an error naming the path otherwise.
+fn builtin_map(path: &Path) -> std::io::Result<String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // `scenarios/../data/...`: drop the `..` lexically, then look it up.
+    let mut parts: Vec<std::path::Component<'_>> = Vec::new();
+    for c in path.strip_prefix(root).unwrap_or(path).components() {
+        match c {
+            std::path::Component::ParentDir => {
+                parts.pop();
+            }
+            std::path::Component::CurDir => {}
+            other => parts.push(other),
+        }
+    }
+    let rel: PathBuf = parts.iter().collect();
+    BUILTIN_MAPS
+        .iter()
+        .find(|(p, _)| Path::new(p) == rel)
+        .map(|(_, text)| (*text).to_string())
+        .ok_or_else(|| {
+            std::io::Error::new(
+                std::io::ErrorKind::NotFound,
+                format!(
+                    "{} is not among the maps embedded for the built-in scenarios",
+                    rel.display()
+                ),
+            )
+        })
 }
 
 /// Loads a built-in scenario by name.
@@ -654,10 +706,8 @@ pub fn builtin_dir() -> PathBuf {
 /// ```
 pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
     let (n, text) = BUILTIN.iter().find(|(n, _)| *n == name)?;
-    Some(parse_scenario(
-        text,
-        &builtin_dir().join(format!("{n}.toml")),
-    ))
+    let file = builtin_dir().join(format!("{n}.toml"));
+    Some(parse_spec(text, &file).and_then(|spec| spec.into_scenario_with(&file, &builtin_map)))
 }
 
 /// The corridor of paper Sec. 4 with ladder length `l` (`corridor-L` on the

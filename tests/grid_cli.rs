@@ -5,10 +5,10 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn data() -> PathBuf {
-    let dir = ladder::movingai::shared_data_dir();
+    let dir = ladder::movingai::data_dir();
     assert!(
         dir.join("maps/arena.map").is_file(),
-        "the shared Moving AI data must be at {} (or set LADDER_MOVINGAI_DIR)",
+        "the Moving AI data must be at {} (or set LADDER_MOVINGAI_DIR)",
         dir.display()
     );
     dir

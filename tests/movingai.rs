@@ -1,4 +1,4 @@
-//! The shared Moving AI benchmarks (5 maps, 1,422 rows): A* reproduces
+//! The bundled Moving AI benchmarks (`data/movingai`) (5 maps, 1,422 rows): A* reproduces
 //! every optimal length, and every real-time planner reaches every goal
 //! within the move limit without ever exceeding its per-move bound.
 //!
@@ -6,11 +6,11 @@
 //! beside the repository; these tests fail (they do not skip) without it.
 
 use ladder::grid::{GridArgs, PlannerKind, run_grid};
-use ladder::movingai::{load_scen, shared_data_dir, shared_pairs};
+use ladder::movingai::{benchmark_pairs, data_dir, load_scen};
 
 fn pairs() -> Vec<(std::path::PathBuf, std::path::PathBuf)> {
-    let dir = shared_data_dir();
-    let pairs = shared_pairs(&dir).unwrap_or_else(|e| {
+    let dir = data_dir();
+    let pairs = benchmark_pairs(&dir).unwrap_or_else(|e| {
         panic!(
             "the shared Moving AI data must be at {} (or set LADDER_MOVINGAI_DIR): {e}",
             dir.display()

@@ -36,7 +36,7 @@ fn toml_fragment() -> impl Strategy<Value = String> {
             v.join(", ")
         )),
         (number.clone(), pt).prop_map(|(c, o)| format!(
-            "[workspace]\nmap = {{ file = \"../../shared/movingai/maps/empty-32-32.map\", cell = {c}, origin = {o} }}\n"
+            "[workspace]\nmap = {{ file = \"../data/movingai/maps/empty-32-32.map\", cell = {c}, origin = {o} }}\n"
         )),
         "[a-z_\\[\\]={}\",. \n0-9-]{0,40}",
         Just("[run]\npolicy = \"lss-lrta:budget=0\"\nstep_limit = -3\n".to_string()),

@@ -72,8 +72,7 @@ fn free_space_files_equal_the_paper_instances() {
 fn map_scenarios_turn_cells_into_few_rectangles() {
     let s = builtin("den312d-room").unwrap().unwrap();
     let grid =
-        ladder::movingai::load_map(&ladder::movingai::shared_data_dir().join("maps/den312d.map"))
-            .unwrap();
+        ladder::movingai::load_map(&ladder::movingai::data_dir().join("maps/den312d.map")).unwrap();
     let blocked = grid.width() * grid.height() - grid.free_cells();
     let n = s.instance.world.obstacles.len();
     assert!(
