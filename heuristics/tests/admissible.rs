@@ -181,49 +181,158 @@ proptest! {
         prop_assert_eq!(e == f64::INFINITY, truth == f64::INFINITY);
     }
 
-    /// The rotation bound holds for random piecewise-linear motions that
-    /// respect both speed limits and keep |PQ| >= l - a at every instant.
+    /// The bound holds for motions that turn the ladder as fast as the
+    /// robots allow: one to four pieces, each either a rigid turn about a
+    /// point of the ladder (at the largest angular speed both speed limits
+    /// allow, so at least one robot runs at its top speed) or a translation
+    /// at the slower robot's top speed, with `|PQ|` anywhere in `[l - a, l]`.
+    /// Each piece's time is exact (the robots move on circles or lines), so
+    /// `time` is the duration of a feasible motion.
     #[test]
-    fn rotation_bound_holds_for_feasible_motions(seed in any::<u64>(), allowance in 0.0..0.5_f64) {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let (l, vp, vq, dt) = (2.0, 1.0, 0.6, 0.05);
-        let (mut p, mut q) = ([0.0, 0.0], [l, 0.0]);
-        let (p0, q0) = (p, q);
-        let mut time = 0.0;
-        for _ in 0..400 {
-            let (ap, aq) = (rng.random_range(0.0..2.0 * PI), rng.random_range(0.0..2.0 * PI));
-            let (sp, sq) = (rng.random_range(0.0..=vp), rng.random_range(0.0..=vq));
-            let np = [p[0] + sp * ap.cos() * dt, p[1] + sp * ap.sin() * dt];
-            let nq = [q[0] + sq * aq.cos() * dt, q[1] + sq * aq.sin() * dt];
+    fn rotation_bound_holds_for_top_speed_turns(
+        l in 0.5..5.0_f64,
+        allowance_frac in 0.0..0.9_f64,
+        stretch in 0.0..=1.0_f64,
+        vp in 0.1..3.0_f64,
+        vq in 0.1..3.0_f64,
+        theta0 in -PI..PI,
+        pieces in prop::collection::vec(
+            (any::<bool>(), 0.0..=1.0_f64, any::<bool>(), 0.01..=PI, 0.0..2.0 * PI),
+            1..=4,
+        ),
+    ) {
+        let allowance = allowance_frac * l;
+        let rho = l - allowance * stretch;
+        let (p0, q0) = ([0.3, -0.2], [0.3 + rho * theta0.cos(), -0.2 + rho * theta0.sin()]);
+        let (mut p, mut q, mut time) = (p0, q0, 0.0);
+        for (turn, lambda, ccw, amount, heading) in pieces {
+            let (np, nq, dt) = if turn {
+                let sign = if ccw { 1.0 } else { -1.0 };
+                spin(p, q, lambda, sign * amount, vp, vq)
+            } else {
+                // A translation by `amount` (a length) at the slower speed.
+                let d = [amount * heading.cos(), amount * heading.sin()];
+                let add = |x: [f64; 2]| [x[0] + d[0], x[1] + d[1]];
+                (add(p), add(q), amount / vp.min(vq))
+            };
+            (p, q) = (np, nq);
             time += dt;
-            // Minimum of |r0 + t d| over t in [0, 1].
-            let r0 = [q[0] - p[0], q[1] - p[1]];
-            let d = [nq[0] - np[0] - r0[0], nq[1] - np[1] - r0[1]];
-            let dd = d[0] * d[0] + d[1] * d[1];
-            let t = if dd > 0.0 { (-(r0[0] * d[0] + r0[1] * d[1]) / dd).clamp(0.0, 1.0) } else { 0.0 };
-            let closest = (r0[0] + t * d[0]).hypot(r0[1] + t * d[1]);
-            if closest >= l - allowance && euclidean(np, nq) <= l + allowance {
-                p = np;
-                q = nq;
-            }
+            prop_assert!((euclidean(p, q) - rho).abs() < 1e-9);
             let m = PairMotion {
                 p_start: p0, q_start: q0, p_goal: p, q_goal: q,
                 v_p: vp, v_q: vq, length: l, allowance,
             };
             let bound = pair_time_lower_bound(&m, euclidean(p0, p), euclidean(q0, q));
-            prop_assert!(bound <= time + EPS, "bound {bound} > time {time}");
+            prop_assert!(bound <= time * (1.0 + 1e-9), "bound {bound} > time {time}");
         }
     }
+
+    /// The fastest turn: `|PQ| = l - a` and the pivot dividing the ladder in
+    /// the ratio of the speeds, so both robots run at their top speeds and
+    /// the ladder turns at exactly `(v_P + v_Q) / (l - a)`. Simulated in
+    /// small steps (each checked: `|PQ| >= l - a`, no step longer than the
+    /// robot's speed allows), it turns by `angle` in the time the bound
+    /// gives: the bound is tight.
+    #[test]
+    fn rotation_bound_is_tight_for_the_fastest_spin(
+        l in 0.5..5.0_f64,
+        allowance_frac in 0.0..0.9_f64,
+        vp in 0.1..3.0_f64,
+        vq in 0.1..3.0_f64,
+        theta0 in -PI..PI,
+        angle in 0.05..=PI,
+        ccw in any::<bool>(),
+    ) {
+        let allowance = allowance_frac * l;
+        let sign = if ccw { 1.0 } else { -1.0 };
+        let (time, p0, q0, p, q) = simulate_fastest_spin(l, allowance, vp, vq, theta0, sign * angle);
+        let m = PairMotion {
+            p_start: p0, q_start: q0, p_goal: p, q_goal: q,
+            v_p: vp, v_q: vq, length: l, allowance,
+        };
+        let bound = pair_time_lower_bound(&m, euclidean(p0, p), euclidean(q0, q));
+        prop_assert!(bound <= time * (1.0 + 1e-9), "bound {bound} > time {time}");
+        prop_assert!(bound >= time * (1.0 - 1e-9), "not tight: bound {bound}, time {time}");
+    }
+}
+
+/// A rigid turn by `angle` (signed) about the point `p + lambda (q - p)`,
+/// at the largest angular speed that keeps both robots within their speeds;
+/// the new positions and the time taken.
+fn spin(
+    p: [f64; 2],
+    q: [f64; 2],
+    lambda: f64,
+    angle: f64,
+    vp: f64,
+    vq: f64,
+) -> ([f64; 2], [f64; 2], f64) {
+    let rho = euclidean(p, q);
+    let c = [p[0] + lambda * (q[0] - p[0]), p[1] + lambda * (q[1] - p[1])];
+    let (rp, rq) = (lambda * rho, (1.0 - lambda) * rho);
+    // At least one radius is positive, so omega is finite.
+    let omega = (vp / rp).min(vq / rq);
+    let (s, co) = angle.sin_cos();
+    let turn = |x: [f64; 2]| {
+        let d = [x[0] - c[0], x[1] - c[1]];
+        [c[0] + co * d[0] - s * d[1], c[1] + s * d[0] + co * d[1]]
+    };
+    (turn(p), turn(q), angle.abs() / omega)
+}
+
+/// The fastest spin of `rotation_bound_is_tight_for_the_fastest_spin`,
+/// in 2,000 checked steps: (time, p0, q0, p, q).
+fn simulate_fastest_spin(
+    l: f64,
+    allowance: f64,
+    vp: f64,
+    vq: f64,
+    theta0: f64,
+    angle: f64,
+) -> (f64, [f64; 2], [f64; 2], [f64; 2], [f64; 2]) {
+    let rho = l - allowance;
+    let lambda = vp / (vp + vq);
+    let (p0, q0) = (
+        [1.0, 2.0],
+        [1.0 + rho * theta0.cos(), 2.0 + rho * theta0.sin()],
+    );
+    let steps = 2_000;
+    let (mut p, mut q, mut time) = (p0, q0, 0.0);
+    for _ in 0..steps {
+        let (np, nq, dt) = spin(p, q, lambda, angle / steps as f64, vp, vq);
+        // Feasible: each robot moves at most its speed times dt (a chord is
+        // shorter than its arc) and the ladder keeps the length l - a.
+        assert!(euclidean(p, np) <= vp * dt * (1.0 + 1e-9));
+        assert!(euclidean(q, nq) <= vq * dt * (1.0 + 1e-9));
+        assert!(euclidean(np, nq) >= rho * (1.0 - 1e-9));
+        (p, q) = (np, nq);
+        time += dt;
+    }
+    // Both robots ran at their top speeds all along: arc = speed * time.
+    let arc =
+        |a: [f64; 2], b: [f64; 2], r: f64| 2.0 * r * (euclidean(a, b) / (2.0 * r)).min(1.0).asin();
+    if angle.abs() < PI - 1e-3 {
+        let (rp, rq) = (lambda * rho, (1.0 - lambda) * rho);
+        assert!((arc(p0, p, rp) - vp * time).abs() < 1e-6 * (1.0 + vp * time));
+        assert!((arc(q0, q, rq) - vq * time).abs() < 1e-6 * (1.0 + vq * time));
+    }
+    (time, p0, q0, p, q)
 }
 
 #[test]
 fn rotation_bound_is_tight_for_a_spin_about_the_midpoint() {
-    // Both robots at speed v on the circle of diameter l - a: the ladder
-    // turns at exactly (v + v) / (l - a).
+    // Both robots at speed v on the circle of diameter l - a, stepped: the
+    // half turn takes pi (l - a) / (2 v), which is what the bound says, and
+    // swaps the robots.
     let (l, a, v) = (2.0, 0.4, 0.5);
-    let half_turn_time = PI * (l - a) / (2.0 * v);
+    let (time, p0, q0, p, q) = simulate_fastest_spin(l, a, v, v, 0.0, PI);
+    assert!((time - PI * (l - a) / (2.0 * v)).abs() < 1e-9);
+    assert!(euclidean(p, q0) < 1e-9 && euclidean(q, p0) < 1e-9);
     let bound = rotation_time_bound(0.0, PI, l, a, v, v);
-    assert!((bound - half_turn_time).abs() < 1e-12);
+    assert!((bound - time).abs() < 1e-9, "{bound} vs {time}");
+    // Without the allowance the arm is the full length: slower, still bounded.
+    let (slow, ..) = simulate_fastest_spin(l, 0.0, v, v, 0.0, PI);
+    assert!(bound < slow && rotation_time_bound(0.0, PI, l, 0.0, v, v) <= slow + 1e-9);
     assert_eq!(angle_between(0.25, 0.25 + 2.0 * PI), 0.0);
     assert_eq!(rotation_time_bound(0.0, PI, 1.0, 2.0, 1.0, 1.0), 0.0);
 }
