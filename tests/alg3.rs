@@ -158,15 +158,25 @@ proptest! {
         }
     }
 
+    /// No jump at the threshold |o| = 5: points on both sides of it, any
+    /// direction, at most 1 away, differ by at most twice their distance
+    /// (the slope of `2 o - 10 o / |o|` in |o|), and the inner one gets no reaction.
     #[test]
-    fn nonlinear_reaction_is_continuous(angle in 0.0..std::f64::consts::TAU, m in 0.0..10.0f64) {
+    fn nonlinear_reaction_is_continuous_across_the_threshold(
+        angle in 0.0..std::f64::consts::TAU,
+        below in 0.0..=1.0f64,
+        above in 1e-9..=1.0f64,
+    ) {
         let p = Alg3Params::default();
         let u = Vector::new(angle.cos(), angle.sin());
-        let h = 1e-7;
-        let a = p.reaction(Reaction::Nonlinear, u * m);
-        let b = p.reaction(Reaction::Nonlinear, u * (m + h));
-        // Lipschitz with constant 2: no jump anywhere, in particular at |o| = 5.
-        prop_assert!((a - b).norm() <= 2.0 * h + 1e-12);
+        let inner = p.reaction(Reaction::Nonlinear, u * (5.0 - below));
+        let outer = p.reaction(Reaction::Nonlinear, u * (5.0 + above));
+        prop_assert_eq!(inner, Vector::zeros());
+        prop_assert!(
+            (outer - inner).norm() <= 2.0 * (below + above) + 1e-12,
+            "|f(5 + {above}) - f(5 - {below})| = {}",
+            (outer - inner).norm()
+        );
     }
 
     #[test]
@@ -207,16 +217,96 @@ fn robot_types_round_trip_and_parse_errors_are_clear() {
     );
 }
 
+/// Runs `main` and hands every observation to `twin` as well, counting the
+/// steps and those on which the two decide differently.
+struct Twin {
+    main: Alg3,
+    twin: Alg3,
+    steps: u32,
+    differ: u32,
+}
+
+impl Policy for Twin {
+    fn name(&self) -> String {
+        self.main.name()
+    }
+    fn decide(&mut self, obs: &Observation<'_>) -> Vector {
+        let v = self.main.decide(obs);
+        self.steps += 1;
+        if self.twin.decide(obs) != v {
+            self.differ += 1;
+        }
+        v
+    }
+}
+
 #[test]
 fn alg3_uses_no_partner_type() {
-    // Same observation, partners of any type: the policy cannot tell them
-    // apart, since it only sees its own type and the observation.
-    let w = Corridor::default().world();
-    let mut a = alg3("out-high-low-high");
-    let v = a.decide(&obs(&w, Vector::new(3.0, -2.0), 2.0));
-    let mut b = alg3("out-high-low-high");
-    assert_eq!(b.decide(&obs(&w, Vector::new(3.0, -2.0), 2.0)), v);
-    assert_eq!(a.name(), "ALG3(out-high-low-high)");
+    // A robot set up (by the study's `corridor_setup`) with a partner of one
+    // type decides exactly as the same robot set up with a partner that
+    // differs in every part of its type, on every observation of real runs
+    // with either partner, in front and behind, for each of the 36 types:
+    // nothing of the partner's type reaches it.
+    use ladder::sim::{NoObserver, run};
+    use ladder::study::corridor_setup;
+    let c = Corridor::default();
+    let p = Alg3Params::default();
+    let ty = |s: &str| s.parse::<RobotType>().unwrap();
+    let partners = [ty("in-high-high-high"), ty("out-low-low-nonlinear")];
+    for (me, run_with, other) in RobotType::all()
+        .into_iter()
+        .flat_map(|me| [(me, 0, 1), (me, 1, 0)])
+    {
+        for me_in_front in [true, false] {
+            let setup = |partner| {
+                let (front, rear) = if me_in_front {
+                    (me, partner)
+                } else {
+                    (partner, me)
+                };
+                corridor_setup(&c, &p, front, rear, 450.0, 1_500).unwrap()
+            };
+            let (inst, [a, b], config) = setup(partners[run_with]);
+            let (_, [a2, b2], _) = setup(partners[other]);
+            let (sum, twin) = if me_in_front {
+                let mut t = Twin {
+                    main: a,
+                    twin: a2,
+                    steps: 0,
+                    differ: 0,
+                };
+                let mut b = b;
+                (
+                    run(&inst, &config, [&mut t, &mut b], &mut NoObserver).unwrap(),
+                    t,
+                )
+            } else {
+                let mut t = Twin {
+                    main: b,
+                    twin: b2,
+                    steps: 0,
+                    differ: 0,
+                };
+                let mut a = a;
+                (
+                    run(&inst, &config, [&mut a, &mut t], &mut NoObserver).unwrap(),
+                    t,
+                )
+            };
+            // The run exercises the reaction: the ladder pulls on the robot.
+            assert!(
+                twin.steps > 100 && sum.max_offset > 1.0,
+                "{} steps, {sum:?}",
+                twin.steps
+            );
+            assert_eq!(
+                twin.differ, 0,
+                "{me} (in front: {me_in_front}) with {} vs {}",
+                partners[run_with], partners[other]
+            );
+        }
+    }
+    assert_eq!(alg3("out-high-low-high").name(), "ALG3(out-high-low-high)");
 }
 
 /// The plain scan `Polyline::project` must agree with: the first nearest segment point.
