@@ -1,6 +1,6 @@
 //! Invariants of the policies and the simulator, as property tests.
 
-use ladder::experiments::{alg1_pair, alg2_pair};
+use ladder::experiments::alg1_pair;
 use ladder::model::{Point, Side, Vector};
 use ladder::policy::alg1::alg1_velocities;
 use ladder::policy::{Alg1, Alg1Params, Alg2, Observation, Policy};
@@ -83,22 +83,49 @@ proptest! {
         prop_assert_eq!(first.0, Alg1::new(Alg1Params::default(), partner).decide(&obs));
     }
 
+    /// ALG2's Step 2 (clamp to the own speed) never binds: Step 1 runs ALG1
+    /// with the robot's own true speed, and ALG1's Step 5 already scales its
+    /// output to at most that speed. So ALG2 is exactly ALG1 run with the
+    /// believed partner speed, for any estimate, below or above the truth.
     #[test]
-    fn alg2_with_exact_estimates_equals_alg1(
+    fn alg2_step2_never_binds(
         a in point(), b in point(), ga in point(), gb in point(),
-        va in 0.1..5.0f64, vb in 0.1..5.0f64,
+        own in 0.1..5.0f64, estimate in 0.01..50.0f64,
     ) {
         let w = World::free();
-        let oa = observation(&w, Side::A, [a, b], [ga, gb], va);
-        let ob = observation(&w, Side::B, [a, b], [ga, gb], vb);
-        prop_assert_eq!(
-            Alg1::new(Alg1Params::default(), vb).decide(&oa),
-            Alg2::new(Alg1Params::default(), vb).decide(&oa)
-        );
-        prop_assert_eq!(
-            Alg1::new(Alg1Params::default(), va).decide(&ob),
-            Alg2::new(Alg1Params::default(), va).decide(&ob)
-        );
+        for side in Side::BOTH {
+            let obs = observation(&w, side, [a, b], [ga, gb], own);
+            let alg1 = Alg1::new(Alg1Params::default(), estimate).decide(&obs);
+            prop_assert!(alg1.norm() <= own * (1.0 + 1e-12));
+            prop_assert_eq!(Alg2::new(Alg1Params::default(), estimate).decide(&obs), alg1);
+        }
+    }
+
+    /// What is left of the paper's "ALG2 coincides with ALG1 if v' <= v" for
+    /// one observation: a robot that underestimates its partner's speed and
+    /// still believes it arrives no sooner than the partner (e = L / v at
+    /// least the partner's L' / v') moves in exactly ALG1's direction (its
+    /// t-vector is the unit vector to its goal in both); only the length
+    /// may differ (`alg2_does_not_coincide_with_alg1_below_the_true_speeds`).
+    #[test]
+    fn alg2_below_the_true_speed_keeps_alg1s_direction_for_the_later_robot(
+        a in point(), b in point(), ga in point(), gb in point(),
+        own in 0.1..5.0f64, partner in 0.1..5.0f64, under in 0.05..=1.0f64,
+    ) {
+        let w = World::free();
+        for side in Side::BOTH {
+            let obs = observation(&w, side, [a, b], [ga, gb], own);
+            let e_own = (obs.goal - obs.position).norm() / own;
+            let e_partner = (obs.partner_goal - obs.partner_position).norm() / (under * partner);
+            if e_own < e_partner || e_own == 0.0 {
+                continue;
+            }
+            let v1 = Alg1::new(Alg1Params::default(), partner).decide(&obs);
+            let v2 = Alg2::new(Alg1Params::default(), under * partner).decide(&obs);
+            let cross = v1.x * v2.y - v1.y * v2.x;
+            prop_assert!(cross.abs() <= 1e-9 * v1.norm() * v2.norm(), "{v1} vs {v2}");
+            prop_assert!(v1.dot(&v2) >= 0.0, "{v1} vs {v2}");
+        }
     }
 
     #[test]
@@ -121,17 +148,73 @@ proptest! {
     }
 }
 
+/// Paper Sec. 3.1 says the output of ALG2 coincides with that of ALG1 when
+/// the estimates are at most the true speeds. In our reading of ALG2 (Step 1
+/// runs ALG1 with the own true speed and the partner's estimate; see
+/// `docs/reproduction.md`) that is false: at the start of Fig. 2's
+/// alpha = 90, L = 400, k = 1 both robots need 400 time units; robot A,
+/// believing v_B = 1/4 (below the true 1), thinks B needs 1600 and slows
+/// itself to (400 / 1600)^3 = 1/64 of its speed, where ALG1 drives at full speed.
 #[test]
-fn alg2_with_exact_estimates_runs_exactly_like_alg1() {
-    for (alpha, k) in [(0.0, 1.0), (30.0, 3.0), (60.0, 1.0 / 3.0), (90.0, 5.0)] {
-        let f = Fig2::paper(alpha, 200.0, k);
-        let inst = f.instance().unwrap();
-        let (mut a1, mut b1) = alg1_pair(&f, &Alg1Params::default());
-        let (mut a2, mut b2) = alg2_pair(&f, &Alg1Params::default(), k);
-        let r1 = simulate(&inst, &SimConfig::default(), [&mut a1, &mut b1]).unwrap();
-        let r2 = simulate(&inst, &SimConfig::default(), [&mut a2, &mut b2]).unwrap();
-        assert_eq!(r1, r2, "alpha {alpha}, k {k}");
+fn alg2_does_not_coincide_with_alg1_below_the_true_speeds() {
+    let f = Fig2::paper(90.0, 400.0, 1.0);
+    let inst = f.instance().unwrap();
+    let obs = inst.observe(Side::A, &inst.start, 0);
+    let v1 = Alg1::new(Alg1Params::default(), 1.0).decide(&obs);
+    let v2 = Alg2::new(Alg1Params::default(), 0.25).decide(&obs);
+    assert!((v1.norm() - 1.0).abs() < 1e-12, "{v1}");
+    assert!((v2.norm() - 1.0 / 64.0).abs() < 1e-12, "{v2}");
+}
+
+/// What holds for runs instead, on a grid of Fig. 2 instances (L = 200,
+/// 400; alpha = 0..90 in steps of 15; k = 1/3, 1, 2, 3, 5) with each
+/// robot's estimate of its partner's speed at 1/4, 1/2, 9/10 or 1 times
+/// the truth: every ALG2 run reaches the goal, never before ALG1 does, and
+/// with both estimates exact it is ALG1's run step for step. Below the
+/// truth each robot believes its partner is the one that arrives later and
+/// slows itself by (e / e')^3, so most runs are later, some by far (the
+/// instance above takes 25,594 steps with both estimates at 1/4, ALG1 400).
+/// (This is a measured property of the grid, not a theorem.)
+#[test]
+fn alg2_below_the_true_speeds_never_finishes_before_alg1() {
+    let factors = [0.25, 0.5, 0.9, 1.0];
+    let (mut runs, mut later) = (0, 0);
+    for length in [200.0, 400.0] {
+        for alpha in (0..=90).step_by(15) {
+            for k in [1.0 / 3.0, 1.0, 2.0, 3.0, 5.0] {
+                let f = Fig2::paper(f64::from(alpha), length, k);
+                let inst = f.instance().unwrap();
+                let (mut a1, mut b1) = alg1_pair(&f, &Alg1Params::default());
+                let (alg1, alg1_trace) =
+                    simulate(&inst, &SimConfig::default(), [&mut a1, &mut b1]).unwrap();
+                let t1 = alg1.outcome.finish_time().expect("ALG1 reaches the goal");
+                for fa in factors {
+                    for fb in factors {
+                        // A estimates v_B = k, B estimates v_A = 1.
+                        let mut a2 = Alg2::new(Alg1Params::default(), fa * k);
+                        let mut b2 = Alg2::new(Alg1Params::default(), fb);
+                        let (alg2, alg2_trace) =
+                            simulate(&inst, &SimConfig::default(), [&mut a2, &mut b2]).unwrap();
+                        let at =
+                            format!("L {length}, alpha {alpha}, k {k}, estimates x{fa}, x{fb}");
+                        let t2 = alg2
+                            .outcome
+                            .finish_time()
+                            .unwrap_or_else(|| panic!("{at}: {:?}", alg2.outcome));
+                        assert!(t2 >= t1, "{at}: ALG2 {t2} before ALG1 {t1}");
+                        if fa == 1.0 && fb == 1.0 {
+                            assert_eq!((&alg2, &alg2_trace), (&alg1, &alg1_trace), "{at}");
+                        }
+                        runs += 1;
+                        later += usize::from(t2 > t1);
+                    }
+                }
+            }
+        }
     }
+    assert_eq!(runs, 2 * 7 * 5 * 16);
+    // Coinciding (as the paper says) would make this 0.
+    assert!(later > runs / 2, "{later} of {runs} later");
 }
 
 #[test]

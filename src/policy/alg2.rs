@@ -2,6 +2,15 @@
 //!
 //! Each robot runs ALG1 with its own true speed and a constant estimate of
 //! its partner's, then clamps the result to its own maximum speed (Step 2).
+//!
+//! In this reading Step 2 never binds (ALG1's Step 5 already scales the
+//! output to at most the own speed), so ALG2 is ALG1 run with the believed
+//! partner speed. The paper's remark that ALG2's output coincides with
+//! ALG1's when the estimates are at most the true speeds does not hold:
+//! a robot that underestimates its partner believes the partner arrives
+//! later and slows itself by ALG1's Step 1 factor. On the Fig. 2 grid such
+//! runs never finish before ALG1's and most finish later
+//! (`tests/invariants.rs`, `docs/reproduction.md`).
 
 use crate::model::Vector;
 use crate::policy::alg1::{Alg1, Alg1Params};
