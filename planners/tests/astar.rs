@@ -38,10 +38,13 @@ proptest! {
         let h = |s: &(i32, i32)| g.octile(s);
         let mut engine = AStar::new();
         let a = engine.solve(&g, (0, 0), &h, &mut Unlimited);
+        // Dijkstra twice: the crate's engine with h = 0, and the tests' own.
         let d = astar(&g, (0, 0), &Zero);
         prop_assert_eq!(a.status, d.status);
+        prop_assert_eq!(a.status == Status::Reached, common::dijkstra_cost(&g, (0, 0)).is_some());
         if a.status == Status::Reached {
             prop_assert!((a.cost - d.cost).abs() < 1e-9);
+            prop_assert!((a.cost - common::dijkstra_cost(&g, (0, 0)).unwrap()).abs() < 1e-9);
             // A consistent heuristic never makes A* expand a node above the
             // optimum. (Comparing expansion counts with Dijkstra's is not a
             // theorem: ties at f = C* may be broken either way.)

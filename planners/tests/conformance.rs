@@ -1,18 +1,106 @@
-//! One conformance suite that every real-time planner passes (in the style
-//! of OMPL's `PlannerTest`), instantiated per planner by a macro. Adding a
-//! planner is one line in the `conformance!` invocation at the bottom.
+//! One conformance suite that every planner passes (in the style of OMPL's
+//! `PlannerTest`), instantiated per planner by a macro: the offline searches
+//! (A*, weighted A*) in the `offline!` table, the real-time planners in the
+//! `conformance!` table at the bottom. Adding a planner is one line there.
+//!
+//! Every cost is checked against the optimum of an independent Dijkstra
+//! (`common::dijkstra_cost`, not the crate's engine): A* reaches it,
+//! weighted A* stays within its weight of it, and the real-time planners
+//! that learn admissibly converge to it over repeated trials.
 
 mod common;
 
-use common::{DEAD_END, Grid, MAZE, OPEN};
+use common::{DEAD_END, DIRS, Grid, MAZE, OPEN, SCATTERED, dijkstra_cost, free_cells};
 use planners::{
-    AgentStatus, Deadline, Either, Expansions, Lrta, LssLrta, RealTimePlanner, Rta, Rtaa, Status,
-    Unlimited, astar, run_agent,
+    AStar, AgentStatus, Deadline, Either, Expansions, Lrta, LssLrta, RealTimePlanner, Rta, Rtaa,
+    Status, Unlimited, run_agent,
 };
 
 type Make = fn() -> Box<dyn RealTimePlanner<Grid>>;
 
 const MOVE_LIMIT: usize = 5_000;
+
+/// The conformance grids.
+const GRIDS: [&[&str]; 4] = [OPEN, DEAD_END, MAZE, SCATTERED];
+
+/// Dijkstra's optimal cost from the grid's `S`.
+fn optimal(rows: &[&str]) -> f64 {
+    let (g, start) = Grid::parse(rows);
+    dijkstra_cost(&g, start).expect("the conformance grids are solvable")
+}
+
+/// Replays a plan of direction indices from `start`: the end cell and the
+/// cost, `None` if a move is not a successor of the grid.
+fn replay(g: &Grid, start: (i32, i32), actions: &[u8]) -> Option<((i32, i32), f64)> {
+    use planners::Domain;
+    let (mut at, mut cost) = (start, 0.0);
+    let mut out = Vec::new();
+    for &a in actions {
+        out.clear();
+        g.successors(&at, &mut out);
+        let (dx, dy) = DIRS[a as usize];
+        let next = out.iter().find(|s| s.state == (at.0 + dx, at.1 + dy))?;
+        (at, cost) = (next.state, cost + next.cost);
+    }
+    Some((at, cost))
+}
+
+/// Offline search with weight `w` (1 is A*) from every free cell of every
+/// conformance grid: it finds a plan exactly where Dijkstra does, the plan
+/// is a path of the grid to the goal, and its cost is the optimum for
+/// A* and within `w` times the optimum for weighted A* (Pohl 1970, with the
+/// admissible octile heuristic; `AStar::with_weight` documents the bound).
+fn offline_cost_is_bounded(w: f64) {
+    for rows in GRIDS {
+        let (g, _) = Grid::parse(rows);
+        let h = |s: &(i32, i32)| g.octile(s);
+        let mut engine = AStar::with_weight(w);
+        let mut above = 0;
+        for start in free_cells(&g) {
+            let out = engine.solve(&g, start, &h, &mut Unlimited);
+            let Some(opt) = dijkstra_cost(&g, start) else {
+                assert_eq!(out.status, Status::Unreachable, "from {start:?}");
+                continue;
+            };
+            assert_eq!(out.status, Status::Reached, "from {start:?}");
+            let (end, cost) = replay(&g, start, &out.actions).expect("a path of the grid");
+            assert_eq!(end, g.goal);
+            assert!(
+                (cost - out.cost).abs() < 1e-9,
+                "reported {} vs {cost}",
+                out.cost
+            );
+            assert!(
+                cost >= opt - 1e-9,
+                "from {start:?}: {cost} below the optimum {opt}"
+            );
+            assert!(
+                cost <= w * opt + 1e-9,
+                "from {start:?}: {cost} > {w} x {opt}"
+            );
+            above += usize::from(cost > opt + 1e-9);
+        }
+        if w == 1.0 {
+            assert_eq!(above, 0);
+        }
+    }
+}
+
+macro_rules! offline {
+    ($($module:ident => $weight:expr;)*) => {$(
+        mod $module {
+            #[test]
+            fn cost_is_optimal_or_within_the_weight() { super::offline_cost_is_bounded($weight) }
+        }
+    )*};
+}
+
+offline! {
+    astar => 1.0;
+    weighted_astar_1_5 => 1.5;
+    weighted_astar_2 => 2.0;
+    weighted_astar_3 => 3.0;
+}
 
 fn reaches(make: Make, rows: &[&str], budget: u64) -> f64 {
     let (g, start) = Grid::parse(rows);
@@ -26,13 +114,7 @@ fn reaches(make: Make, rows: &[&str], budget: u64) -> f64 {
 }
 
 fn reaches_goal_on_open_grid(make: Make) {
-    let optimal = astar(&Grid::parse(OPEN).0, Grid::parse(OPEN).1, &|s: &(
-        i32,
-        i32,
-    )| {
-        Grid::parse(OPEN).0.octile(s)
-    })
-    .cost;
+    let optimal = optimal(OPEN);
     for budget in [1, 4, 64] {
         let cost = reaches(make, OPEN, budget);
         assert!(cost >= optimal - 1e-9);
@@ -141,10 +223,10 @@ fn reset_forgets(make: Make) {
 }
 
 fn unbounded_follows_optimal_path(make: Make) {
-    for rows in [OPEN, DEAD_END, MAZE] {
+    for rows in GRIDS {
         let (g, start) = Grid::parse(rows);
         let h = |s: &(i32, i32)| g.octile(s);
-        let optimal = astar(&g, start, &h).cost;
+        let optimal = optimal(rows);
         let mut p = make();
         let run = run_agent(&g, p.as_mut(), start, &h, || Unlimited, MOVE_LIMIT);
         assert_eq!(run.status, AgentStatus::Reached);
@@ -158,34 +240,85 @@ fn unbounded_follows_optimal_path(make: Make) {
     }
 }
 
-fn repeated_trials_converge_to_optimal(make: Make) {
-    // Admissible learning (LRTA*, LSS-LRTA*, RTAA*): trial after trial from
-    // the same start, keeping what was learned, the agent's cost reaches
-    // the optimum (Korf 1990; Koenig & Sun 2009; Koenig & Likhachev 2006).
-    for rows in [DEAD_END, MAZE] {
-        let (g, start) = Grid::parse(rows);
-        let h = |s: &(i32, i32)| g.octile(s);
-        let optimal = astar(&g, start, &h).cost;
-        let mut p = make();
-        let mut last = f64::INFINITY;
-        for _ in 0..300 {
-            let run = run_agent(&g, p.as_mut(), start, &h, || Expansions(4), MOVE_LIMIT);
-            assert_eq!(run.status, AgentStatus::Reached);
-            assert!(
-                run.cost >= optimal - 1e-9,
-                "{}: below the optimum",
-                p.name()
-            );
-            last = run.cost;
-            if (run.cost - optimal).abs() < 1e-9 && run.total().heuristic_updates == 0 {
-                break;
-            }
-        }
-        assert!(
-            (last - optimal).abs() < 1e-9,
-            "{}: {last} vs {optimal}",
+/// At most this many trials for the real-time planners to converge.
+const TRIALS: usize = 300;
+
+/// Consecutive optimal trials that count as convergence.
+const STABLE: usize = 10;
+
+/// Repeated trials from the same start, keeping what was learned: the first
+/// trial of the first run of [`STABLE`] consecutive trials that each cost the
+/// optimum and together raise the learned values by at most `1e-9` (values
+/// that differ only by rounding, from sums of costs taken in different
+/// orders, are still raised by an ulp now and then, which can flip a tie), or
+/// `None` if that run has not ended within [`TRIALS`] trials. Every trial
+/// must reach the goal and none may cost less than the optimum.
+fn trials_to_converge(make: Make, rows: &[&str], budget: u64) -> Option<usize> {
+    let (g, start) = Grid::parse(rows);
+    let h = |s: &(i32, i32)| g.octile(s);
+    let optimal = optimal(rows);
+    let mut p = make();
+    let (mut streak, mut learned) = (0, 0.0);
+    for trial in 1..=TRIALS {
+        let run = run_agent(&g, p.as_mut(), start, &h, || Expansions(budget), MOVE_LIMIT);
+        assert_eq!(
+            run.status,
+            AgentStatus::Reached,
+            "{} trial {trial}",
             p.name()
         );
+        assert!(
+            run.cost >= optimal - 1e-9,
+            "{}: below the optimum",
+            p.name()
+        );
+        if (run.cost - optimal).abs() < 1e-9 {
+            (streak, learned) = (streak + 1, learned + run.total().learned);
+        } else {
+            (streak, learned) = (0, 0.0);
+        }
+        if streak == STABLE && learned <= 1e-9 {
+            return Some(trial + 1 - STABLE);
+        }
+        if learned > 1e-9 {
+            (streak, learned) = (0, 0.0);
+        }
+    }
+    None
+}
+
+fn repeated_trials_converge_to_optimal(make: Make) {
+    // Admissible learning (LRTA*, LSS-LRTA*, RTAA*) with a consistent
+    // heuristic (octile): trial after trial from the same start, the cost
+    // reaches the optimum and stays there (Korf 1990; Koenig & Sun 2009;
+    // Koenig & Likhachev 2006). The theorems bound the number of trials only
+    // by the size of the space; on these grids, at lookaheads (expansions per
+    // move) 1, 4 and 16, it takes 2 to 48 trials, within TRIALS = 300.
+    for rows in GRIDS {
+        for budget in [1, 4, 16] {
+            let trials = trials_to_converge(make, rows, budget);
+            assert!(
+                trials.is_some(),
+                "{}: no convergence within {TRIALS} trials at lookahead {budget}",
+                make().name()
+            );
+        }
+    }
+}
+
+fn repeated_trials_stay_complete(make: Make) {
+    // RTA* (Korf 1990) is complete: in a finite space with positive costs
+    // where the goal is reachable from every state, every trial reaches it.
+    // Convergence over repeated trials is not guaranteed: RTA* stores the
+    // second-best value, which may exceed the true cost, so what it learns
+    // is not admissible. So only completeness and "never below the optimum"
+    // are asserted, for TRIALS trials. (It does not converge here: at depth 1
+    // on MAZE it alternates between costs 73 and 189 forever, the optimum
+    // being 55.)
+    for rows in GRIDS {
+        for budget in [1, 4, 16] {
+            let _ = trials_to_converge(make, rows, budget);
+        }
     }
 }
 
@@ -218,12 +351,13 @@ macro_rules! conformance {
 
 // Every planner passes the common checks; `also` adds the checks that hold
 // only for some: convergence over repeated trials needs admissible learning
-// (not RTA*), an optimal first plan needs an unbounded lookahead.
+// (not RTA*, which is only complete), an optimal first plan needs an
+// unbounded lookahead.
 conformance! {
     lrta_depth1 => Lrta::new(1), also: [repeated_trials_converge_to_optimal];
     lrta_depth4 => Lrta::new(4), also: [repeated_trials_converge_to_optimal];
-    rta_depth1 => Rta::new(1);
-    rta_depth3 => Rta::new(3);
+    rta_depth1 => Rta::new(1), also: [repeated_trials_stay_complete];
+    rta_depth3 => Rta::new(3), also: [repeated_trials_stay_complete];
     lss_lrta_32 => LssLrta::new(32), also: [repeated_trials_converge_to_optimal];
     lss_lrta_unbounded => LssLrta::new(u64::MAX),
         also: [repeated_trials_converge_to_optimal, unbounded_follows_optimal_path];

@@ -134,3 +134,80 @@ pub const MAZE: &[&str] = &[
     ".################.###.",
     "..................#..G",
 ];
+
+/// The optimal cost from `start` to the grid's goal by a plain Dijkstra
+/// (a binary heap over the grid's own successors), written apart from the
+/// crate's search engine so that the tests can check the engine against it;
+/// `None` if the goal is unreachable.
+pub fn dijkstra_cost(g: &Grid, start: (i32, i32)) -> Option<f64> {
+    use std::cmp::Ordering;
+    use std::collections::BinaryHeap;
+    struct Entry(f64, (i32, i32));
+    impl PartialEq for Entry {
+        fn eq(&self, o: &Self) -> bool {
+            self.cmp(o) == Ordering::Equal
+        }
+    }
+    impl Eq for Entry {}
+    impl PartialOrd for Entry {
+        fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+            Some(self.cmp(o))
+        }
+    }
+    impl Ord for Entry {
+        fn cmp(&self, o: &Self) -> Ordering {
+            o.0.total_cmp(&self.0).then_with(|| o.1.cmp(&self.1))
+        }
+    }
+    let index = |(x, y): (i32, i32)| (y * g.width + x) as usize;
+    let mut dist = vec![f64::INFINITY; (g.width * g.height) as usize];
+    let mut heap = BinaryHeap::new();
+    dist[index(start)] = 0.0;
+    heap.push(Entry(0.0, start));
+    let mut out = Vec::new();
+    while let Some(Entry(d, s)) = heap.pop() {
+        if d > dist[index(s)] {
+            continue;
+        }
+        if s == g.goal {
+            return Some(d);
+        }
+        out.clear();
+        g.successors(&s, &mut out);
+        for n in &out {
+            let nd = d + n.cost;
+            if nd < dist[index(n.state)] {
+                dist[index(n.state)] = nd;
+                heap.push(Entry(nd, n.state));
+            }
+        }
+    }
+    None
+}
+
+/// Every free cell of the grid, row by row.
+pub fn free_cells(g: &Grid) -> Vec<(i32, i32)> {
+    (0..g.height)
+        .flat_map(|y| (0..g.width).map(move |x| (x, y)))
+        .filter(|&(x, y)| g.free(x, y))
+        .collect()
+}
+
+/// Scattered blocks (a 14 x 9 grid drawn at random once, ChaCha8 seed 1960,
+/// density 0.18, kept for what it shows): a large weight costs here.
+/// Weighted A* with the octile heuristic pays up to 1.12 times the optimum
+/// at w = 1.5, 1.32 at w = 2, 1.77 at w = 3 and 2.30 as greedy search
+/// (w = 8 and above), over all free starts, so the bound `cost <= w * optimal`
+/// is nearly reached for small w and is broken by a search that weights more
+/// than it says.
+pub const SCATTERED: &[&str] = &[
+    "#.............",
+    "....#..S......",
+    "........#..#..",
+    "..#..#.#......",
+    "#.......##..#.",
+    "...#.....#....",
+    ".##......#G#..",
+    "......#...#...",
+    "....#.........",
+];
