@@ -1,6 +1,7 @@
 //! The animated HTML page of a run, loaded in a headless Chromium: the page
-//! plays to the end and shows the final frame. Skips (with a message) when
-//! no Chromium is installed; CI installs Debian's `chromium` (see `.ci/run`).
+//! plays to the end and shows the final frame. Without a Chromium on `PATH`
+//! the test fails, unless `LADDER_SKIP_BROWSER=1` is set (then it says that
+//! it skipped); CI installs Debian's `chromium` (see `.ci/run`).
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -31,8 +32,14 @@ fn attribute(dom: &str, id: &str, attr: &str) -> Option<String> {
 #[test]
 fn the_animation_page_loads_and_shows_the_final_frame() {
     let Some(chromium) = browser() else {
-        println!("SKIPPED: no chromium binary on PATH (apt-get install -y chromium)");
-        return;
+        if std::env::var_os("LADDER_SKIP_BROWSER").is_some_and(|v| v == "1") {
+            eprintln!("SKIPPED (LADDER_SKIP_BROWSER=1): no chromium binary on PATH");
+            return;
+        }
+        panic!(
+            "no chromium, chromium-browser or google-chrome on PATH: install one \
+             (Debian: apt-get install -y chromium) or set LADDER_SKIP_BROWSER=1 to skip this test"
+        );
     };
     let dir = std::env::temp_dir().join(format!("ladder-html-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
