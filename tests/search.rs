@@ -1,7 +1,7 @@
 //! The ladder search model, its heuristic and the search policies.
 
 use ladder::experiments::alg1_pair;
-use ladder::model::{PairState, Point, Side};
+use ladder::model::{PairState, Point, Side, Vector};
 use ladder::policy::{Alg1, Alg1Params};
 use ladder::scenario::Fig2;
 use ladder::search::{
@@ -161,7 +161,8 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
 
     /// The admissible bound never exceeds the time of a feasible motion
-    /// (ALG1's, which reaches the goal on these instances).
+    /// (ALG1's, which reaches the goal on these instances). Free space only;
+    /// obstacles: `pair_bound_never_exceeds_the_optimal_plan_around_an_obstacle`.
     #[test]
     fn pair_bound_never_exceeds_a_feasible_finish_time(
         alpha in 0.0..=90.0f64, length in 0.0..300.0f64, k in 0.3..5.0f64,
@@ -176,6 +177,222 @@ proptest! {
         for st in &trace.steps {
             let s = PairState { pos: st.pos };
             prop_assert!(bound.estimate(&s) <= t - st.t as f64 + 1e-9, "t' = {}", st.t);
+        }
+    }
+}
+
+/// Whether the segment `p q` passes through the open box `(lo, hi)`.
+fn crosses_box(p: Point, q: Point, lo: Point, hi: Point) -> bool {
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    let d = q - p;
+    for (pc, dc, l, h) in [(p.x, d.x, lo.x, hi.x), (p.y, d.y, lo.y, hi.y)] {
+        if dc.abs() < 1e-15 {
+            if pc <= l || pc >= h {
+                return false;
+            }
+        } else {
+            let (a, b) = ((l - pc) / dc, (h - pc) / dc);
+            t0 = t0.max(a.min(b));
+            t1 = t1.min(a.max(b));
+            if t0 >= t1 {
+                return false;
+            }
+        }
+    }
+    t1 - t0 > 1e-12
+}
+
+/// The shortest path of a point from `p` to `q` around the box `(lo, hi)`:
+/// Dijkstra on the visibility graph of `p`, `q` and the four corners.
+fn around_box(p: Point, q: Point, lo: Point, hi: Point) -> f64 {
+    let pts = [p, q, lo, Point::new(hi.x, lo.y), hi, Point::new(lo.x, hi.y)];
+    let mut dist = [f64::INFINITY; 6];
+    let mut done = [false; 6];
+    dist[0] = 0.0;
+    while let Some(u) = (0..6)
+        .filter(|&i| !done[i])
+        .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))
+    {
+        done[u] = true;
+        for v in 0..6 {
+            if !done[v] && !crosses_box(pts[u], pts[v], lo, hi) {
+                dist[v] = dist[v].min(dist[u] + (pts[v] - pts[u]).norm());
+            }
+        }
+    }
+    dist[1]
+}
+
+/// A small instance with one square post `post` (min, max) in a bounded box.
+fn post_instance(
+    ladder: f64,
+    radius: f64,
+    start: PairState,
+    goal: PairState,
+    post: (Point, Point),
+) -> Instance {
+    let mut world = ladder::world::World::bounded(
+        ladder::world::Bounds::new(Point::new(-60.0, -60.0), Point::new(60.0, 60.0)).unwrap(),
+    );
+    world
+        .obstacles
+        .push(ladder::world::Obstacle::rectangle(post.0, post.1).unwrap());
+    let robot = ladder::model::Robot {
+        radius,
+        max_speed: 1.0,
+    };
+    let inst = Instance {
+        pair: ladder::model::Pair {
+            robots: [robot; 2],
+            ladder_length: ladder,
+        },
+        world,
+        start,
+        goal,
+    };
+    inst.validate().unwrap();
+    inst
+}
+
+/// The optimal plan of the search model on `inst` (one post, both robots of
+/// speed 1), by offline A* (`planners::AStar`, keeping each key's first
+/// path as `offline_plan` does) with an estimate written here, independent
+/// of `PairBound`: the larger of each robot's shortest path around the post
+/// grown by `r / sqrt 2` (a square inside the region the disk centre cannot
+/// enter) less the finish tolerance, and the wrapped turn (less the turn the
+/// tolerance allows) times `(l - 2r) / 2`. Both are admissible and
+/// consistent (each changes by at most one per step of the model), so A*
+/// is optimal over the keys.
+///
+/// "Optimal" means: over the model's 90 actions per step, with states
+/// merged when their keys agree at cell 1 (midpoint cell 1, direction 2
+/// degrees, stretch 1) and each key represented by the first state A*
+/// reached it with. On `post` the same length comes out at cell 0.5.
+fn optimal_plan(inst: &Instance, post: Option<(Point, Point)>) -> Vec<ladder::search::PairAction> {
+    let tol = ModelParams::default().finish_tolerance;
+    let mut model = model_of(inst);
+    model.params.key = ladder::search::KeyParams {
+        cell: 1.0,
+        angle_deg: 2.0,
+        stretch: 1.0,
+    };
+    let r = inst.pair.robots[0].radius;
+    let grow = Vector::new(1.0, 1.0) * (r / 2f64.sqrt());
+    // Without a post, a box far away that no straight line crosses.
+    let far = (Point::new(1e6, 1e6), Point::new(1e6 + 1.0, 1e6 + 1.0));
+    let (lo, hi) = post.map_or(far, |(lo, hi)| (lo - grow, hi + grow));
+    let arm = inst.pair.ladder_length - 2.0 * r;
+    let slack = (2.0 * tol / arm).asin();
+    let goal = inst.goal;
+    let h = move |s: &PairState| {
+        let walk = (0..2)
+            .map(|i| (around_box(s.pos[i], goal.pos[i], lo, hi) - tol).max(0.0))
+            .fold(0.0, f64::max);
+        let (ab, gab) = (s.pos[1] - s.pos[0], goal.pos[1] - goal.pos[0]);
+        let turn = (ab.x * gab.y - ab.y * gab.x).atan2(ab.dot(&gab)).abs();
+        walk.max((turn - slack).max(0.0) * arm / 2.0)
+    };
+    let mut engine = planners::AStar::new();
+    engine.set_keep_first_path(true);
+    let out = engine.solve(&model, inst.start, &h, &mut planners::Expansions(200_000));
+    assert_eq!(out.status, planners::Status::Reached, "{:?}", out.stats);
+    out.actions
+}
+
+/// The admissible bound never exceeds the remaining length of the optimal
+/// plan at any state along it, on small instances where a post forces the
+/// plan around it: `post` (the ladder translates along its axis, the post on
+/// that line: 34 steps, 30 without the post) and `turn-past-post` (from the
+/// left of the post to a vertical ladder just right of it: 28 steps, 25
+/// without). The plan is replayed in the simulator, so its remaining length
+/// is the time of a feasible motion from each of its states; the bound is
+/// built with field cells 1 and 5 (the robots' default).
+#[test]
+fn pair_bound_never_exceeds_the_optimal_plan_around_an_obstacle() {
+    let p = Point::new;
+    let post = (p(-2.0, -2.0), p(2.0, 2.0));
+    let cases = [
+        (
+            "post",
+            post_instance(
+                10.0,
+                3.0,
+                PairState::new(p(-20.0, 0.0), p(-10.0, 0.0)),
+                PairState::new(p(10.0, 0.0), p(20.0, 0.0)),
+                post,
+            ),
+        ),
+        (
+            "turn-past-post",
+            post_instance(
+                12.0,
+                3.0,
+                PairState::new(p(-20.0, 0.0), p(-8.0, 0.0)),
+                PairState::new(p(4.0, -6.0), p(4.0, 6.0)),
+                post,
+            ),
+        ),
+    ];
+    for (name, inst) in cases {
+        let plan = optimal_plan(&inst, Some(post));
+        let n = plan.len();
+        // The post matters: without it the optimal plan is shorter.
+        let free = Instance {
+            world: ladder::world::World::bounded(inst.world.bounds.unwrap()),
+            ..inst.clone()
+        };
+        let free_n = optimal_plan(&free, None).len();
+        assert!(n > free_n, "{name}: {n} steps, {free_n} without the post");
+        // Replay: the plan is a feasible motion that ends at the goal at t = n.
+        let actions = Arc::new(plan);
+        let mut a = OpenLoop {
+            actions: actions.clone(),
+            side: Side::A,
+        };
+        let mut b = OpenLoop {
+            actions: actions.clone(),
+            side: Side::B,
+        };
+        let config = SimConfig {
+            step_limit: n as u64 + 1,
+            ..SimConfig::default()
+        };
+        let (sum, trace) = simulate(&inst, &config, [&mut a, &mut b]).unwrap();
+        assert_eq!(
+            sum.outcome,
+            Outcome::Reached {
+                finish_time: n as u64
+            },
+            "{name}"
+        );
+        validate(&inst, &trace);
+        for cell in [1.0, 5.0] {
+            let bound = PairBound::new(
+                &inst.pair,
+                &inst.world,
+                &inst.goal,
+                0.1,
+                cell,
+                &inst.start.pos,
+            );
+            let mut tightest: f64 = 0.0;
+            for st in &trace.steps {
+                let s = PairState { pos: st.pos };
+                let (b, rest) = (bound.estimate(&s), (n as u64 - st.t) as f64);
+                assert!(
+                    b <= rest + 1e-9,
+                    "{name}, cell {cell}, t = {}: bound {b} > {rest}",
+                    st.t
+                );
+                if rest > 0.0 {
+                    tightest = tightest.max(b / rest);
+                }
+            }
+            // And the check has teeth: somewhere the bound is nearly the rest.
+            assert!(
+                tightest > 0.9,
+                "{name}, cell {cell}: at most {tightest} of the rest"
+            );
         }
     }
 }
