@@ -13,6 +13,9 @@
 //!   lookahead 1, 16 and 256.
 //!
 //! Run: `cargo bench --bench grid_search -- --warm-up-time 1 --measurement-time 3`.
+//! Before the `astar` group it prints the number of problems and the nodes
+//! each A* expands in one pass over them (counted outside the timing), from
+//! which `docs/rths-benchmarks.md` derives expansions per second.
 
 use std::hint::black_box;
 
@@ -49,7 +52,14 @@ fn problems(every: usize) -> Problems {
     Problems { maps }
 }
 
-fn pathfinding_cost(grid: &OccupancyGrid, start: Cell, goal: Cell) -> Option<f64> {
+/// The `pathfinding` crate's A* on one problem, counting in `expanded` the
+/// calls of its successor function (one per expanded node).
+fn pathfinding_cost(
+    grid: &OccupancyGrid,
+    start: Cell,
+    goal: Cell,
+    expanded: &mut u64,
+) -> Option<f64> {
     let h = |c: &Cell| {
         OrderedFloat(heuristics::octile(
             [c.0 as f64, c.1 as f64],
@@ -57,6 +67,7 @@ fn pathfinding_cost(grid: &OccupancyGrid, start: Cell, goal: Cell) -> Option<f64
         ))
     };
     let succ = |c: &Cell| {
+        *expanded += 1;
         let mut v = Vec::with_capacity(8);
         grid.for_each_neighbour(c.0, c.1, Connectivity::Eight, |x, y, cost| {
             v.push(((x, y), OrderedFloat(cost)));
@@ -76,6 +87,31 @@ fn bench_astar(c: &mut Criterion) {
         .iter()
         .map(|(g, rows)| (GridDomain::new(g.clone(), (0, 0)), rows))
         .collect();
+    // The work of one pass over the set, counted once outside the timing:
+    // expansions per second = these counts / the median time of a pass.
+    let mut ours_expanded = 0;
+    let mut engine = AStar::new();
+    for (d, rows) in &domains {
+        let mut d = d.clone();
+        for row in rows.iter() {
+            d.goal = row.goal;
+            let h = |c: &Cell| d.octile(c);
+            ours_expanded += engine
+                .solve(&d, row.start, &h, &mut Unlimited)
+                .stats
+                .expanded;
+        }
+    }
+    let mut theirs_expanded = 0;
+    for (g, rows) in &p.maps {
+        for row in rows {
+            pathfinding_cost(g, row.start, row.goal, &mut theirs_expanded);
+        }
+    }
+    eprintln!(
+        "astar: {count} problems per pass; expansions per pass: ours {ours_expanded}, \
+         pathfinding {theirs_expanded}"
+    );
     group.bench_function("ours", |b| {
         let mut engine = AStar::new();
         let mut domains: Vec<(GridDomain, &Vec<ScenarioRow>)> =
@@ -97,7 +133,7 @@ fn bench_astar(c: &mut Criterion) {
         b.iter(|| {
             for (g, rows) in &p.maps {
                 for row in rows {
-                    let cost = pathfinding_cost(g, row.start, row.goal).expect("reachable");
+                    let cost = pathfinding_cost(g, row.start, row.goal, &mut 0).expect("reachable");
                     assert!(matches_optimal(cost, row.optimal), "line {}", row.line);
                     black_box(cost);
                 }
