@@ -15,9 +15,14 @@
 //! Run: `cargo bench --bench grid_search -- --warm-up-time 1 --measurement-time 3`.
 //! Before the `astar` group it prints the number of problems and the nodes
 //! each A* expands in one pass over them (counted outside the timing), from
-//! which `docs/rths-benchmarks.md` derives expansions per second.
+//! which `docs/rths-benchmarks.md` derives expansions per second, and the
+//! ratio of the two times measured problem by problem in alternation (each
+//! problem's fastest of 21 passes, summed), which other jobs on the machine
+//! skew far less than they skew the two criterion benchmarks run one after
+//! the other.
 
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use heuristics::{Connectivity, OccupancyGrid};
@@ -77,6 +82,9 @@ fn pathfinding_cost(
     pathfinding::directed::astar::astar(&start, succ, h, |c| *c == goal).map(|(_, c)| c.0)
 }
 
+/// Passes of the interleaved ratio measurement.
+const RATIO_PASSES: usize = 21;
+
 fn bench_astar(c: &mut Criterion) {
     let p = problems(4);
     let count: usize = p.maps.iter().map(|(_, r)| r.len()).sum();
@@ -111,6 +119,40 @@ fn bench_astar(c: &mut Criterion) {
     eprintln!(
         "astar: {count} problems per pass; expansions per pass: ours {ours_expanded}, \
          pathfinding {theirs_expanded}"
+    );
+    // The ratio in one run, robust to other jobs on the machine: both solve
+    // each problem in turn (alternating who goes first), RATIO_PASSES times;
+    // each problem's time is its fastest pass (a preemption only slows a
+    // pass down), and the ratio is of the sums of those times.
+    let mut best = vec![[Duration::MAX; 2]; count];
+    for pass in 0..RATIO_PASSES {
+        let mut j = 0;
+        for ((d, rows), (g, _)) in domains.iter().zip(&p.maps) {
+            let mut d = d.clone();
+            for row in rows.iter() {
+                d.goal = row.goal;
+                let h = |c: &Cell| d.octile(c);
+                let order = if (pass + j) % 2 == 0 { [0, 1] } else { [1, 0] };
+                for who in order {
+                    let t0 = Instant::now();
+                    if who == 0 {
+                        black_box(engine.solve(&d, row.start, &h, &mut Unlimited).cost);
+                    } else {
+                        black_box(pathfinding_cost(g, row.start, row.goal, &mut 0));
+                    }
+                    best[j][who] = best[j][who].min(t0.elapsed());
+                }
+                j += 1;
+            }
+        }
+    }
+    let sum = |who: usize| best.iter().map(|b| b[who].as_secs_f64()).sum::<f64>();
+    eprintln!(
+        "astar: fastest of {RATIO_PASSES} interleaved passes per problem, summed: ours {:.2} ms, \
+         pathfinding {:.2} ms, ratio {:.3}",
+        sum(0) * 1e3,
+        sum(1) * 1e3,
+        sum(0) / sum(1)
     );
     group.bench_function("ours", |b| {
         let mut engine = AStar::new();

@@ -14,7 +14,9 @@
 //! whole run; its first move, which also builds the robot's model,
 //! heuristic and planner, is left out of the timing (as that construction
 //! is of the harness's planning times), so the time per move is an
-//! iteration's time over the other moves (criterion's throughput).
+//! iteration's time over the other moves (criterion's throughput). Before
+//! the timing the bench also prints each move's fastest of five replays,
+//! averaged over the moves, which other jobs on the machine skew far less.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use ladder::model::{PairState, Side};
@@ -23,6 +25,9 @@ use ladder::search::{SearchConfig, SearchPolicy, scenarios};
 use ladder::sim::{SimConfig, simulate};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
+
+/// Replays of the fastest-per-move figure.
+const FASTEST_OF: usize = 5;
 
 fn per_move(c: &mut Criterion) {
     let inst = scenarios::fig8();
@@ -47,6 +52,26 @@ fn per_move(c: &mut Criterion) {
         assert_eq!(v, st.vel[0], "t = {t}: the replay differs from the run");
     }
     assert_eq!(check.belief_revisions(), a.belief_revisions());
+    // Each move's fastest of a few replays (a preemption by another job only
+    // slows a move down), averaged over the moves: a figure that other jobs
+    // on the machine skew far less than criterion's.
+    let mut fastest = vec![Duration::MAX; states.len()];
+    for _ in 0..FASTEST_OF {
+        let mut robot = SearchPolicy::new(SearchConfig::default(), 1.0);
+        for (k, (s, t)) in states.iter().enumerate() {
+            let obs = inst.observe(Side::A, s, *t);
+            let t0 = Instant::now();
+            black_box(robot.decide(&obs));
+            fastest[k] = fastest[k].min(t0.elapsed());
+        }
+    }
+    let mean =
+        fastest[1..].iter().map(Duration::as_secs_f64).sum::<f64>() / (states.len() - 1) as f64;
+    eprintln!(
+        "fig8 per move: fastest of {FASTEST_OF} replays, mean over {} moves: {:.3} ms",
+        states.len() - 1,
+        mean * 1e3
+    );
     // One iteration is one replay of the whole run by a fresh robot; the
     // throughput is its moves, so that the time per move is the time of an
     // iteration over `moves`, the mean over exactly the moves of the run.
