@@ -53,8 +53,8 @@ fn study(c: &mut Criterion) {
         b.iter(|| {
             let records = run_study(&params, &Variant::ALL).unwrap();
             assert_eq!(records.len(), 3000);
-            let claims = section4_claims(&success_table(&records));
-            assert!(claims.iter().all(|c| c.holds));
+            let claims = section4_claims(&success_table(&records), &[params.seed]);
+            assert!(claims.iter().all(|c| c.as_expected()));
             claims
         })
     });

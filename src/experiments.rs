@@ -1,8 +1,11 @@
 //! The paper's experiments and the claims `ladder reproduce` checks.
 //!
-//! Each claim has a stable id, the paper's value (or `None` where the claim
-//! is ours), the measured value, a tolerance and whether it holds. Claims of
-//! paper Sec. 3.2:
+//! Each claim ([`Claim`]) has a stable id, the paper's value (or `None`
+//! where the claim is ours), the measured value, the [`Bar`] it is checked
+//! against (a tolerance around the paper's value or a one-sided bar), the
+//! spread over seeds where seeds are involved, whether it is expected to
+//! hold or is a known deviation ([`Expected`]), and whether it holds.
+//! Claims of paper Sec. 3.2 (no seeds: ALG1 and ALG2 are deterministic):
 //!
 //! | id | paper | tolerance |
 //! |---|---|---|
@@ -11,7 +14,7 @@
 //! | `alg1.a30.L400.k1` | 404 | 2 % |
 //! | `alg1.a30.L400.k3` | 401 | 2 % |
 //! | `alg2.fig6.ratio` | 1.26 ("almost 26 % greater") | 0.08 |
-//! | `fig5.trend` | 1 (all curves with alpha <= 45 fall as k grows) | 0 |
+//! | `fig5.trend` | 1 (every curve with alpha <= 60 where the bound is not exact falls strictly somewhere and never rises as k grows; [`trend_curves`]) | 0 |
 
 use crate::model::ModelError;
 use crate::policy::{Alg1, Alg1Params, Alg2, Policy};
@@ -62,6 +65,107 @@ impl std::fmt::Display for Tolerance {
     }
 }
 
+/// What a claim's measured value is checked against: a tolerance around
+/// the paper's value, or a one-sided bar where the paper gives no number.
+/// Its `Display` is what the `bar` column of `ladder reproduce` prints.
+///
+/// ```
+/// use ladder::experiments::{Bar, Tolerance};
+/// let t = Bar::Paper(Tolerance::Absolute(0.15));
+/// assert!(t.accepts(Some(0.75), 0.88) && !t.accepts(None, 0.75));
+/// assert_eq!(t.to_string(), "±0.15");
+/// assert_eq!(Bar::AtLeast(500.0).to_string(), ">= 500");
+/// assert!(Bar::AtLeast(500.0).accepts(None, 520.0) && !Bar::AtLeast(500.0).accepts(None, f64::NAN));
+/// let below = Bar::Below { value: 1.01519, what: "ALG1's".into() };
+/// assert_eq!(below.to_string(), "< ALG1's 1.0152");
+/// assert!(below.accepts(None, 1.0126) && !below.accepts(None, 1.01519));
+/// assert!(Bar::Reached.accepts(None, 258.0) && !Bar::Reached.accepts(None, f64::NAN));
+/// assert!(Bar::NotReached.accepts(None, f64::NAN) && !Bar::NotReached.accepts(None, 258.0));
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", content = "value", rename_all = "snake_case")]
+pub enum Bar {
+    /// Within the tolerance of the paper's value (fails without one).
+    Paper(Tolerance),
+    /// measured >= the value.
+    AtLeast(f64),
+    /// measured <= the value.
+    AtMost(f64),
+    /// measured < the value, which is another measurement named by `what`
+    /// (e.g. "ALG1's").
+    Below {
+        /// The value to stay below.
+        value: f64,
+        /// Whose value it is, printed before it.
+        what: String,
+    },
+    /// A run reached its goal: measured is its finish time, NaN if it did not.
+    Reached,
+    /// A run did not reach its goal: measured is its finish time, NaN if it did not.
+    NotReached,
+}
+
+impl Bar {
+    /// Whether `measured` passes the bar (`paper` is used by [`Bar::Paper`] only).
+    /// NaN passes only [`Bar::NotReached`].
+    pub fn accepts(&self, paper: Option<f64>, measured: f64) -> bool {
+        match self {
+            Bar::Paper(t) => paper.is_some_and(|p| t.accepts(p, measured)),
+            Bar::AtLeast(v) => measured >= *v,
+            Bar::AtMost(v) => measured <= *v,
+            Bar::Below { value, .. } => measured < *value,
+            Bar::Reached => measured.is_finite(),
+            Bar::NotReached => measured.is_nan(),
+        }
+    }
+}
+
+/// A number as the claims table prints it: integers without decimals, others
+/// with at most four.
+///
+/// ```
+/// use ladder::experiments::short_number;
+/// assert_eq!(short_number(500.0), "500");
+/// assert_eq!(short_number(1.015193), "1.0152");
+/// assert_eq!(short_number(0.25), "0.25");
+/// assert_eq!(short_number(f64::NAN), "-");
+/// ```
+pub fn short_number(x: f64) -> String {
+    if x.is_nan() {
+        "-".into()
+    } else if x.fract() == 0.0 {
+        format!("{x}")
+    } else {
+        let s = format!("{x:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
+impl std::fmt::Display for Bar {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Bar::Paper(t) => write!(f, "{t}"),
+            Bar::AtLeast(v) => write!(f, ">= {}", short_number(*v)),
+            Bar::AtMost(v) => write!(f, "<= {}", short_number(*v)),
+            Bar::Below { value, what } => write!(f, "< {what} {}", short_number(*value)),
+            Bar::Reached => f.write_str("reached"),
+            Bar::NotReached => f.write_str("not reached"),
+        }
+    }
+}
+
+/// Whether a claim is expected to hold, or is a known deviation (like
+/// pytest's `xfail`): a claim of the paper we measured and could not
+/// reproduce, shown with its reason instead of hidden or tuned into a pass.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(tag = "expected", content = "reason", rename_all = "lowercase")]
+pub enum Expected {
+    /// The claim is expected to hold.
+    Holds,
+    /// The claim is known not to hold, for the one-line reason given.
+    Deviates(String),
+}
+
 /// One checked claim.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Claim {
@@ -71,15 +175,42 @@ pub struct Claim {
     pub description: String,
     /// The paper's value; `None` for claims the paper does not quantify.
     pub paper: Option<f64>,
-    /// Our value.
+    /// Our value (the mean over seeds where seeds are involved; NaN where a
+    /// run it needs did not finish).
     pub measured: f64,
-    /// The accepted deviation.
-    pub tolerance: Tolerance,
-    /// Whether the claim holds.
+    /// What `measured` is checked against.
+    pub bar: Bar,
+    /// The smallest and largest value over the seeds `measured` is the mean
+    /// of; `None` for claims that involve no seeds.
+    pub spread: Option<[f64; 2]>,
+    /// Whether the claim is expected to hold.
+    pub expected: Expected,
+    /// Whether `measured` passes the bar.
     pub holds: bool,
 }
 
 impl Claim {
+    /// A claim checked against `bar`; `holds` is computed, it is expected to
+    /// hold and has no spread.
+    ///
+    /// ```
+    /// use ladder::experiments::{Bar, Claim};
+    /// let c = Claim::new("x", "largest ladder", None, 520.0, Bar::AtLeast(500.0));
+    /// assert!(c.holds && c.as_expected());
+    /// ```
+    pub fn new(id: &str, description: &str, paper: Option<f64>, measured: f64, bar: Bar) -> Claim {
+        Claim {
+            id: id.into(),
+            description: description.into(),
+            holds: bar.accepts(paper, measured),
+            paper,
+            measured,
+            bar,
+            spread: None,
+            expected: Expected::Holds,
+        }
+    }
+
     /// A claim against a paper value; `holds` is computed from the tolerance.
     ///
     /// ```
@@ -94,15 +225,68 @@ impl Claim {
         measured: f64,
         tolerance: Tolerance,
     ) -> Claim {
-        Claim {
-            id: id.into(),
-            description: description.into(),
-            paper: Some(paper),
+        Claim::new(
+            id,
+            description,
+            Some(paper),
             measured,
-            tolerance,
-            holds: tolerance.accepts(paper, measured),
+            Bar::Paper(tolerance),
+        )
+    }
+
+    /// The claim with the spread `[min, max]` over its seeds.
+    pub fn with_spread(mut self, spread: [f64; 2]) -> Claim {
+        self.spread = Some(spread);
+        self
+    }
+
+    /// The claim marked as a known deviation with a one-line reason.
+    ///
+    /// ```
+    /// use ladder::experiments::{Claim, Tolerance};
+    /// let c = Claim::against_paper("gain", "a gain", 0.25, 0.03, Tolerance::Absolute(0.15))
+    ///     .known_deviation("the paths barely matter in our dynamics");
+    /// assert!(!c.holds && c.as_expected());
+    /// assert_eq!(c.verdict(), "no (known deviation: the paths barely matter in our dynamics)");
+    /// ```
+    pub fn known_deviation(mut self, reason: &str) -> Claim {
+        self.expected = Expected::Deviates(reason.into());
+        self
+    }
+
+    /// Whether the claim came out as expected: it holds and is expected to,
+    /// or it does not and is a known deviation. A known deviation that holds
+    /// is *not* as expected: its mark must go.
+    pub fn as_expected(&self) -> bool {
+        self.holds == matches!(self.expected, Expected::Holds)
+    }
+
+    /// The `holds` column of the claims table: `yes`, `NO`,
+    /// `no (known deviation: REASON)`, or `YES (known deviation holds: remove the mark)`.
+    pub fn verdict(&self) -> String {
+        match (&self.expected, self.holds) {
+            (Expected::Holds, true) => "yes".into(),
+            (Expected::Holds, false) => "NO".into(),
+            (Expected::Deviates(reason), false) => format!("no (known deviation: {reason})"),
+            (Expected::Deviates(_), true) => "YES (known deviation holds: remove the mark)".into(),
         }
     }
+}
+
+/// The mean of `values` and their `[min, max]`; NaN and `[NaN, NaN]` when empty.
+///
+/// ```
+/// use ladder::experiments::mean_and_spread;
+/// assert_eq!(mean_and_spread(&[0.5, 1.0, 0.75]), (0.75, [0.5, 1.0]));
+/// ```
+pub fn mean_and_spread(values: &[f64]) -> (f64, [f64; 2]) {
+    if values.is_empty() {
+        return (f64::NAN, [f64::NAN; 2]);
+    }
+    let mean = values.iter().sum::<f64>() / values.len() as f64;
+    let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (mean, [min, max])
 }
 
 /// Runs ALG1 on a Fig. 2 instance (both robots know both speeds).
@@ -227,10 +411,94 @@ pub struct Fig5Summary {
     pub exact_instances: usize,
     /// Mean steps above the bound where it is exact.
     pub mean_steps_above_exact: f64,
-    /// Share of (L, alpha) curves with alpha <= 45 whose finish time does not grow from k to k+1.
-    pub falling_share_45: f64,
-    /// The same share for alpha <= 60 (the paper's wording).
-    pub falling_share_60: f64,
+    /// The curves of the `fig5.trend` claim: one per (L, alpha) with
+    /// alpha <= [`TREND_MAX_ALPHA`] where the lower bound is not exact
+    /// (see [`trend_curves`]).
+    pub trend_curves: usize,
+    /// Those of them whose finish time falls strictly from some k to k + 1
+    /// and never rises (every k reached).
+    pub trend_falling: usize,
+    /// `trend_falling / trend_curves` (NaN without curves): the measured
+    /// value of `fig5.trend`.
+    pub trend_share: f64,
+    /// For the record: every curve with alpha <= 60, exact bound or not.
+    pub curves_60: usize,
+    /// Those of them that fall strictly somewhere and never rise (the rest
+    /// are flat: the exact bound leaves nothing to fall).
+    pub falling_60: usize,
+}
+
+/// The largest alpha (degrees) of the paper's trend: "the time decreases as
+/// k increases when alpha <= 60" (paper Sec. 3.2, Fig. 5).
+pub const TREND_MAX_ALPHA: f64 = 60.0;
+
+/// The rows grouped into curves, one per (L, alpha) in the rows' order, each
+/// sorted by k.
+fn curves(rows: &[Fig5Row]) -> Vec<Vec<&Fig5Row>> {
+    let mut out: Vec<Vec<&Fig5Row>> = Vec::new();
+    for r in rows {
+        match out
+            .iter_mut()
+            .find(|c| c[0].length == r.length && c[0].alpha_deg == r.alpha_deg)
+        {
+            Some(c) => c.push(r),
+            None => out.push(vec![r]),
+        }
+    }
+    for c in &mut out {
+        c.sort_by(|x, y| x.k.total_cmp(&y.k));
+    }
+    out
+}
+
+/// The curves the `fig5.trend` claim is about: one per (L, alpha) with alpha
+/// <= [`TREND_MAX_ALPHA`], leaving out the curves where the lower bound is
+/// the exact optimum. On the Fig. 5 grid (L >= l, alpha in [0, 90]) the
+/// bound is L for every k >= 1 and its exactness (tan(alpha/2) >= exp(-L/l))
+/// does not depend on k, so a
+/// curve is either exact at every k or at none; an exact curve has nothing
+/// to fall to (ALG1 finishes one to a few steps above L whatever k), so it
+/// cannot show the trend either way. On the Fig. 5 grid that leaves L = 200
+/// with alpha = 0, 5, 10, 15 and L = 400 with alpha = 0.
+///
+/// ```
+/// use ladder::experiments::{fig5_sweep, trend_curves};
+/// let rows = fig5_sweep(&Default::default()).unwrap();
+/// let c = trend_curves(&rows);
+/// assert_eq!(c.len(), 5);
+/// assert!(c.iter().all(|c| c.len() == 5 && !c[0].bound_exact));
+/// ```
+pub fn trend_curves(rows: &[Fig5Row]) -> Vec<Vec<&Fig5Row>> {
+    curves(rows)
+        .into_iter()
+        .filter(|c| c[0].alpha_deg <= TREND_MAX_ALPHA && c.iter().any(|r| !r.bound_exact))
+        .collect()
+}
+
+/// Whether a curve (sorted by k) shows the paper's trend: every run reached,
+/// the finish time never rises from k to k + 1 and falls strictly at least once.
+///
+/// ```
+/// use ladder::experiments::{falls_as_k_grows, Fig5Row};
+/// let row = |k: f64, t: u64| Fig5Row { length: 200.0, alpha_deg: 0.0, k, outcome: "reached".into(),
+///     finish_time: Some(t), max_offset: 0.0, lower_bound: 200.0, ratio: None, bound_exact: false };
+/// assert!(falls_as_k_grows(&[&row(1.0, 226), &row(2.0, 216), &row(3.0, 216)]));
+/// assert!(!falls_as_k_grows(&[&row(1.0, 201), &row(2.0, 201)]), "flat");
+/// assert!(!falls_as_k_grows(&[&row(1.0, 226), &row(2.0, 216), &row(3.0, 217)]), "rises");
+/// ```
+pub fn falls_as_k_grows(curve: &[&Fig5Row]) -> bool {
+    let times: Option<Vec<u64>> = curve.iter().map(|r| r.finish_time).collect();
+    let Some(times) = times else {
+        return false;
+    };
+    times.windows(2).all(|w| w[1] <= w[0]) && times.windows(2).any(|w| w[1] < w[0])
+}
+
+fn count_falling(curves: &[Vec<&Fig5Row>]) -> (usize, usize) {
+    (
+        curves.len(),
+        curves.iter().filter(|c| falls_as_k_grows(c)).count(),
+    )
 }
 
 /// Summarizes a sweep.
@@ -238,38 +506,12 @@ pub fn summarize_fig5(rows: &[Fig5Row]) -> Fig5Summary {
     let reached: Vec<&Fig5Row> = rows.iter().filter(|r| r.finish_time.is_some()).collect();
     let ratios: Vec<f64> = reached.iter().filter_map(|r| r.ratio).collect();
     let exact: Vec<&&Fig5Row> = reached.iter().filter(|r| r.bound_exact).collect();
-    let falling = |max_alpha: f64| {
-        let mut curves = 0usize;
-        let mut falling = 0usize;
-        for length in [200.0, 400.0] {
-            let mut alphas: Vec<f64> = rows
-                .iter()
-                .filter(|r| r.length == length && r.alpha_deg <= max_alpha)
-                .map(|r| r.alpha_deg)
-                .collect();
-            alphas.dedup();
-            for a in alphas {
-                let mut curve: Vec<&Fig5Row> = rows
-                    .iter()
-                    .filter(|r| r.length == length && r.alpha_deg == a)
-                    .collect();
-                curve.sort_by(|x, y| x.k.total_cmp(&y.k));
-                curves += 1;
-                let ok = curve
-                    .windows(2)
-                    .all(|w| match (w[0].finish_time, w[1].finish_time) {
-                        (Some(t0), Some(t1)) => t1 <= t0,
-                        _ => false,
-                    });
-                falling += usize::from(ok);
-            }
-        }
-        if curves == 0 {
-            0.0
-        } else {
-            falling as f64 / curves as f64
-        }
-    };
+    let (n_trend, n_falling) = count_falling(&trend_curves(rows));
+    let all60: Vec<Vec<&Fig5Row>> = curves(rows)
+        .into_iter()
+        .filter(|c| c[0].alpha_deg <= TREND_MAX_ALPHA)
+        .collect();
+    let (curves_60, falling_60) = count_falling(&all60);
     Fig5Summary {
         runs: rows.len(),
         reached: reached.len(),
@@ -283,8 +525,15 @@ pub fn summarize_fig5(rows: &[Fig5Row]) -> Fig5Summary {
                 .map(|r| r.finish_time.unwrap_or(0) as f64 - r.lower_bound)
                 .collect::<Vec<_>>(),
         ),
-        falling_share_45: falling(45.0),
-        falling_share_60: falling(60.0),
+        trend_curves: n_trend,
+        trend_falling: n_falling,
+        trend_share: if n_trend == 0 {
+            f64::NAN
+        } else {
+            n_falling as f64 / n_trend as f64
+        },
+        curves_60,
+        falling_60,
     }
 }
 
@@ -428,9 +677,12 @@ pub fn section3(params: &Alg1Params) -> Result<Section3, SimError> {
     let fig5_summary = summarize_fig5(&fig5);
     claims.push(Claim::against_paper(
         "fig5.trend",
-        "share of Fig. 5 curves (alpha <= 45, both L) whose finish time falls as k grows 1..5",
+        &format!(
+            "share of Fig. 5 curves (alpha <= 60, both L, bound not exact: {} curves) whose finish time falls strictly somewhere and never rises as k grows 1..5",
+            fig5_summary.trend_curves
+        ),
         1.0,
-        fig5_summary.falling_share_45,
+        fig5_summary.trend_share,
         Tolerance::Absolute(0.0),
     ));
     Ok(Section3 {

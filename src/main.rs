@@ -48,10 +48,10 @@ fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
     } else {
         print!("{}", report.table());
     }
-    Ok(if report.all_hold() {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(EXIT_FAILED)
+    // 1 when a claim expected to hold does not, or a known deviation holds.
+    Ok(match report.exit_code() {
+        0 => ExitCode::SUCCESS,
+        _ => ExitCode::from(EXIT_FAILED),
     })
 }
 

@@ -4,7 +4,9 @@
 //! Everything is computed before anything is written, so a failure leaves no
 //! partial output.
 
-use crate::experiments::{Claim, Fig5Row, Section3, section3};
+use crate::experiments::{
+    Bar, Claim, Expected, Fig5Row, Section3, Tolerance, section3, short_number,
+};
 use crate::policy::Alg1Params;
 use crate::render::{LineChart, MotionFigure, Series, line_chart_svg, motion_svg};
 use crate::search::compare::{Comparison, Record, compare};
@@ -14,40 +16,121 @@ use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// A claim flattened for JSON and CSV: the tolerance as a number and its kind.
+/// A claim flattened for JSON and CSV: the stable record of `ladder
+/// reproduce --json`, one object per claim, in this field order:
+///
+/// | field | type | what |
+/// |---|---|---|
+/// | `id` | string | stable identifier, e.g. `alg3.l480.all` |
+/// | `paper` | number or `null` | the paper's value; `null` for our own bars |
+/// | `measured` | number or `null` | our value, the mean over seeds where seeds are involved; `null` where a run it needs did not finish |
+/// | `spread` | `[min, max]` or `null` | smallest and largest value over the seeds; `null` for claims that involve no seeds |
+/// | `bar` | object | what is checked: `kind` (`relative`, `absolute`, `at_least`, `at_most`, `below`, `reached`, `not_reached`), `value` (the tolerance or the bar's number; `null` for `reached`, `not_reached`), `text` (as the table prints it: `2%`, `±0.15`, `>= 500`, `< ALG1's 1.0152`, `reached`) |
+/// | `tolerance` | number or `null` | the tolerance of `relative` and `absolute` bars (kept from the first format) |
+/// | `tolerance_kind` | string or `null` | `relative` or `absolute` for those bars |
+/// | `expected` | string | `holds`, or `deviates` for a known deviation |
+/// | `deviation_reason` | string or `null` | the one-line reason of a known deviation |
+/// | `holds` | bool | whether `measured` passes the bar |
+/// | `as_expected` | bool | `holds` equals (`expected` = `holds`); `reproduce` exits 1 if any is false |
+/// | `description` | string | what is measured, in words |
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClaimRecord {
     /// Stable identifier.
     pub id: String,
     /// The paper's value, `null` when the paper gives none.
     pub paper: Option<f64>,
-    /// Our value.
+    /// Our value (`null` for NaN).
     pub measured: f64,
-    /// The tolerance value.
-    pub tolerance: f64,
-    /// `relative` or `absolute`.
-    pub tolerance_kind: &'static str,
+    /// `[min, max]` over seeds.
+    pub spread: Option<[f64; 2]>,
+    /// The bar.
+    pub bar: BarRecord,
+    /// The tolerance value, for tolerance bars.
+    pub tolerance: Option<f64>,
+    /// `relative` or `absolute`, for tolerance bars.
+    pub tolerance_kind: Option<&'static str>,
+    /// `holds` or `deviates`.
+    pub expected: &'static str,
+    /// The reason of a known deviation.
+    pub deviation_reason: Option<String>,
     /// Whether the claim holds.
     pub holds: bool,
+    /// Whether it came out as expected.
+    pub as_expected: bool,
     /// What is measured.
     pub description: String,
 }
 
+/// The bar of a [`ClaimRecord`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BarRecord {
+    /// `relative`, `absolute`, `at_least`, `at_most`, `below`, `reached` or `not_reached`.
+    pub kind: &'static str,
+    /// The tolerance or the bar's number.
+    pub value: Option<f64>,
+    /// The bar as the table prints it.
+    pub text: String,
+}
+
+impl From<&Bar> for BarRecord {
+    fn from(b: &Bar) -> Self {
+        let (kind, value) = match b {
+            Bar::Paper(Tolerance::Relative(v)) => ("relative", Some(*v)),
+            Bar::Paper(Tolerance::Absolute(v)) => ("absolute", Some(*v)),
+            Bar::AtLeast(v) => ("at_least", Some(*v)),
+            Bar::AtMost(v) => ("at_most", Some(*v)),
+            Bar::Below { value, .. } => ("below", Some(*value)),
+            Bar::Reached => ("reached", None),
+            Bar::NotReached => ("not_reached", None),
+        };
+        BarRecord {
+            kind,
+            value,
+            text: b.to_string(),
+        }
+    }
+}
+
 impl From<&Claim> for ClaimRecord {
     fn from(c: &Claim) -> Self {
+        let bar = BarRecord::from(&c.bar);
+        let is_tolerance = matches!(c.bar, Bar::Paper(_));
         ClaimRecord {
             id: c.id.clone(),
             paper: c.paper,
             measured: c.measured,
-            tolerance: c.tolerance.value(),
-            tolerance_kind: match c.tolerance {
-                crate::experiments::Tolerance::Relative(_) => "relative",
-                crate::experiments::Tolerance::Absolute(_) => "absolute",
+            spread: c.spread,
+            tolerance: if is_tolerance { bar.value } else { None },
+            tolerance_kind: is_tolerance.then_some(bar.kind),
+            bar,
+            expected: match c.expected {
+                Expected::Holds => "holds",
+                Expected::Deviates(_) => "deviates",
+            },
+            deviation_reason: match &c.expected {
+                Expected::Holds => None,
+                Expected::Deviates(r) => Some(r.clone()),
             },
             holds: c.holds,
+            as_expected: c.as_expected(),
             description: c.description.clone(),
         }
     }
+}
+
+/// The exit code of `ladder reproduce` for `claims`: 0 when every claim
+/// came out as expected, 1 when a claim expected to hold does not, or a
+/// known deviation holds (then its mark must go).
+///
+/// ```
+/// use ladder::experiments::{Bar, Claim};
+/// use ladder::reproduce::exit_code;
+/// let ok = Claim::new("a", "", None, 520.0, Bar::AtLeast(500.0));
+/// let marked = Claim::new("b", "", None, 400.0, Bar::AtLeast(500.0)).known_deviation("too short");
+/// assert_eq!(exit_code(&[&ok, &marked]), 0);
+/// ```
+pub fn exit_code(claims: &[&Claim]) -> u8 {
+    u8::from(!claims.iter().all(|c| c.as_expected()))
 }
 
 /// Errors of `reproduce`.
@@ -129,7 +212,7 @@ impl Sections {
 ///
 /// ```no_run
 /// let report = ladder::reproduce::reproduce().unwrap();
-/// assert!(report.claims().iter().all(|c| c.holds));
+/// assert!(report.claims().iter().all(|c| c.as_expected()));
 /// ```
 pub fn reproduce() -> Result<Report, ReproduceError> {
     reproduce_sections(Sections::ALL)
@@ -165,31 +248,56 @@ impl Report {
         self.claims().into_iter().map(ClaimRecord::from).collect()
     }
 
-    /// Whether every claim holds.
-    pub fn all_hold(&self) -> bool {
-        self.claims().iter().all(|c| c.holds)
+    /// Whether every claim came out as expected (see [`exit_code`]).
+    pub fn as_expected(&self) -> bool {
+        self.exit_code() == 0
+    }
+
+    /// The exit code of `ladder reproduce` (see [`exit_code`]).
+    pub fn exit_code(&self) -> u8 {
+        exit_code(&self.claims())
     }
 
     /// The claims as a fixed-width text table, followed by summary lines.
     pub fn table(&self) -> String {
         let mut s = String::new();
+        let claims = self.claims();
+        let w = claims.iter().map(|c| c.id.len()).max().unwrap_or(0).max(5);
         let _ = writeln!(
             s,
-            "{:<24} {:>9} {:>11} {:>9}  holds",
-            "claim", "paper", "measured", "tolerance"
+            "{:<w$} {:>6} {:>9}  {:<12} {:<16} holds",
+            "claim", "paper", "measured", "spread", "bar"
         );
-        for c in self.claims() {
-            let paper = c.paper.map_or("-".to_string(), |p| format!("{p}"));
+        for c in &claims {
+            let paper = c.paper.map_or("-".to_string(), short_number);
+            // Spreads are of success rates over 100 pairs: two decimals are exact.
+            let spread = c
+                .spread
+                .map_or("-".to_string(), |[lo, hi]| format!("{lo:.2}..{hi:.2}"));
             let _ = writeln!(
                 s,
-                "{:<24} {:>9} {:>11} {:>9}  {}",
+                "{:<w$} {:>6} {:>9}  {:<12} {:<16} {}",
                 c.id,
                 paper,
                 format_measured(c.measured),
-                c.tolerance.to_string(),
-                if c.holds { "yes" } else { "NO" }
+                spread,
+                c.bar.to_string(),
+                c.verdict()
             );
         }
+        let unexpected = claims.iter().filter(|c| !c.as_expected()).count();
+        let deviations = claims
+            .iter()
+            .filter(|c| matches!(c.expected, Expected::Deviates(_)))
+            .count();
+        let _ = writeln!(
+            s,
+            "\nclaims: {}, holding: {}, known deviations: {}, not as expected: {} (exit 1 if any)",
+            claims.len(),
+            claims.iter().filter(|c| c.holds).count(),
+            deviations,
+            unexpected
+        );
         if let Some(sec3) = &self.section3 {
             let f = &sec3.fig5_summary;
             let _ = writeln!(
@@ -206,10 +314,11 @@ impl Report {
             );
         }
         if let Some(sec4) = &self.section4 {
+            let table_runs: usize = sec4.table.iter().map(|r| r.runs).sum();
             let _ = writeln!(
                 s,
-                "\nSec. 4 study (ALG3, {} runs, 100 pairs per variant and length): success rate and failures (offset / robot-wall / ladder-wall / step-limit)",
-                sec4.records.len()
+                "\nSec. 4 study (ALG3) on seed {} ({table_runs} runs, 100 pairs per variant and length): success rate and failures (offset / robot-wall / ladder-wall / step-limit)",
+                sec4.table_seed,
             );
             for r in &sec4.table {
                 let _ = writeln!(
@@ -224,6 +333,28 @@ impl Report {
                     r.step_limit
                 );
             }
+            let cells: Vec<String> = crate::study::CLAIM_CELLS
+                .iter()
+                .map(|(v, l)| format!("{} {l}", v.id()))
+                .collect();
+            let _ = writeln!(
+                s,
+                "\nSec. 4 claims: success rates per seed (never used in calibration; {} runs in all), {}:",
+                sec4.records.len(),
+                cells.join(" / ")
+            );
+            for &seed in &sec4.claim_seeds {
+                let rates: Vec<String> = crate::study::CLAIM_CELLS
+                    .iter()
+                    .map(|&(v, l)| {
+                        sec4.claim_rows
+                            .iter()
+                            .find(|r| r.seed == seed && r.variant == v && r.ladder == l)
+                            .map_or("-".into(), |r| format!("{:.2}", r.rate))
+                    })
+                    .collect();
+                let _ = writeln!(s, "  seed {seed}: {}", rates.join(" / "));
+            }
         }
         if let Some(search) = &self.search {
             let (n, alg1, srch) = crate::search::compare::steps_above_exact(&search.fig5);
@@ -233,11 +364,12 @@ impl Report {
             );
             let _ = writeln!(
                 s,
-                "\nSearch against the vector algorithms (planning time per move over both robots, ms; expansions per move):"
+                "\nSearch against the vector algorithms (planning time per move over both robots, ms; expansions per move; /offline: over the offline reference, {}):",
+                crate::search::compare::OFFLINE_REFERENCE
             );
             let _ = writeln!(
                 s,
-                "  {:<13} {:<18} {:<11} {:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}",
+                "  {:<13} {:<26} {:<11} {:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}",
                 "scenario",
                 "driver",
                 "outcome",
@@ -254,7 +386,7 @@ impl Report {
                 let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.3}"));
                 let _ = writeln!(
                     s,
-                    "  {:<13} {:<18} {:<11} {:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}",
+                    "  {:<13} {:<26} {:<11} {:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}",
                     r.scenario,
                     r.driver,
                     r.outcome,
@@ -305,26 +437,40 @@ impl Report {
         serde_json::to_string_pretty(&self.records()).expect("claims serialize")
     }
 
-    /// Writes `claims.csv`, `fig5.csv`, the motion figures (`fig3_L200.svg`, ...),
+    /// Writes `claims.csv`, `claims.json` (what `--json` prints), `fig5.csv`, the motion figures (`fig3_L200.svg`, ...),
     /// the Fig. 5 curves (`fig5_L200.svg`, `fig5_L400.svg`), the Sec. 4
     /// success table (`alg3_success.csv`) and the Fig. 7-like run
     /// (`fig7_corner.svg`) into `dir`, creating it if needed. Returns the files written.
     pub fn write_out(&self, dir: &Path) -> Result<Vec<PathBuf>, ReproduceError> {
         let mut files: Vec<(PathBuf, String)> = Vec::new();
-        let mut claims_csv = String::from("id,paper,measured,tolerance,tolerance_kind,holds\n");
+        let mut claims_csv = String::from(
+            "id,paper,measured,spread_min,spread_max,bar_kind,bar_value,expected,holds,as_expected\n",
+        );
+        let num = |x: f64| {
+            if x.is_nan() {
+                String::new()
+            } else {
+                x.to_string()
+            }
+        };
         for r in self.records() {
             let _ = writeln!(
                 claims_csv,
-                "{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{}",
                 r.id,
-                r.paper.map_or(String::new(), |p| p.to_string()),
-                r.measured,
-                r.tolerance,
-                r.tolerance_kind,
-                r.holds
+                r.paper.map_or(String::new(), num),
+                num(r.measured),
+                r.spread.map_or(String::new(), |[lo, _]| num(lo)),
+                r.spread.map_or(String::new(), |[_, hi]| num(hi)),
+                r.bar.kind,
+                r.bar.value.map_or(String::new(), num),
+                r.expected,
+                r.holds,
+                r.as_expected
             );
         }
         files.push((dir.join("claims.csv"), claims_csv));
+        files.push((dir.join("claims.json"), self.json()));
         if let Some(sec3) = &self.section3 {
             files.push((dir.join("fig5.csv"), fig5_csv(&sec3.fig5)));
             for length in [200.0, 400.0] {
@@ -386,6 +532,10 @@ impl Report {
         if let Some(sec4) = &self.section4 {
             files.push((dir.join("alg3_success.csv"), success_csv(&sec4.table)));
             files.push((
+                dir.join("alg3_claim_seeds.csv"),
+                success_csv(&sec4.claim_rows),
+            ));
+            files.push((
                 dir.join(format!("{}.svg", sec4.figure.name)),
                 corner_svg(&sec4.figure),
             ));
@@ -427,7 +577,9 @@ pub fn search_fig5_csv(rows: &[crate::search::compare::Fig5Pair]) -> String {
 }
 
 fn format_measured(x: f64) -> String {
-    if x.fract() == 0.0 {
+    if x.is_nan() {
+        "-".into()
+    } else if x.fract() == 0.0 {
         format!("{x}")
     } else {
         format!("{x:.4}")
@@ -438,14 +590,16 @@ fn format_measured(x: f64) -> String {
 ///
 /// ```
 /// let csv = ladder::reproduce::success_csv(&[]);
-/// assert_eq!(csv, "variant,ladder,runs,rate,offset,robot_wall,ladder_wall,step_limit\n");
+/// assert_eq!(csv, "seed,variant,ladder,runs,rate,offset,robot_wall,ladder_wall,step_limit\n");
 /// ```
 pub fn success_csv(rows: &[SuccessRow]) -> String {
-    let mut s = String::from("variant,ladder,runs,rate,offset,robot_wall,ladder_wall,step_limit\n");
+    let mut s =
+        String::from("seed,variant,ladder,runs,rate,offset,robot_wall,ladder_wall,step_limit\n");
     for r in rows {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{}",
+            r.seed,
             r.variant.id(),
             r.ladder,
             r.runs,
@@ -539,4 +693,70 @@ pub fn fig5_chart(rows: &[Fig5Row], length: f64) -> String {
         y_label: "finish time".into(),
         series,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn holding() -> Claim {
+        Claim::new("a", "holds", None, 520.0, Bar::AtLeast(500.0))
+    }
+
+    fn failing() -> Claim {
+        Claim::new("b", "fails", None, 480.0, Bar::AtLeast(500.0))
+    }
+
+    #[test]
+    fn exit_code_is_0_when_every_claim_comes_out_as_expected() {
+        let marked = failing().known_deviation("known");
+        assert_eq!(exit_code(&[&holding(), &marked]), 0);
+        assert_eq!(exit_code(&[]), 0);
+        assert_eq!(marked.verdict(), "no (known deviation: known)");
+    }
+
+    #[test]
+    fn exit_code_is_1_when_a_claim_expected_to_hold_fails() {
+        let marked = failing().known_deviation("known");
+        assert_eq!(exit_code(&[&holding(), &failing(), &marked]), 1);
+        assert_eq!(failing().verdict(), "NO");
+    }
+
+    #[test]
+    fn exit_code_is_1_when_a_known_deviation_holds() {
+        let stale = holding().known_deviation("no longer true");
+        assert!(stale.holds && !stale.as_expected());
+        assert_eq!(exit_code(&[&holding(), &stale]), 1);
+        assert!(
+            stale.verdict().contains("remove the mark"),
+            "{}",
+            stale.verdict()
+        );
+    }
+
+    #[test]
+    fn json_records_carry_bar_spread_and_expectation() {
+        let c = Claim::against_paper("g", "gain", 0.25, 0.05, Tolerance::Absolute(0.15))
+            .with_spread([-0.02, 0.11])
+            .known_deviation("why");
+        let v = serde_json::to_value(ClaimRecord::from(&c)).unwrap();
+        assert_eq!(v["spread"], serde_json::json!([-0.02, 0.11]));
+        assert_eq!(
+            v["bar"],
+            serde_json::json!({"kind": "absolute", "value": 0.15, "text": "±0.15"})
+        );
+        assert_eq!(v["tolerance"], 0.15);
+        assert_eq!(v["expected"], "deviates");
+        assert_eq!(v["deviation_reason"], "why");
+        assert_eq!(
+            (v["holds"].clone(), v["as_expected"].clone()),
+            (false.into(), true.into())
+        );
+        let r = Claim::new("r", "run", None, f64::NAN, Bar::Reached);
+        let v = serde_json::to_value(ClaimRecord::from(&r)).unwrap();
+        assert!(v["measured"].is_null() && v["tolerance"].is_null() && v["spread"].is_null());
+        assert_eq!(v["bar"]["kind"], "reached");
+        assert_eq!(v["expected"], "holds");
+        assert_eq!(v["holds"], false);
+    }
 }

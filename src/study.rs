@@ -17,18 +17,26 @@
 //! step limit. Runs are independent and deterministic, so the results do not
 //! depend on the number of rayon threads.
 //!
-//! Claims (tolerance 0.15 on rates):
+//! The claims are measured on seeds never used in calibration
+//! ([`StudyParams::claim_seeds`], default 100 to 109, 100 pairs each): each
+//! is the mean over those seeds with the spread (min, max) over them. The
+//! seven calibrated constants of [`Alg3Params`] were fitted on seed 4 and
+//! checked on seeds 5 to 8 ([`StudyParams::seed`], `docs/alg3-calibration.md`).
+//! Only the cells the claims read are run on every claim seed
+//! ([`CLAIM_CELLS`]); the full success table (every variant and length) is
+//! run on the first claim seed. Claims (tolerance 0.15 on rates):
 //!
-//! | id | paper |
-//! |---|---|
-//! | `alg3.l400.all` | 1.00 |
-//! | `alg3.l480.all` | 0.75 |
-//! | `alg3.l480.noin` | 1.00 |
-//! | `alg3.l480.noin.higher` | 0.57 |
-//! | `alg3.l490.all` | 0.00 ("the robots always fail when l = 490") |
+//! | id | paper | expected |
+//! |---|---|---|
+//! | `alg3.l400.all` | 1.00 | holds |
+//! | `alg3.l480.all` | 0.75 | holds |
+//! | `alg3.l480.noin` | 1.00 | holds |
+//! | `alg3.l480.noin.higher` | 0.57 | holds |
+//! | `alg3.l490.all` | 0.00 ("the robots always fail when l = 490") | holds |
+//! | `alg3.l480.noin_gain` | 0.25 (noin minus all at 480, per seed) | known deviation ([`NOIN_GAIN_DEVIATION`]) |
 
 use crate::corridor::{Corridor, PathChoice};
-use crate::experiments::{Claim, Tolerance};
+use crate::experiments::{Claim, Tolerance, mean_and_spread};
 use crate::model::Point;
 use crate::policy::alg3::{Alg3, Alg3Params, RobotType};
 use crate::sim::simulate;
@@ -115,8 +123,14 @@ impl Variant {
 pub struct StudyParams {
     /// Number of random pairs (default: `100`, paper Sec. 4).
     pub pairs: usize,
-    /// Seed of the pair draws (default: `4`; ours).
+    /// Seed of the pair draws of [`run_study`] (default: `4`; ours: the
+    /// calibration seed of [`Alg3Params`], checked on 5 to 8; the `study`
+    /// example's default). [`section4`] does not use it.
     pub seed: u64,
+    /// Seeds the claims of [`section4`] are measured on, never used in
+    /// calibration; the full success table runs on the first (default:
+    /// `100, 101, ..., 109`; ours).
+    pub claim_seeds: Vec<u64>,
     /// Ladder lengths (default: `400, 410, ..., 490`, paper Sec. 4).
     pub lengths: Vec<f64>,
     /// Steps before a run counts as a step-limit failure (default: `6000`;
@@ -133,6 +147,7 @@ impl Default for StudyParams {
         StudyParams {
             pairs: 100,
             seed: 4,
+            claim_seeds: (100..110).collect(),
             lengths: (0..10).map(|i| 400.0 + 10.0 * f64::from(i)).collect(),
             step_limit: 6000,
             corridor: Corridor::default(),
@@ -272,6 +287,8 @@ pub fn run_pair(
 /// One run of the study.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunRecord {
+    /// The seed of the pair draw.
+    pub seed: u64,
     /// The variant.
     pub variant: Variant,
     /// Ladder length.
@@ -293,6 +310,8 @@ pub struct RunRecord {
 /// One row of the success table.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SuccessRow {
+    /// The seed of the pair draw.
+    pub seed: u64,
     /// The variant.
     pub variant: Variant,
     /// Ladder length.
@@ -324,17 +343,44 @@ pub struct SuccessRow {
 /// assert!(table_markdown(&table).contains("| all | 400 |"));
 /// ```
 pub fn run_study(params: &StudyParams, variants: &[Variant]) -> Result<Vec<RunRecord>, SimError> {
+    let cells: Vec<(Variant, f64)> = variants
+        .iter()
+        .flat_map(|&v| params.lengths.iter().map(move |&l| (v, l)))
+        .collect();
+    run_cells(params, &[(params.seed, cells)])
+}
+
+/// Runs, for each `(seed, cells)`, every pair of the seed's draw on each
+/// (variant, length) cell, in parallel; the records come back in the order
+/// of the input (seed, cell, pair) whatever the number of threads.
+/// [`StudyParams::seed`] and [`StudyParams::lengths`] are not used.
+///
+/// ```
+/// use ladder::study::{run_cells, StudyParams, Variant};
+/// let p = StudyParams { pairs: 2, ..Default::default() };
+/// let recs = run_cells(&p, &[(100, vec![(Variant::All, 400.0)]), (101, vec![(Variant::NoIn, 480.0)])]).unwrap();
+/// assert_eq!(recs.iter().map(|r| (r.seed, r.variant)).collect::<Vec<_>>(),
+///     [(100, Variant::All), (100, Variant::All), (101, Variant::NoIn), (101, Variant::NoIn)]);
+/// ```
+pub fn run_cells(
+    params: &StudyParams,
+    plan: &[(u64, Vec<(Variant, f64)>)],
+) -> Result<Vec<RunRecord>, SimError> {
     let mut jobs = Vec::new();
-    for &v in variants {
-        let pairs = variant_pairs(params, v);
-        for &l in &params.lengths {
+    for (seed, cells) in plan {
+        let seeded = StudyParams {
+            seed: *seed,
+            ..params.clone()
+        };
+        for &(v, l) in cells {
+            let pairs = variant_pairs(&seeded, v);
             for (i, &(f, r)) in pairs.iter().enumerate() {
-                jobs.push((v, l, i, f, r));
+                jobs.push((*seed, v, l, i, f, r));
             }
         }
     }
     jobs.par_iter()
-        .map(|&(v, l, i, f, r)| {
+        .map(|&(seed, v, l, i, f, r)| {
             let s = run_pair(
                 &params.corridor,
                 &v.params(&params.alg3),
@@ -344,6 +390,7 @@ pub fn run_study(params: &StudyParams, variants: &[Variant]) -> Result<Vec<RunRe
                 params.step_limit,
             )?;
             Ok(RunRecord {
+                seed,
                 variant: v,
                 ladder: l,
                 pair: i,
@@ -362,9 +409,14 @@ pub fn success_table(records: &[RunRecord]) -> Vec<SuccessRow> {
     let mut rows: Vec<SuccessRow> = Vec::new();
     for r in records {
         let row = match rows.last_mut() {
-            Some(row) if row.variant == r.variant && row.ladder == r.ladder => row,
+            Some(row)
+                if row.seed == r.seed && row.variant == r.variant && row.ladder == r.ladder =>
+            {
+                row
+            }
             _ => {
                 rows.push(SuccessRow {
+                    seed: r.seed,
                     variant: r.variant,
                     ladder: r.ladder,
                     runs: 0,
@@ -487,33 +539,63 @@ pub fn fig7(params: &StudyParams, ladder: f64) -> Result<CornerFigure, SimError>
 /// Everything `ladder reproduce` computes for paper Sec. 4.
 #[derive(Debug, Clone)]
 pub struct Section4 {
-    /// The checked claims.
+    /// The checked claims (means over [`Section4::claim_seeds`]).
     pub claims: Vec<Claim>,
-    /// The success table (variants x lengths).
+    /// The seeds the claims are measured on.
+    pub claim_seeds: Vec<u64>,
+    /// The claim cells' rows on every claim seed, ordered by seed and [`CLAIM_CELLS`].
+    pub claim_rows: Vec<SuccessRow>,
+    /// The seed of the full success table (the first claim seed).
+    pub table_seed: u64,
+    /// The success table (variants x lengths) on [`Section4::table_seed`].
     pub table: Vec<SuccessRow>,
-    /// Every run.
+    /// Every run (the table's, then the claim cells' on the other claim seeds).
     pub records: Vec<RunRecord>,
     /// The Fig. 7-like run.
     pub figure: CornerFigure,
 }
 
-fn rate(rows: &[SuccessRow], v: Variant, l: f64) -> f64 {
+/// The (variant, length) cells the claims read.
+pub const CLAIM_CELLS: [(Variant, f64); 5] = [
+    (Variant::All, 400.0),
+    (Variant::All, 480.0),
+    (Variant::NoIn, 480.0),
+    (Variant::NoInEvenHigher, 480.0),
+    (Variant::All, 490.0),
+];
+
+/// Why `alg3.l480.noin_gain` is a known deviation (the experiments are in
+/// `docs/alg3-calibration.md`, "The `in` paths' cost").
+pub const NOIN_GAIN_DEVIATION: &str = "our wall and ladder pushes squeeze every pair onto one line at the corner, so the intended path barely matters";
+
+fn rate(rows: &[SuccessRow], seed: u64, v: Variant, l: f64) -> f64 {
     rows.iter()
-        .find(|r| r.variant == v && r.ladder == l)
+        .find(|r| r.seed == seed && r.variant == v && r.ladder == l)
         .map_or(f64::NAN, |r| r.rate)
 }
 
-/// The claims of paper Sec. 4 from a success table (NaN where a row is
-/// missing, so the claim does not hold).
+/// The claims of paper Sec. 4 from success rows covering [`CLAIM_CELLS`] on
+/// each of `seeds`: every claim is the mean over the seeds with their
+/// spread (NaN where a row is missing, so the claim does not hold).
 ///
 /// ```
 /// use ladder::study::section4_claims;
-/// let claims = section4_claims(&[]);
-/// assert_eq!(claims.len(), 5);
+/// let claims = section4_claims(&[], &[100, 101]);
+/// assert_eq!(claims.len(), 6);
 /// assert!(claims.iter().all(|c| !c.holds));
+/// assert!(claims.iter().all(|c| c.spread.is_some()));
 /// ```
-pub fn section4_claims(rows: &[SuccessRow]) -> Vec<Claim> {
-    [
+pub fn section4_claims(rows: &[SuccessRow], seeds: &[u64]) -> Vec<Claim> {
+    let over_seeds = |value: &dyn Fn(u64) -> f64| {
+        let v: Vec<f64> = seeds.iter().map(|&s| value(s)).collect();
+        mean_and_spread(&v)
+    };
+    let seeds_text = match seeds {
+        [] => "no seeds".to_string(),
+        [s] => format!("seed {s}"),
+        [first, .., last] => format!("mean over seeds {first}..{last}"),
+    };
+    let mut claims: Vec<Claim> = [
         ("alg3.l400.all", Variant::All, 400.0, 1.00),
         ("alg3.l480.all", Variant::All, 480.0, 0.75),
         ("alg3.l480.noin", Variant::NoIn, 480.0, 1.00),
@@ -527,29 +609,97 @@ pub fn section4_claims(rows: &[SuccessRow]) -> Vec<Claim> {
     ]
     .into_iter()
     .map(|(id, v, l, paper)| {
+        let (mean, spread) = over_seeds(&|s| rate(rows, s, v, l));
         Claim::against_paper(
             id,
-            &format!("ALG3 success rate, variant {}, l = {l}", v.id()),
+            &format!(
+                "ALG3 success rate, variant {}, l = {l} ({seeds_text})",
+                v.id()
+            ),
             paper,
-            rate(rows, v, l),
+            mean,
             Tolerance::Absolute(0.15),
         )
+        .with_spread(spread)
     })
-    .collect()
+    .collect();
+    let (gain, spread) =
+        over_seeds(&|s| rate(rows, s, Variant::NoIn, 480.0) - rate(rows, s, Variant::All, 480.0));
+    claims.insert(
+        3,
+        Claim::against_paper(
+            "alg3.l480.noin_gain",
+            &format!(
+                "success rate at l = 480 without in paths minus with them (noin - all, per seed; {seeds_text}; paper: 1.00 - 0.75)"
+            ),
+            0.25,
+            gain,
+            Tolerance::Absolute(0.15),
+        )
+        .with_spread(spread)
+        .known_deviation(NOIN_GAIN_DEVIATION),
+    );
+    claims
 }
 
-/// Runs the study of paper Sec. 4 (all three variants) and checks its
-/// claims; the figure is the Fig. 7 pair at l = 460 (the paper gives no l).
+/// Runs the study of paper Sec. 4 and checks its claims: the claim cells
+/// ([`CLAIM_CELLS`]) on every seed of [`StudyParams::claim_seeds`], the full
+/// table (all variants and lengths) on the first of them; the figure is the
+/// Fig. 7 pair at l = 460 (the paper gives no l).
 ///
 /// ```no_run
 /// let s = ladder::study::section4(&Default::default()).unwrap();
-/// assert_eq!(s.records.len(), 3000);
+/// assert_eq!(s.table.len(), 30);
+/// assert_eq!(s.records.len(), 3000 + 9 * 500);
 /// ```
 pub fn section4(params: &StudyParams) -> Result<Section4, SimError> {
-    let records = run_study(params, &Variant::ALL)?;
-    let table = success_table(&records);
+    let seeds = &params.claim_seeds;
+    let table_seed = *seeds.first().ok_or_else(|| {
+        SimError::Model(crate::model::ModelError::Invalid {
+            field: "StudyParams::claim_seeds".into(),
+            expected: "at least one seed",
+            value: f64::NAN,
+        })
+    })?;
+    let mut full: Vec<(Variant, f64)> = Variant::ALL
+        .iter()
+        .flat_map(|&v| params.lengths.iter().map(move |&l| (v, l)))
+        .collect();
+    for cell in CLAIM_CELLS {
+        if !full.contains(&cell) {
+            full.push(cell);
+        }
+    }
+    let mut plan = vec![(table_seed, full)];
+    for &s in &seeds[1..] {
+        plan.push((s, CLAIM_CELLS.to_vec()));
+    }
+    let records = run_cells(params, &plan)?;
+    let all_rows = success_table(&records);
+    let table: Vec<SuccessRow> = all_rows
+        .iter()
+        .filter(|r| r.seed == table_seed)
+        .cloned()
+        .collect();
+    let claim_rows: Vec<SuccessRow> = seeds
+        .iter()
+        .flat_map(|&s| {
+            CLAIM_CELLS.iter().filter_map({
+                let all_rows = &all_rows;
+                move |&(v, l)| {
+                    all_rows
+                        .iter()
+                        .find(|r| r.seed == s && r.variant == v && r.ladder == l)
+                        .cloned()
+                }
+            })
+        })
+        .collect();
     Ok(Section4 {
-        claims: section4_claims(&table),
+        claims: section4_claims(&claim_rows, seeds),
+        claim_seeds: seeds.clone(),
+        claim_rows,
+        table_seed,
         figure: fig7(params, 460.0)?,
         table,
         records,

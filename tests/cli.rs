@@ -4,23 +4,24 @@ mod common;
 use common::ladder;
 
 #[test]
-fn reproduce_prints_every_claim_and_they_hold() {
-    let (code, out, _) = ladder(&["reproduce", "--sections", "sec3,sec4"]);
+fn reproduce_sec3_prints_every_claim_with_its_bar_and_they_hold() {
+    let (code, out, _) = ladder(&["reproduce", "--sections", "sec3"]);
     assert_eq!(code, 0, "{out}");
-    for id in [
-        "alg1.a30.L200.k1",
-        "alg1.a30.L200.k3",
-        "alg1.a30.L400.k1",
-        "alg1.a30.L400.k3",
-        "alg2.fig6.ratio",
-        "fig5.trend",
+    for (id, bar) in [
+        ("alg1.a30.L200.k1", "2%"),
+        ("alg1.a30.L200.k3", "2%"),
+        ("alg1.a30.L400.k1", "2%"),
+        ("alg1.a30.L400.k3", "2%"),
+        ("alg2.fig6.ratio", "±0.08"),
+        ("fig5.trend", "±0"),
     ] {
         let line = out
             .lines()
-            .find(|l| l.starts_with(id))
+            .find(|l| l.starts_with(&format!("{id} ")))
             .unwrap_or_else(|| panic!("{id} missing:\n{out}"));
-        assert!(line.ends_with("yes"), "{line}");
+        assert!(line.ends_with(&format!(" {bar:<16} yes")), "{line}");
     }
+    assert!(out.contains("not as expected: 0"), "{out}");
 }
 
 #[test]
@@ -29,35 +30,114 @@ fn reproduce_json_has_the_documented_fields() {
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let claims = v.as_array().unwrap();
-    assert!(claims.len() >= 6);
+    assert_eq!(claims.len(), 6);
     for c in claims {
-        for field in ["id", "paper", "measured", "tolerance", "holds"] {
+        for field in [
+            "id",
+            "paper",
+            "measured",
+            "spread",
+            "bar",
+            "tolerance",
+            "tolerance_kind",
+            "expected",
+            "deviation_reason",
+            "holds",
+            "as_expected",
+            "description",
+        ] {
             assert!(c.get(field).is_some(), "{field} missing in {c}");
         }
+        // Sec. 3 involves no seeds.
+        assert!(c["spread"].is_null(), "{c}");
+        assert_eq!(c["expected"], "holds");
+        assert_eq!(c["as_expected"], true);
     }
+    let trend = claims.iter().find(|c| c["id"] == "fig5.trend").unwrap();
+    assert_eq!(trend["bar"]["kind"], "absolute");
+    assert_eq!(trend["bar"]["text"], "±0");
+    assert!(
+        trend["description"].as_str().unwrap().contains("5 curves"),
+        "{trend}"
+    );
+}
+
+/// The claims of every section in `claims.json`, by id.
+fn claims_by_id(dir: &std::path::Path) -> std::collections::HashMap<String, serde_json::Value> {
+    let text = std::fs::read_to_string(dir.join("claims.json")).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|c| (c["id"].as_str().unwrap().to_string(), c.clone()))
+        .collect()
 }
 
 #[test]
-/// The whole main job, once: every claim of every section holds, and the
-/// tables and figures are written.
+/// The whole main job, once: every claim of every section comes out as
+/// expected (the known deviation marked and shown), and the tables and
+/// figures are written.
 fn reproduce_out_writes_tables_and_figures() {
     let dir = std::env::temp_dir().join(format!("ladder-cli-test-{}", std::process::id()));
     let (code, out, err) = ladder(&["reproduce", "--out", dir.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}\n{out}");
-    for id in [
-        "search.fig8.success",
-        "search.fig8-rotate.success",
-        "search.corridor.max_ladder",
-        "search.fig5.mean_ratio",
-        "search.fig5.at_most_alg1",
-        "search.fig6.unknown_speed",
+    let line = |id: &str| {
+        out.lines()
+            .find(|l| l.starts_with(&format!("{id} ")))
+            .unwrap_or_else(|| panic!("{id} missing:\n{out}"))
+            .to_string()
+    };
+    for (id, bar) in [
+        ("alg3.l400.all", "±0.15"),
+        ("alg3.l480.all", "±0.15"),
+        ("alg3.l480.noin", "±0.15"),
+        ("alg3.l480.noin.higher", "±0.15"),
+        ("alg3.l490.all", "±0.15"),
+        ("search.fig8.success", "<= 1.15"),
+        ("search.fig8.alg1_fails", "not reached"),
+        ("search.fig8-rotate.success", "<= 1.15"),
+        ("search.fig8-rotate.alg1_fails", "not reached"),
+        ("search.corridor.max_ladder", ">= 500"),
+        ("search.fig5.mean_ratio", "< ALG1's 1.0152"),
+        ("search.fig5.at_most_alg1", ">= 0.9"),
+        ("search.fig6.unknown_speed", "reached"),
     ] {
-        let line = out
-            .lines()
-            .find(|l| l.starts_with(id))
-            .unwrap_or_else(|| panic!("{id} missing:\n{out}"));
-        assert!(line.ends_with("yes"), "{line}");
+        let l = line(id);
+        assert!(l.ends_with(&format!(" {bar:<16} yes")), "{l}");
     }
+    let gain = line("alg3.l480.noin_gain");
+    assert!(gain.contains("±0.15"), "{gain}");
+    assert!(gain.contains(" no (known deviation: "), "{gain}");
+    assert!(
+        out.contains("known deviations: 1, not as expected: 0"),
+        "{out}"
+    );
+    let claims = claims_by_id(&dir);
+    assert_eq!(claims.len(), 20);
+    for (id, c) in &claims {
+        assert_eq!(c["as_expected"], true, "{c}");
+        // Seeds are involved in the Sec. 4 claims only: their spread is [min, max]
+        // over the ten fresh seeds and contains the mean.
+        if id.starts_with("alg3.") {
+            let [lo, hi] = [0, 1].map(|i| c["spread"][i].as_f64().unwrap());
+            let m = c["measured"].as_f64().unwrap();
+            assert!(lo <= m && m <= hi, "{c}");
+            assert!(
+                c["description"]
+                    .as_str()
+                    .unwrap()
+                    .contains("seeds 100..109"),
+                "{c}"
+            );
+        } else {
+            assert!(c["spread"].is_null(), "{c}");
+        }
+    }
+    let gain = &claims["alg3.l480.noin_gain"];
+    assert_eq!(gain["paper"], 0.25);
+    assert_eq!(gain["expected"], "deviates");
+    assert_eq!(gain["holds"], false);
+    assert!(gain["deviation_reason"].as_str().unwrap().len() > 20);
     for f in [
         "search_vs_vector.jsonl",
         "search_fig5.csv",
@@ -65,17 +145,23 @@ fn reproduce_out_writes_tables_and_figures() {
         "search_fig8-rotate.svg",
         "search_corridor-500.svg",
         "claims.csv",
+        "claims.json",
         "fig5.csv",
         "fig5_L200.svg",
         "fig3_L200.svg",
         "fig4_L400.svg",
         "fig6_alg2.svg",
+        "alg3_success.csv",
+        "alg3_claim_seeds.csv",
     ] {
         let content = std::fs::read_to_string(dir.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
         assert!(!content.is_empty());
     }
     let fig5 = std::fs::read_to_string(dir.join("fig5.csv")).unwrap();
     assert_eq!(fig5.lines().count(), 191);
+    // The claim cells (5) on each of the ten claim seeds.
+    let seeds = std::fs::read_to_string(dir.join("alg3_claim_seeds.csv")).unwrap();
+    assert_eq!(seeds.lines().count(), 1 + 50);
     std::fs::remove_dir_all(dir).unwrap();
 }
 

@@ -1,6 +1,6 @@
 //! The claims of paper Sec. 3.2, checked with their tolerances.
 
-use ladder::experiments::{fig5_sweep, section3, summarize_fig5};
+use ladder::experiments::{fig5_sweep, section3, summarize_fig5, trend_curves};
 use ladder::policy::Alg1Params;
 
 fn claim(id: &str) -> ladder::experiments::Claim {
@@ -44,9 +44,39 @@ fn alg2_with_a_wrong_estimate_is_about_26_percent_slower() {
 }
 
 #[test]
-fn fig5_finish_time_falls_as_k_grows_for_small_alpha() {
+fn fig5_finish_time_falls_strictly_as_k_grows_where_the_bound_leaves_room() {
+    // Paper Sec. 3.2: "the time decreases as k increases when alpha <= 60".
     let c = claim("fig5.trend");
-    assert_eq!(c.measured, 1.0);
+    assert_eq!((c.paper, c.measured), (Some(1.0), 1.0));
+    assert!(c.holds && c.as_expected());
+    let rows = fig5_sweep(&Alg1Params::default()).unwrap();
+    let curves = trend_curves(&rows);
+    let keys: Vec<(f64, f64)> = curves
+        .iter()
+        .map(|c| (c[0].length, c[0].alpha_deg))
+        .collect();
+    assert_eq!(
+        keys,
+        [
+            (200.0, 0.0),
+            (200.0, 5.0),
+            (200.0, 10.0),
+            (200.0, 15.0),
+            (400.0, 0.0)
+        ]
+    );
+    for curve in &curves {
+        let t: Vec<u64> = curve.iter().map(|r| r.finish_time.unwrap()).collect();
+        assert_eq!(t.len(), 5);
+        assert!(t.windows(2).all(|w| w[1] <= w[0]), "{t:?} rises");
+        assert!(t[4] < t[0], "{t:?} never falls");
+    }
+    // The curves left out are exact-bound curves, some of them flat.
+    let s = summarize_fig5(&rows);
+    assert_eq!((s.trend_curves, s.trend_falling), (5, 5));
+    assert_eq!(s.curves_60, 26);
+    // alpha = 55 and 60 are flat at 201 (L = 200) and 401 (L = 400).
+    assert_eq!(s.falling_60, 22);
 }
 
 #[test]

@@ -6,7 +6,8 @@
 //! `cargo run --release --example study` and in the `study` bench.
 
 use ladder::study::{
-    StudyParams, Variant, fig7, run_study, section4_claims, success_table, variant_pairs,
+    CLAIM_CELLS, StudyParams, Variant, fig7, run_study, section4, section4_claims, success_table,
+    variant_pairs,
 };
 
 fn with_threads<T: Send>(n: usize, f: impl FnOnce() -> T + Send) -> T {
@@ -100,13 +101,17 @@ fn success_rates_fall_as_the_ladder_grows() {
 }
 
 #[test]
-fn section4_claims_hold_within_tolerance() {
+fn section4_claims_come_out_as_calibrated_on_the_calibration_seed() {
+    // Seed 4 is where the constants were fitted (docs/alg3-calibration.md);
+    // the claims themselves are measured on seeds 100..109 (`section4`,
+    // checked end to end in tests/cli.rs).
     let params = StudyParams {
         lengths: vec![400.0, 480.0, 490.0],
         ..StudyParams::default()
     };
+    assert_eq!(params.seed, 4);
     let table = success_table(&run_study(&params, &Variant::ALL).unwrap());
-    let claims = section4_claims(&table);
+    let claims = section4_claims(&table, &[4]);
     let ids: Vec<&str> = claims.iter().map(|c| c.id.as_str()).collect();
     assert_eq!(
         ids,
@@ -114,17 +119,99 @@ fn section4_claims_hold_within_tolerance() {
             "alg3.l400.all",
             "alg3.l480.all",
             "alg3.l480.noin",
+            "alg3.l480.noin_gain",
             "alg3.l480.noin.higher",
             "alg3.l490.all"
         ]
     );
     for c in &claims {
         assert!(
-            c.holds,
-            "{}: paper {:?}, measured {}",
-            c.id, c.paper, c.measured
+            c.as_expected(),
+            "{}: paper {:?}, measured {}, {}",
+            c.id,
+            c.paper,
+            c.measured,
+            c.verdict()
         );
     }
+    let gain = &claims[3];
+    assert!(!gain.holds && gain.measured < 0.1, "{gain:?}");
+}
+
+#[test]
+fn section4_claims_are_means_over_the_claim_seeds_with_their_spread() {
+    let params = StudyParams {
+        pairs: 6,
+        lengths: vec![480.0],
+        claim_seeds: vec![100, 101, 102],
+        ..StudyParams::default()
+    };
+    let s = section4(&params).unwrap();
+    assert_eq!(s.table_seed, 100);
+    // The table: every variant at the lengths asked for, on the first claim
+    // seed, plus the claim cells it lacks.
+    assert!(s.table.iter().all(|r| r.seed == 100 && r.runs == 6));
+    assert_eq!(s.table.len(), 3 + 2);
+    // The claim cells on every claim seed, drawn apart for each seed.
+    assert_eq!(s.claim_rows.len(), 3 * CLAIM_CELLS.len());
+    assert_eq!(s.records.len(), 6 * (5 + 2 * CLAIM_CELLS.len()));
+    let seed_pairs = |seed| {
+        variant_pairs(
+            &StudyParams {
+                seed,
+                ..params.clone()
+            },
+            Variant::All,
+        )
+    };
+    assert_ne!(seed_pairs(100), seed_pairs(101));
+    for (id, v, l) in [
+        ("alg3.l400.all", Variant::All, 400.0),
+        ("alg3.l480.noin", Variant::NoIn, 480.0),
+        ("alg3.l490.all", Variant::All, 490.0),
+    ] {
+        let per_seed: Vec<f64> = [100, 101, 102]
+            .iter()
+            .map(|&seed| {
+                s.claim_rows
+                    .iter()
+                    .find(|r| r.seed == seed && r.variant == v && r.ladder == l)
+                    .unwrap()
+                    .rate
+            })
+            .collect();
+        let c = s.claims.iter().find(|c| c.id == id).unwrap();
+        let mean = per_seed.iter().sum::<f64>() / 3.0;
+        assert!(
+            (c.measured - mean).abs() < 1e-12,
+            "{id}: {c:?} vs {per_seed:?}"
+        );
+        let lo = per_seed.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = per_seed.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        assert_eq!(c.spread, Some([lo, hi]), "{id}");
+    }
+    let rate = |seed, v| {
+        s.claim_rows
+            .iter()
+            .find(|r| r.seed == seed && r.variant == v && r.ladder == 480.0)
+            .unwrap()
+            .rate
+    };
+    let gains: Vec<f64> = [100, 101, 102]
+        .iter()
+        .map(|&seed| rate(seed, Variant::NoIn) - rate(seed, Variant::All))
+        .collect();
+    let gain = s
+        .claims
+        .iter()
+        .find(|c| c.id == "alg3.l480.noin_gain")
+        .unwrap();
+    assert!((gain.measured - gains.iter().sum::<f64>() / 3.0).abs() < 1e-12);
+    assert_eq!(gain.paper, Some(0.25));
+    assert!(matches!(
+        gain.expected,
+        ladder::experiments::Expected::Deviates(_)
+    ));
 }
 
 #[test]

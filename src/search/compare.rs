@@ -1,7 +1,9 @@
 //! The `search-vs-vector` comparison (issue: "search against ALG1-ALG3"):
 //! the paper's vector algorithms and real-time search on the same
-//! scenarios, with finish times against the lower bound and against the
-//! offline plan of the same model, and planning time per move.
+//! scenarios, with finish times against the lower bound and against an
+//! offline plan of the same model (weighted A*, w = 1.5, over the
+//! inadmissible default heuristic: no bound, see [`offline_params`]), and
+//! planning time per move.
 //!
 //! All planners run with expansion budgets, so every outcome is
 //! deterministic; the planning *times* are measured and vary from run to run.
@@ -11,7 +13,7 @@ use super::policy::{
     OfflineParams, OpenLoop, PlannerKind, SearchConfig, SearchPolicy, central_pair, offline_plan,
 };
 use super::scenarios;
-use crate::experiments::{Claim, Tolerance, alg1_pair, fig5_instances};
+use crate::experiments::{Bar, Claim, alg1_pair, fig5_instances};
 use crate::model::Side;
 use crate::policy::{Alg1, Alg1Params, PlanningStats, PlanningSummary, Policy};
 use crate::scenario::Fig2;
@@ -47,7 +49,9 @@ pub enum Driver {
         /// Its budget.
         budget: u64,
     },
-    /// The offline plan of the model, executed open loop.
+    /// The offline plan of the model ([`offline_params`]: weighted A*, w =
+    /// 1.5, over the inadmissible default heuristic, so no bound), executed
+    /// open loop.
     Offline,
 }
 
@@ -67,7 +71,7 @@ impl Driver {
                 planner, budget, ..
             } => format!("{}({budget})", short(*planner)),
             Driver::Central { planner, budget } => format!("central {}({budget})", short(*planner)),
-            Driver::Offline => "offline wA*".into(),
+            Driver::Offline => "offline wA*(1.5), no bound".into(),
         }
     }
 }
@@ -136,7 +140,9 @@ pub struct Record {
     pub lower_bound: f64,
     /// finish_time / lower_bound.
     pub ratio_to_bound: Option<f64>,
-    /// finish_time / the offline plan's length, where both exist.
+    /// finish_time / the offline reference plan's length, where both exist
+    /// (the reference is weighted A* over an inadmissible heuristic: no
+    /// bound, so this can be below 1).
     pub ratio_to_offline: Option<f64>,
     /// The largest offset.
     pub max_offset: f64,
@@ -165,10 +171,28 @@ fn merged(a: Option<&PlanningStats>, b: Option<&PlanningStats>) -> Option<Planni
     any.then(|| all.summary())
 }
 
+/// What the offline reference is, in the words every table and document uses.
+pub const OFFLINE_REFERENCE: &str =
+    "weighted A* (w = 1.5) over the inadmissible default heuristic (no bound)";
+
+/// How the corridor of the search comparison ([`scenarios::corridor`])
+/// differs from the Sec. 4 study's ([`crate::study`]), in the words the claim
+/// and the documents use.
+pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 1 (ALG3: 2 or 1), each knowing its partner's speed (ALG3: nothing of it), start and goal on the middle path (ALG3: each on its own path), a right leg of l + 150 (ALG3: 900), success = both at their goals (ALG3: both past the corner)";
+
+fn finish_or_nan(t: Option<u64>) -> f64 {
+    t.map_or(f64::NAN, |t| t as f64)
+}
+
 /// The offline plan used as the reference: weighted A* (w = 1.5) on the
-/// default model. Plain A* (w = 1) exhausts 400,000 expansions on `fig8`
-/// (the heuristic is nearly flat along the detour), so the reference is
-/// bounded-suboptimal, not the proven optimum of the discretization.
+/// default model, over the default heuristic ([`super::PairHeuristic`]),
+/// which is inadmissible (its rotation part is multiplied by
+/// `rotation_gain`, and the lattice and tie-break terms can overestimate).
+/// So the weight bounds nothing: the reference is neither the optimum of
+/// the discretization nor within a factor 1.5 of it, and search runs can
+/// finish below it (ratio under 1). Plain A* (w = 1) over the same
+/// heuristic exhausts 400,000 expansions on `fig8` (the heuristic is nearly
+/// flat along the detour).
 pub fn offline_params() -> OfflineParams {
     OfflineParams {
         weight: 1.5,
@@ -371,9 +395,19 @@ pub fn obstacle_drivers(case: &Case) -> Vec<Driver> {
     v
 }
 
-fn fig5_pairs() -> Result<Vec<Fig5Pair>, SimError> {
-    fig5_instances()
-        .par_iter()
+/// ALG1 and the search configured by `search` on every instance of `grid`
+/// (in parallel; the rows come back in the order of `grid`). The search
+/// robots believe the true partner speeds, as [`default_search`] does.
+///
+/// ```no_run
+/// use ladder::experiments::fig5_instances;
+/// use ladder::search::compare::fig5_pairs_on;
+/// use ladder::search::SearchConfig;
+/// let rows = fig5_pairs_on(&fig5_instances(), &SearchConfig::default()).unwrap();
+/// assert_eq!(rows.len(), 190);
+/// ```
+pub fn fig5_pairs_on(grid: &[Fig2], search: &SearchConfig) -> Result<Vec<Fig5Pair>, SimError> {
+    grid.par_iter()
         .map(|f| {
             let case = Case::new("fig5", f.instance()?, 3_000);
             let (mut a, mut b) = alg1_pair(f, &Alg1Params::default());
@@ -381,9 +415,12 @@ fn fig5_pairs() -> Result<Vec<Fig5Pair>, SimError> {
                 .0
                 .outcome
                 .finish_time();
-            let search = run_case(&case, &default_search(&case), None)?
-                .record
-                .finish_time;
+            let mut a = SearchPolicy::new(search.clone(), case.speeds[1]);
+            let mut b = SearchPolicy::new(search.clone(), case.speeds[0]);
+            let search = simulate(&case.instance, &case.sim, [&mut a, &mut b])?
+                .0
+                .outcome
+                .finish_time();
             Ok(Fig5Pair {
                 length: f.length,
                 alpha_deg: f.alpha_deg,
@@ -395,6 +432,71 @@ fn fig5_pairs() -> Result<Vec<Fig5Pair>, SimError> {
             })
         })
         .collect()
+}
+
+fn fig5_pairs() -> Result<Vec<Fig5Pair>, SimError> {
+    fig5_pairs_on(&fig5_instances(), &SearchConfig::default())
+}
+
+/// The grid `rotation_gain` is calibrated on, apart from the paper's Fig. 5
+/// grid the `search.fig5.*` claims are measured on: L in {300, 500},
+/// alpha = 2.5, 7.5, ..., 87.5, k = 1..5 (180 instances, none of them on
+/// the Fig. 5 grid), in that nesting order.
+///
+/// ```
+/// let g = ladder::search::compare::calibration_grid();
+/// assert_eq!(g.len(), 2 * 18 * 5);
+/// assert!(g.iter().all(|f| f.alpha_deg % 5.0 == 2.5 && f.length != 200.0 && f.length != 400.0));
+/// ```
+pub fn calibration_grid() -> Vec<Fig2> {
+    let mut v = Vec::new();
+    for length in [300.0, 500.0] {
+        for a in 0..18 {
+            for k in 1..=5 {
+                v.push(Fig2::paper(2.5 + 5.0 * f64::from(a), length, f64::from(k)));
+            }
+        }
+    }
+    v
+}
+
+/// What the `rotation_gain` calibration scores on a grid: the number of
+/// instances where the search finishes no later than ALG1, and the mean of
+/// the search's finish time over the lower bound (infinite if a run fails).
+///
+/// ```
+/// use ladder::search::compare::{Fig5Pair, GridScore};
+/// let row = |alg1, search| Fig5Pair { length: 200.0, alpha_deg: 0.0, k: 1.0, alg1: Some(alg1),
+///     search: Some(search), lower_bound: 200.0, bound_exact: false };
+/// let s = GridScore::of(&[row(210, 205), row(210, 220)]);
+/// assert_eq!((s.at_most_alg1, s.instances), (1, 2));
+/// assert!((s.mean_ratio - 1.0625).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GridScore {
+    /// Instances of the grid.
+    pub instances: usize,
+    /// Instances where the search reaches the goal no later than ALG1.
+    pub at_most_alg1: usize,
+    /// Mean of the search's finish time over the lower bound.
+    pub mean_ratio: f64,
+    /// The same for ALG1.
+    pub alg1_mean_ratio: f64,
+}
+
+impl GridScore {
+    /// Scores the rows of a grid.
+    pub fn of(rows: &[Fig5Pair]) -> GridScore {
+        GridScore {
+            instances: rows.len(),
+            at_most_alg1: rows
+                .iter()
+                .filter(|r| matches!((r.search, r.alg1), (Some(s), Some(a)) if s <= a))
+                .count(),
+            mean_ratio: mean_ratio(rows, |r| r.search),
+            alg1_mean_ratio: mean_ratio(rows, |r| r.alg1),
+        }
+    }
 }
 
 /// On the instances where the lower bound is the exact optimum: their number
@@ -493,21 +595,26 @@ pub fn compare() -> Result<Comparison, SimError> {
         };
         let search = find("LSS-LRTA*(16)").expect("default search ran");
         let alg1 = find("ALG1").expect("ALG1 ran");
-        let reached = search.record.finish_time.is_some();
-        let within = search.record.ratio_to_offline.is_some_and(|r| r <= 1.15);
-        claims.push(Claim {
-            id: format!("search.{name}.success"),
-            description: format!(
-                "default distributed LSS-LRTA*(16) reaches the goal on {name} ({}; ALG1: {}), within 15% of the offline weighted-A* (w = 1.5) plan (ratio {})",
+        claims.push(Claim::new(
+            &format!("search.{name}.success"),
+            &format!(
+                "finish time of the default distributed LSS-LRTA*(16) on {name} ({}) over the offline reference's ({OFFLINE_REFERENCE}; not reached: -)",
                 search.record.detail,
-                alg1.record.outcome,
-                search.record.ratio_to_offline.map_or("-".into(), |r| format!("{r:.3}"))
             ),
-            paper: None,
-            measured: f64::from(u8::from(reached)),
-            tolerance: Tolerance::Absolute(0.0),
-            holds: reached && within && alg1.record.outcome == "collision",
-        });
+            None,
+            search.record.ratio_to_offline.unwrap_or(f64::NAN),
+            Bar::AtMost(1.15),
+        ));
+        claims.push(Claim::new(
+            &format!("search.{name}.alg1_fails"),
+            &format!(
+                "ALG1 with known speeds does not reach the goal on {name} ({}): the scenario is one the vector algorithm cannot do",
+                alg1.record.detail
+            ),
+            None,
+            finish_or_nan(alg1.record.finish_time),
+            Bar::NotReached,
+        ));
     }
     let max_ladder = corridor_runs
         .iter()
@@ -515,53 +622,48 @@ pub fn compare() -> Result<Comparison, SimError> {
         .filter(|(r, _)| r.record.finish_time.is_some())
         .map(|(_, c)| c.instance.pair.ladder_length)
         .fold(f64::NAN, f64::max);
-    claims.push(Claim {
-        id: "search.corridor.max_ladder".into(),
-        description: "largest ladder (400..520 step 10) the default search carries around the corner (bar: at least 500)".into(),
-        paper: None,
-        measured: max_ladder,
-        tolerance: Tolerance::Absolute(0.0),
-        holds: max_ladder >= 500.0,
-    });
-    let search_ratio = mean_ratio(&fig5, |r| r.search);
-    let alg1_ratio = mean_ratio(&fig5, |r| r.alg1);
-    claims.push(Claim {
-        id: "search.fig5.mean_ratio".into(),
-        description: format!("mean finish time over the lower bound of the default search on the Fig. 5 grid (bar: below ALG1's {alg1_ratio:.4})"),
-        paper: None,
-        measured: search_ratio,
-        tolerance: Tolerance::Absolute(0.0),
-        holds: search_ratio < alg1_ratio,
-    });
-    let at_most = fig5
-        .iter()
-        .filter(|r| matches!((r.search, r.alg1), (Some(s), Some(a)) if s <= a))
-        .count();
-    let share = at_most as f64 / fig5.len() as f64;
-    claims.push(Claim {
-        id: "search.fig5.at_most_alg1".into(),
-        description: format!("share of Fig. 5 instances where the default search finishes no later than ALG1 ({at_most} of {}; bar: 0.9)", fig5.len()),
-        paper: None,
-        measured: share,
-        tolerance: Tolerance::Absolute(0.0),
-        holds: share >= 0.9,
-    });
+    claims.push(Claim::new(
+        "search.corridor.max_ladder",
+        &format!("largest ladder (400..520 step 10) the default search carries around the corner of its corridor ({SEARCH_CORRIDOR})"),
+        None,
+        max_ladder,
+        Bar::AtLeast(500.0),
+    ));
+    let score = GridScore::of(&fig5);
+    claims.push(Claim::new(
+        "search.fig5.mean_ratio",
+        "mean finish time over the lower bound of the default search on the Fig. 5 grid (rotation_gain calibrated on another grid, docs/search.md)",
+        None,
+        score.mean_ratio,
+        Bar::Below {
+            value: score.alg1_mean_ratio,
+            what: "ALG1's".into(),
+        },
+    ));
+    claims.push(Claim::new(
+        "search.fig5.at_most_alg1",
+        &format!(
+            "share of Fig. 5 instances where the default search finishes no later than ALG1 ({} of {})",
+            score.at_most_alg1, score.instances
+        ),
+        None,
+        score.at_most_alg1 as f64 / score.instances as f64,
+        Bar::AtLeast(0.9),
+    ));
     let fig6_search = fig6_runs
         .iter()
         .find(|r| r.record.driver.starts_with("LSS"))
         .expect("search ran");
-    claims.push(Claim {
-        id: "search.fig6.unknown_speed".into(),
-        description: format!(
-            "two search robots with partner speeds off by a factor of 9 finish the Fig. 6 instance ({}; ALG2: {})",
-            fig6_search.record.detail,
-            fig6_runs[1].record.detail
+    claims.push(Claim::new(
+        "search.fig6.unknown_speed",
+        &format!(
+            "finish time of two search robots with partner speeds off by a factor of 9 on the Fig. 6 instance ({}; ALG2: {})",
+            fig6_search.record.detail, fig6_runs[1].record.detail
         ),
-        paper: None,
-        measured: fig6_search.record.finish_time.map_or(f64::NAN, |t| t as f64),
-        tolerance: Tolerance::Absolute(0.0),
-        holds: fig6_search.record.finish_time.is_some(),
-    });
+        None,
+        finish_or_nan(fig6_search.record.finish_time),
+        Bar::Reached,
+    ));
     Ok(Comparison {
         obstacle_runs,
         corridor_runs,
