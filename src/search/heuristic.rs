@@ -545,13 +545,18 @@ pub struct HeuristicParams {
     /// Weight of the tie-break term `sum(parts) - max(parts)` added to the
     /// estimate (default: `0.001`; `0` keeps [`PairBound`] admissible).
     pub tie_break: f64,
-    /// Factor on the rotation bound inside the estimate (default: `2.5`;
+    /// Factor on the rotation bound inside the estimate (default: `2.6`;
     /// `1` is admissible). The rotation bound assumes both robots turn the
     /// ladder at full speed while it also translates; real motions turn
     /// slower, and a search that learns this only at the goal pays for it in
-    /// long detours. The default was calibrated on the Fig. 5 grid
-    /// (`docs/search.md`): 1 gives 160 of 190 instances at or below ALG1's
-    /// finish time, 2 gives 174, 2.5 gives 182, 3 gives 178.
+    /// long detours. The default is calibrated apart from the Fig. 5 grid its
+    /// claims are measured on: on the grid of
+    /// [`crate::search::compare::calibration_grid`] (L = 300, 500; alpha =
+    /// 2.5, 7.5, ..., 87.5) the most instances at or below ALG1's finish
+    /// time, ties broken by the lower mean ratio to the bound, among 1, 1.5,
+    /// 2, 2.4, 2.5, 2.6, 2.75, 3: 2.6 with 179 of 180 (2.5: 178, 3: 175).
+    /// `cargo run --release --example rotation_gain`; the record is in
+    /// `docs/search.md`.
     pub rotation_gain: f64,
     /// Cell size of the per-robot and midpoint fields (default: `5`).
     pub field_cell: f64,
@@ -564,7 +569,7 @@ impl Default for HeuristicParams {
         HeuristicParams {
             kind: HeuristicKind::Auto,
             tie_break: 0.001,
-            rotation_gain: 2.5,
+            rotation_gain: 2.6,
             field_cell: 5.0,
             lattice: LatticeParams::default(),
         }
