@@ -220,16 +220,28 @@ pub fn reproduce() -> Result<Report, ReproduceError> {
 
 /// Runs the chosen parts of the report.
 pub fn reproduce_sections(which: Sections) -> Result<Report, ReproduceError> {
+    // The sections are independent; running the search comparison beside
+    // the others keeps both cores busy at the tails of each (the results do
+    // not depend on it: every run is deterministic).
+    let (vector, search) = rayon::join(
+        || -> Result<_, SimError> {
+            let s3 = which
+                .sec3
+                .then(|| section3(&Alg1Params::default()))
+                .transpose()?;
+            let s4 = which
+                .sec4
+                .then(|| section4(&StudyParams::default()))
+                .transpose()?;
+            Ok((s3, s4))
+        },
+        || which.search.then(compare).transpose(),
+    );
+    let (section3, section4) = vector?;
     Ok(Report {
-        section3: which
-            .sec3
-            .then(|| section3(&Alg1Params::default()))
-            .transpose()?,
-        section4: which
-            .sec4
-            .then(|| section4(&StudyParams::default()))
-            .transpose()?,
-        search: which.search.then(compare).transpose()?,
+        section3,
+        section4,
+        search: search?,
     })
 }
 

@@ -112,6 +112,20 @@ fn reproduce_out_writes_tables_and_figures() {
         out.contains("known deviations: 1, not as expected: 0"),
         "{out}"
     );
+    // The README's claims block is what `reproduce` prints up to the Sec. 4 tables.
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let start = readme
+        .find("```text\nclaim ")
+        .expect("the README's claims block")
+        + 8;
+    let block = &readme[start..start + readme[start..].find("```").unwrap()];
+    let printed = &out[..out.find("\nSec. 4 study").expect("the Sec. 4 tables")];
+    assert_eq!(
+        block.trim_end(),
+        printed.trim_end(),
+        "README.md's claims block is stale"
+    );
     let claims = claims_by_id(&dir);
     assert_eq!(claims.len(), 20);
     for (id, c) in &claims {

@@ -540,11 +540,6 @@ fn mean_ratio(rows: &[Fig5Pair], pick: impl Fn(&Fig5Pair) -> Option<u64>) -> f64
 /// Runs the whole comparison (in parallel; outcomes do not depend on the thread count).
 pub fn compare() -> Result<Comparison, SimError> {
     let cases = obstacle_cases();
-    // Offline references first: their lengths enter the other records.
-    let offline: Vec<Run> = cases
-        .par_iter()
-        .map(|c| run_case(c, &Driver::Offline, None))
-        .collect::<Result<_, _>>()?;
     let jobs: Vec<(usize, Driver)> = cases
         .iter()
         .enumerate()
@@ -555,19 +550,7 @@ pub fn compare() -> Result<Comparison, SimError> {
                 .map(move |d| (i, d))
         })
         .collect();
-    let mut obstacle_runs: Vec<Run> = jobs
-        .par_iter()
-        .map(|(i, d)| run_case(&cases[*i], d, offline[*i].record.finish_time))
-        .collect::<Result<_, _>>()?;
-    for mut o in offline {
-        o.record.ratio_to_offline = o.record.finish_time.map(|_| 1.0);
-        obstacle_runs.push(o);
-    }
     let corridors = corridor_cases()?;
-    let corridor_runs: Vec<Run> = corridors
-        .par_iter()
-        .map(|c| run_case(c, &default_search(c), None))
-        .collect::<Result<_, _>>()?;
     let f6 = fig6_case()?;
     let fig6_drivers = [
         Driver::Alg1,
@@ -580,11 +563,66 @@ pub fn compare() -> Result<Comparison, SimError> {
             beliefs: [3.0, 1.0 / 9.0],
         },
     ];
-    let fig6_runs: Vec<Run> = fig6_drivers
-        .par_iter()
-        .map(|d| run_case(&f6, d, None))
-        .collect::<Result<_, _>>()?;
-    let fig5 = fig5_pairs()?;
+    // The parts are independent: run them side by side, so that no core
+    // idles at the tail of one part (the long offline search, the longest
+    // corridor run) while the next waits.
+    type Runs = Result<Vec<Run>, SimError>;
+    let ((offline, obstacle), (corridor, (fig6, fig5))) = rayon::join(
+        || {
+            rayon::join(
+                || {
+                    cases
+                        .par_iter()
+                        .map(|c| run_case(c, &Driver::Offline, None))
+                        .collect::<Runs>()
+                },
+                || {
+                    jobs.par_iter()
+                        .map(|(i, d)| run_case(&cases[*i], d, None))
+                        .collect::<Runs>()
+                },
+            )
+        },
+        || {
+            rayon::join(
+                || {
+                    corridors
+                        .par_iter()
+                        .map(|c| run_case(c, &default_search(c), None))
+                        .collect::<Runs>()
+                },
+                || {
+                    rayon::join(
+                        || {
+                            fig6_drivers
+                                .par_iter()
+                                .map(|d| run_case(&f6, d, None))
+                                .collect::<Runs>()
+                        },
+                        fig5_pairs,
+                    )
+                },
+            )
+        },
+    );
+    let offline = offline?;
+    let mut obstacle_runs = obstacle?;
+    // The offline plans' lengths enter the other records.
+    for (r, (i, _)) in obstacle_runs.iter_mut().zip(&jobs) {
+        let reference = offline[*i].record.finish_time;
+        r.record.ratio_to_offline = r
+            .record
+            .finish_time
+            .zip(reference)
+            .map(|(t, o)| t as f64 / o as f64);
+    }
+    for mut o in offline {
+        o.record.ratio_to_offline = o.record.finish_time.map(|_| 1.0);
+        obstacle_runs.push(o);
+    }
+    let corridor_runs = corridor?;
+    let fig6_runs = fig6?;
+    let fig5 = fig5?;
 
     let mut claims = Vec::new();
     for name in ["fig8", "fig8-rotate"] {
