@@ -82,6 +82,17 @@ pub enum Command {
     ///
     /// Example: ladder grid arena.map arena.map.scen --planner lss-lrta --lookahead 16 --json
     Grid(crate::grid::GridArgs),
+    /// Replay a saved trace under the simulator's rules (speed, offset,
+    /// collision, finish), e.g. a motion planned by another tool.
+    ///
+    /// Exits 0 if the trace is valid, 1 if not (naming the first offending
+    /// step and what), 2 on bad input.
+    ///
+    /// Examples:
+    ///   ladder validate run.csv
+    ///   ladder validate plan.csv --scenario fig8 --substeps 64 --json
+    #[command(verbatim_doc_comment)]
+    Validate(crate::validate::ValidateArgs),
 }
 
 /// Arguments of `ladder reproduce`.
@@ -629,6 +640,11 @@ pub struct MergeArgs {
     /// Where to write the merged results.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Combine the records of different sweeps (e.g. `ladder bench` and
+    /// `peers/ompl`) into one summary: runs are renumbered in the order of
+    /// the directories, and the shards of one sweep are not checked.
+    #[arg(long)]
+    pub combine: bool,
 }
 
 impl BenchArgs {
@@ -720,4 +736,10 @@ pub struct ScenariosArgs {
     /// Print the list as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Instead of the list, print this scenario (a file, a built-in name or
+    /// `corridor-L`) as the JSON of its instance, as the simulator sees it:
+    /// `{"name", "instance", "finish_region"}`, the instance in the format of
+    /// a trace's header.
+    #[arg(long, value_name = "SCENARIO")]
+    pub instance: Option<String>,
 }

@@ -23,7 +23,7 @@ use crate::registry::PolicySpec;
 use crate::render::{LineChart, Series, line_chart_svg};
 use crate::scenario_file::Scenario;
 use crate::search::{HeuristicParams, PairBound};
-use crate::sim::{Observer, Perturbation, RunSummary, SimConfig, SimError, run};
+use crate::sim::{Instance, Observer, Perturbation, RunSummary, SimConfig, SimError, run};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -102,12 +102,37 @@ pub fn run_pair(
     }
     let searched = planning.iter().any(Option::is_some);
     let per = |x: f64| (searched && moves > 0).then(|| x / moves as f64);
-    let lower_bound = scn.finish_region.is_none().then(|| {
+    let (lower_bound, pair_bound) = bounds(inst, sim);
+    Ok(PairRun {
+        summary,
+        names,
+        planning,
+        expansions_per_move: per(expansions as f64),
+        ms_per_move: per(millis),
+        lower_bound,
+        pair_bound,
+    })
+}
+
+/// The bounds a record holds for a run of `inst` under `sim`: the
+/// straight-line bound max(|g_i - s_i| / v_i) and the workspace-aware
+/// [`PairBound`], both `None` when `sim` finishes in a region (the bounds
+/// are to the goals). `ladder validate` reports the same for a saved trace.
+///
+/// ```
+/// use ladder::harness::bounds;
+/// let fig8 = ladder::search::scenarios::fig8();
+/// let (straight, pair) = bounds(&fig8, &ladder::sim::SimConfig::default());
+/// assert_eq!(straight, Some(400.0));
+/// assert!(pair.unwrap() >= 400.0 - 0.1);
+/// ```
+pub fn bounds(inst: &Instance, sim: &SimConfig) -> (Option<f64>, Option<f64>) {
+    let lower_bound = sim.finish_region.is_none().then(|| {
         (0..2)
             .map(|i| (inst.goal.pos[i] - inst.start.pos[i]).norm() / inst.pair.robots[i].max_speed)
             .fold(0.0, f64::max)
     });
-    let pair_bound = scn.finish_region.is_none().then(|| {
+    let pair_bound = sim.finish_region.is_none().then(|| {
         PairBound::new(
             &inst.pair,
             &inst.world,
@@ -118,15 +143,7 @@ pub fn run_pair(
         )
         .estimate(&inst.start)
     });
-    Ok(PairRun {
-        summary,
-        names,
-        planning,
-        expansions_per_move: per(expansions as f64),
-        ms_per_move: per(millis),
-        lower_bound,
-        pair_bound,
-    })
+    (lower_bound, pair_bound)
 }
 
 /// Policy A, policy B and budget: one configuration of a sweep.
@@ -819,6 +836,52 @@ impl Results {
             records,
             timings,
         })
+    }
+}
+
+impl Results {
+    /// Combines the results of different sweeps (say `ladder bench` and the
+    /// OMPL peer's records) into one set whose summary shows all their rows:
+    /// the records in the order of `parts`, renumbered `0, 1, ...`; the
+    /// manifest names every part's sweep. Unlike [`Results::merge`] nothing
+    /// is required of the parts' manifests.
+    ///
+    /// ```
+    /// use ladder::harness::{Manifest, Results};
+    /// let empty = |sweep: &str| Results {
+    ///     manifest: Manifest { sweep: sweep.into(), runs: 0, shard: "1/1".into() },
+    ///     records: vec![], timings: vec![],
+    /// };
+    /// let both = Results::combine(vec![("a".into(), empty("ours")), ("b".into(), empty("ompl"))]).unwrap();
+    /// assert_eq!(both.manifest.sweep, "combined: ours | ompl");
+    /// assert!(Results::combine(vec![]).is_err());
+    /// ```
+    pub fn combine(parts: Vec<(PathBuf, Results)>) -> Result<Results, MergeError> {
+        if parts.is_empty() {
+            return Err(MergeError::Mismatch("no result directories given".into()));
+        }
+        let sweeps: Vec<&str> = parts
+            .iter()
+            .map(|(_, r)| r.manifest.sweep.as_str())
+            .collect();
+        let mut out = Results {
+            manifest: Manifest {
+                sweep: format!("combined: {}", sweeps.join(" | ")),
+                runs: 0,
+                shard: "1/1".into(),
+            },
+            records: Vec::new(),
+            timings: Vec::new(),
+        };
+        for (_, r) in &parts {
+            for (rec, tim) in r.records.iter().zip(&r.timings) {
+                let run = out.records.len();
+                out.records.push(Record { run, ..rec.clone() });
+                out.timings.push(Timing { run, ..tim.clone() });
+            }
+        }
+        out.manifest.runs = out.records.len();
+        Ok(out)
     }
 }
 

@@ -37,6 +37,7 @@ pub mod search;
 pub mod sim;
 pub mod study;
 pub mod trace_file;
+pub mod validate;
 pub mod world;
 
 /// The README's code blocks, compiled and run as doc tests.

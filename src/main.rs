@@ -22,6 +22,7 @@ fn main() -> ExitCode {
         Command::Render(args) => render(args),
         Command::Scenarios(args) => scenarios(args),
         Command::Grid(args) => grid(args),
+        Command::Validate(args) => validate(args),
     };
     match result {
         Ok(code) => code,
@@ -122,7 +123,11 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         for d in &m.dirs {
             parts.push((d.clone(), Results::read(d)?));
         }
-        let merged = Results::merge(parts)?;
+        let merged = if m.combine {
+            Results::combine(parts)?
+        } else {
+            Results::merge(parts)?
+        };
         merged.write(&m.out)?;
         eprintln!(
             "merged {} runs from {} directories into {}",
@@ -189,7 +194,31 @@ fn render(args: &RenderArgs) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+fn validate(args: &ladder::validate::ValidateArgs) -> anyhow::Result<ExitCode> {
+    let report = args.execute()?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{report}");
+    }
+    Ok(if report.verdict.valid {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(EXIT_FAILED)
+    })
+}
+
 fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
+    if let Some(name) = &args.instance {
+        let s = ladder::scenario_file::resolve(name)?;
+        let v = serde_json::json!({
+            "name": s.name,
+            "instance": s.instance,
+            "finish_region": s.finish_region,
+        });
+        println!("{}", serde_json::to_string(&v)?);
+        return Ok(ExitCode::SUCCESS);
+    }
     // List every scenario that loads; report each one that does not on its
     // own line (stderr) and exit 2 at the end, so one broken file does not
     // hide the others.
