@@ -51,12 +51,21 @@ def fmt(x, digits=0):
     return "-" if x is None else f"{x:.{digits}f}"
 
 
-def results_table(records: list[dict], scenes: list[str], planners: list[str]) -> str:
+def results_table(records: list[dict], scenes: list[str], planners: list[str], ours: list[dict] | None = None) -> str:
     by = {}
     for r in records:
         by.setdefault((r["scenario"], r["planner"]), []).append(r)
     head = "| scene | pair bound |"
     rule = "|---|---|"
+    pairs = []
+    for r in ours or []:
+        key = r["policy_a"] if r["policy_a"] == r["policy_b"] else f"{r['policy_a']}+{r['policy_b']}"
+        key += "" if r["budget"] is None else f" ({r['budget']})"
+        if key not in pairs:
+            pairs.append(key)
+    for key in pairs:
+        head += f" `{key}` finish |"
+        rule += "---|"
     for p in planners:
         name = "RRT-Connect" if p == "rrtconnect" else f"BIT* ({records[0]['bitstar_time']:g} s)" if records else "BIT*"
         head += f" {name} finish median / best | {name} planning s (median) | {name} valid |"
@@ -67,6 +76,15 @@ def results_table(records: list[dict], scenes: list[str], planners: list[str]) -
         rows = [r for p in planners for r in by.get((name, p), [])]
         bound = next((r["pair_bound"] for r in rows if r.get("pair_bound") is not None), None)
         line = f"| {name} | {fmt(bound, 1)} |"
+        for key in pairs:
+            mine = [
+                r for r in ours
+                if r["scenario"] == name
+                and (r["policy_a"] if r["policy_a"] == r["policy_b"] else f"{r['policy_a']}+{r['policy_b']}")
+                + ("" if r["budget"] is None else f" ({r['budget']})") == key
+            ]
+            cells = [str(r["finish_time"]) if r["finish_time"] is not None else f"{r['outcome']} at {r['steps']}" for r in mine]
+            line += f" {', '.join(cells) if cells else '-'} |"
         for p in planners:
             rs = by.get((name, p), [])
             ok = [r["finish_time"] for r in rs if r.get("valid")]
@@ -139,14 +157,20 @@ def main(argv=None) -> int:
     if merged.returncode != 0:
         print(f"error: ladder bench merge: {merged.stderr.strip()}", file=sys.stderr)
         return 2
-    table = results_table(records, a.scenarios, planners)
+    ours = None
+    if a.ours:
+        ours = [json.loads(l) for l in (a.ours / "records.jsonl").read_text().splitlines() if l.strip()]
+    table = results_table(records, a.scenarios, planners, ours)
     invalid = [r for r in records if r["outcome"].startswith("invalid")]
     unsolved = [r for r in records if r["outcome"] == "unsolved"]
     text = (
         "# OMPL beside `ladder`\n\n"
         f"`{' '.join(['python3', 'peers/ompl/run.py'] + (argv if argv is not None else sys.argv[1:]))}`\n\n"
         f"{description}; {len(records)} runs, {len(invalid)} invalid, {len(unsolved)} unsolved.\n"
-        "Finish times are unit steps of the validated traces; planning times are wall-clock seconds of OMPL's solve (without simplification).\n\n"
+        "Finish times are unit steps of the validated traces; planning times are wall-clock seconds of OMPL's solve "
+        "(without simplification), median over all runs, an unsolved run counting its whole limit.\n"
+        + (f"Columns in backticks: our records from `{a.ours}` (one per seed).\n" if a.ours else "")
+        + "\n"
         + table
     )
     (a.out / "RESULTS.md").write_text(text)
