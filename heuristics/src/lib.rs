@@ -6,6 +6,9 @@
 //!   goal, 4- or 8-connected without corner cutting, the Moving AI rules);
 //! * a [`DiskField`]: a lower bound on the continuous shortest path of a
 //!   disk's centre among the grid's blocked cells, with its proof;
+//! * a [`ClassField`]: for a goal among convex polygons, the shortest path
+//!   of every homotopy class ([`Punctures`], [`Word`]) from any point, and
+//!   [`coupled_min_max`] for points whose paths are tied to one class;
 //! * time lower bounds for a rigid pair of robots carrying a ladder:
 //!   [`translation_time_bound`], [`rotation_time_bound`] and their maximum
 //!   [`pair_time_lower_bound`].
@@ -40,12 +43,17 @@ mod disk;
 mod distance;
 mod field;
 mod grid;
+mod homotopy;
 mod pair;
 
 pub use disk::DiskField;
 pub use distance::{OCTILE_STRETCH, euclidean, manhattan, octile};
 pub use field::DistanceField;
 pub use grid::{Connectivity, OccupancyGrid};
+pub use homotopy::{
+    ClassBounds, ClassError, ClassField, ClassKey, ClassParams, CoupledPart, Letter, Punctures,
+    Word, convex_hull, coupled_min_max, erode, inscribed_disk_sum,
+};
 pub use pair::{
     PairMotion, angle_between, ladder_angle, pair_time_lower_bound, rotation_time_bound,
     translation_time_bound,
