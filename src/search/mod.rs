@@ -5,6 +5,7 @@
 //! [`SearchPolicy`] is a robot that plans with any
 //! [`planners::RealTimePlanner`] every step.
 
+pub mod bound;
 pub mod compare;
 pub mod heuristic;
 pub mod model;
