@@ -121,6 +121,63 @@ fn in_free_space_it_is_the_straight_line_bound() {
     assert!(b.punctures().is_empty());
 }
 
+/// On the Fig. 5 grid's instances whose optimum is known (Chen, Suzuki and
+/// Yamashita 1997: `max(L_A / v_A, L_B / v_B)` when `tan(alpha / 2) >=
+/// exp(-L / l)`), the bound with exact goals never exceeds it, although the
+/// turning part adds the ladder's rotation to the midpoint's path; and it is
+/// the straight-line bound there, or above it where the pair turns.
+#[test]
+fn the_bound_never_exceeds_the_known_optimum_of_the_fig5_instances() {
+    let mut exact = 0;
+    for f in ladder::experiments::fig5_instances() {
+        let inst = f.instance().unwrap();
+        let p = PairLowerBound::new(&inst, 0.0, &BoundParams::default()).parts(&inst.start);
+        let straight = p.robot_a.max(p.robot_b);
+        assert!((straight - f.lower_bound()).abs() < 1e-9, "{f:?}: {p:?}");
+        assert!(p.max() >= straight);
+        if f.bound_is_exact() {
+            exact += 1;
+            assert!(p.max() <= f.lower_bound() + 1e-9, "{f:?}: {p:?}");
+        }
+    }
+    assert!(exact > 100);
+}
+
+/// Turning in place by a quarter: the midpoint stays, so the turning part
+/// is the sweep `D_min * (pi / 2) / 2` at speed 1, which is the rotation
+/// bound for equal speeds; while translating as well it exceeds both.
+#[test]
+fn the_turning_part_adds_the_sweep_to_the_midpoint_path() {
+    let (a, b) = (Point::new(0.0, 0.0), Point::new(100.0, 0.0));
+    let turn_in_place = Instance {
+        pair: Pair::default(),
+        world: World::free(),
+        start: PairState::new(a, b),
+        goal: PairState::new(Point::new(50.0, -50.0), Point::new(50.0, 50.0)),
+    };
+    let p = PairLowerBound::new(&turn_in_place, 0.0, &BoundParams::default())
+        .parts(&turn_in_place.start);
+    assert!((p.midpoint_turning - p.rotation).abs() < 1e-9, "{p:?}");
+    let arm = 80.0 - 4.0 / 320.0;
+    assert!((p.rotation - arm * std::f64::consts::FRAC_PI_2 / 2.0).abs() < 1e-9);
+    let mut moving = turn_in_place.clone();
+    for g in &mut moving.goal.pos {
+        g.x += 300.0;
+    }
+    let q = PairLowerBound::new(&moving, 0.0, &BoundParams::default()).parts(&moving.start);
+    let sweep = arm * std::f64::consts::FRAC_PI_4;
+    assert!(
+        (q.midpoint_turning - 300f64.hypot(sweep)).abs() < 1e-9,
+        "{q:?}"
+    );
+    // In the corridor the midpoint goes round the corner while the ladder
+    // turns a quarter: that is the bound, well above each robot's path.
+    let inst = scenarios::corridor(500.0).unwrap();
+    let c = PairLowerBound::new(&inst, 0.1, &BoundParams::default()).parts(&inst.start);
+    assert!((c.max() - c.midpoint_turning).abs() < 1e-9, "{c:?}");
+    assert!(c.max() > c.robot_a.max(c.robot_b) + 50.0, "{c:?}");
+}
+
 /// A small bounded room with a square in the middle that the pair must
 /// pass: robots of radius 3 and speed `speed`, a ladder of 20.
 fn small_room(speed: [f64; 2], turn: bool) -> Instance {
@@ -208,6 +265,45 @@ fn the_bound_is_below_the_rest_of_a_provably_optimal_plan() {
             assert!(p.decoupled().ceil() < finish as f64, "{p:?}");
         }
     }
+}
+
+/// With the corner cache (`BoundParams::cache_cell`) the bound stays below
+/// the truth (the optimal plans and a search run) and close to the exact one.
+#[test]
+fn the_cached_bound_is_admissible_and_close_to_the_exact_one() {
+    let cached = BoundParams {
+        cache_cell: Some(5.0),
+        ..BoundParams::default()
+    };
+    for turn in [false, true] {
+        let inst = small_room([8.0, 8.0], turn);
+        let exact = PairLowerBound::new(&inst, 0.1, &BoundParams::default());
+        let (_, trace, finish) = optimal_plan(&inst, &exact);
+        let with_cache = PairLowerBound::new(&inst, 0.1, &cached);
+        assert_below_trace(&with_cache, &trace, finish);
+    }
+    let inst = scenarios::fig8();
+    let exact = PairLowerBound::new(&inst, 0.1, &BoundParams::default());
+    let with_cache = PairLowerBound::new(&inst, 0.1, &cached);
+    let mut n = 0;
+    for i in 0..40 {
+        for j in 0..30 {
+            let m = Point::new(20.0 + 14.0 * f64::from(i), 20.0 + 12.0 * f64::from(j));
+            let a = 0.3 * f64::from(i + 40 * j);
+            let u = ladder::model::Vector::new(a.cos(), a.sin()) * 50.0;
+            let s = PairState::new(m - u, m + u);
+            if inst.world.check_state(&inst.pair, &s).is_some() {
+                continue;
+            }
+            n += 1;
+            let (e, c) = (exact.estimate(&s), with_cache.estimate(&s));
+            assert!(
+                c >= e - 3.5 && c <= e + 1e-6,
+                "{s:?}: cached {c}, exact {e}"
+            );
+        }
+    }
+    assert!(n > 300);
 }
 
 #[test]

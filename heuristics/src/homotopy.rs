@@ -1266,6 +1266,23 @@ impl ClassField {
         out.entries.dedup_by(|later, earlier| later.0 == earlier.0);
     }
 
+    /// Whether the segment `a b` lies in the field's domain (it enters no
+    /// obstacle deeper than the tolerance; the region is not checked).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use heuristics::{ClassField, ClassParams, Punctures, Word};
+    /// let sq = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// let f = ClassField::new(&[sq], None, [3.0, 0.5], &Punctures::default(),
+    ///     Word::identity(), &ClassParams::default()).unwrap();
+    /// assert!(!f.segment_free([-1.0, 0.5], [2.0, 0.5]));
+    /// assert!(f.segment_free([-1.0, 1.0], [2.0, 1.0])); // along the top side
+    /// ```
+    pub fn segment_free(&self, a: [f64; 2], b: [f64; 2]) -> bool {
+        self.free(a, b, None, &mut Vec::new())
+    }
+
     /// The cost below which every (vertex, class) state was settled.
     ///
     /// # Example
@@ -1325,6 +1342,20 @@ impl ClassField {
     /// ```
     pub fn edges(&self) -> usize {
         self.edges
+    }
+
+    /// The goal point.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use heuristics::{ClassField, ClassParams, Punctures, Word};
+    /// let f = ClassField::new(&[], None, [1.0, 2.0], &Punctures::default(),
+    ///     Word::identity(), &ClassParams::default()).unwrap();
+    /// assert_eq!(f.goal(), [1.0, 2.0]);
+    /// ```
+    pub fn goal(&self) -> [f64; 2] {
+        self.goal
     }
 
     /// The punctures the words refer to.
@@ -1418,6 +1449,64 @@ impl ClassBounds {
         &self.entries
     }
 
+    /// Bounds at a point `p` from the bounds at nearby points `q`, each
+    /// joined to `p` by a segment in the domain: `near` lists, per `q`, its
+    /// bounds, the key of the segment from `p` to `q`
+    /// ([`Punctures::segment_key`]) and its length; `floor` is `|p - g|`.
+    ///
+    /// The argument: a path `gamma` from `p` with key `k` followed after
+    /// the segment from `q` to `p` is a path from `q` with key
+    /// `k * key(p -> q)` (its reversal ends with that segment) and length
+    /// `|p - q| + |gamma|`, so `|gamma| >= bound_q(k * key(p -> q)) - |p - q|`;
+    /// the result takes the largest of these over `near`, and `floor`.
+    /// Each class's bound loses at most `|p - q|` against the best `q`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use heuristics::{ClassBounds, ClassField, ClassKey, ClassParams, Punctures, Word};
+    /// let sq = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// let f = ClassField::new(&[sq], None, [3.0, 0.5], &Punctures::new(vec![[0.5, 0.5]]),
+    ///     Word::identity(), &ClassParams { reach: 30.0, ..Default::default() }).unwrap();
+    /// let (p, q) = ([-2.0, 0.5], [-3.0, 0.5]);
+    /// let at_q = f.classes(q);
+    /// let near = [(&at_q, f.punctures().segment_key(p, q), 1.0)];
+    /// let from_q = ClassBounds::from_neighbours(5.0, &near);
+    /// let exact = f.classes(p);
+    /// for (k, v) in exact.entries() {
+    ///     assert!(from_q.get(*k) <= *v + 1e-9); // still a lower bound
+    ///     assert!(from_q.get(*k) >= *v - 1.0 - 1e-9); // losing at most |p - q|
+    /// }
+    /// ```
+    pub fn from_neighbours(floor: f64, near: &[(&ClassBounds, ClassKey, f64)]) -> ClassBounds {
+        let mut keys: Vec<ClassKey> = Vec::new();
+        for (b, k, _) in near {
+            let inv = k.inverse();
+            keys.extend(b.entries.iter().map(|&(key, _)| key * inv));
+        }
+        keys.sort_unstable();
+        keys.dedup();
+        let entries = keys
+            .into_iter()
+            .map(|key| {
+                let v = near
+                    .iter()
+                    .map(|(b, k, d)| b.get(key * *k) - d)
+                    .fold(f64::NEG_INFINITY, f64::max);
+                (key, v)
+            })
+            .collect();
+        let rest = near
+            .iter()
+            .map(|(b, _, d)| b.floor.max(b.rest) - d)
+            .fold(f64::NEG_INFINITY, f64::max);
+        ClassBounds {
+            entries,
+            rest,
+            floor,
+        }
+    }
+
     /// The bound of every class without an entry (beyond the reach, or
     /// unreachable: `INFINITY`).
     ///
@@ -1436,7 +1525,12 @@ impl ClassBounds {
 
 /// One moving point of [`coupled_min_max`]: its class bounds, how its key
 /// follows from the common class `omega` (`key = omega * suffix`), and how
-/// a length becomes a time: `scale * max(0, length - offset)`.
+/// a length becomes a time: `scale * hypot(max(0, length - offset),
+/// quadrature)`. With `quadrature = 0` that is `scale * max(0, length -
+/// offset)`; a positive `quadrature` is for a point whose speed budget is
+/// shared with a second motion of that length, orthogonal to its own: if
+/// `|v|^2 + |w|^2 <= 1/scale^2` at every instant, the time is at least
+/// `scale * hypot(integral |v|, integral |w|)` (Minkowski's inequality).
 ///
 /// # Example
 ///
@@ -1445,7 +1539,7 @@ impl ClassBounds {
 /// let f = ClassField::new(&[], None, [0.0, 0.0], &Punctures::default(),
 ///     Word::identity(), &ClassParams::default()).unwrap();
 /// let c = f.classes([0.0, 2.0]);
-/// let part = CoupledPart { bounds: &c, suffix: ClassKey::IDENTITY, scale: 0.5, offset: 0.0 };
+/// let part = CoupledPart { bounds: &c, suffix: ClassKey::IDENTITY, scale: 0.5, offset: 0.0, quadrature: 0.0 };
 /// assert_eq!(part.scale, 0.5);
 /// ```
 #[derive(Clone, Copy, Debug)]
@@ -1458,6 +1552,8 @@ pub struct CoupledPart<'a> {
     pub scale: f64,
     /// Subtracted from every length first (a finish tolerance).
     pub offset: f64,
+    /// The length of a second motion sharing the speed budget (`0`: none).
+    pub quadrature: f64,
 }
 
 impl CoupledPart<'_> {
@@ -1466,7 +1562,7 @@ impl CoupledPart<'_> {
             Some(k) => self.bounds.get(k),
             None => self.bounds.floor.max(self.bounds.rest),
         };
-        self.scale * (len - self.offset).max(0.0)
+        self.scale * (len - self.offset).max(0.0).hypot(self.quadrature)
     }
 }
 
@@ -1493,8 +1589,8 @@ impl CoupledPart<'_> {
 /// let (ca, cb) = (fa.classes(pa), fb.classes(pb));
 /// let alone = ca.min().max(cb.min()); // each takes its own side
 /// let tied = coupled_min_max(&[
-///     CoupledPart { bounds: &ca, suffix: ClassKey::IDENTITY, scale: 1.0, offset: 0.0 },
-///     CoupledPart { bounds: &cb, suffix: holes.segment_key(pa, pb), scale: 1.0, offset: 0.0 },
+///     CoupledPart { bounds: &ca, suffix: ClassKey::IDENTITY, scale: 1.0, offset: 0.0, quadrature: 0.0 },
+///     CoupledPart { bounds: &cb, suffix: holes.segment_key(pa, pb), scale: 1.0, offset: 0.0, quadrature: 0.0 },
 /// ]);
 /// assert!((alone - 5.0).abs() < 1e-9);
 /// assert!((tied - (2.0 * 2f64.hypot(1.0) + 1.0)).abs() < 1e-9); // one of them detours

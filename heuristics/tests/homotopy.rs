@@ -330,8 +330,8 @@ proptest! {
         let (ca, cb) = (fa.classes(pa), fb.classes(pb));
         let suffix = holes.segment_word(pa, pb).key();
         let got = coupled_min_max(&[
-            CoupledPart { bounds: &ca, suffix: ClassKey::IDENTITY, scale: 1.0, offset: 0.0 },
-            CoupledPart { bounds: &cb, suffix, scale: 1.0, offset: 0.0 },
+            CoupledPart { bounds: &ca, suffix: ClassKey::IDENTITY, scale: 1.0, offset: 0.0, quadrature: 0.0 },
+            CoupledPart { bounds: &cb, suffix, scale: 1.0, offset: 0.0, quadrature: 0.0 },
         ]);
         let limit = ca.min().max(cb.min()) + 12.0;
         let ba = brute_force(&polys, &holes, pa, ga, &Word::identity(), 6, limit);
@@ -388,12 +388,14 @@ fn the_tied_bound_sees_the_common_side_and_needs_the_puncture() {
                 suffix: ClassKey::IDENTITY,
                 scale: 1.0,
                 offset: 0.0,
+                quadrature: 0.0,
             },
             CoupledPart {
                 bounds: &cb,
                 suffix: holes.segment_key(pa, pb),
                 scale: 1.0,
                 offset: 0.0,
+                quadrature: 0.0,
             },
         ]);
         (ca.min().max(cb.min()), t)

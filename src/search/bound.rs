@@ -49,9 +49,22 @@
 //!   checks the ladder's sweep with hulls per sub-step (a deviation below
 //!   `1e-3`), far less than any puncture's depth.
 //!
-//! The rotation bound of [`heuristics::rotation_time_bound`] is kept (with
-//! the lever arm shortened by the largest dip of `D` inside one linear step,
-//! `(v_A + v_B)^2 / (4 (l - 2r))`), and the bound is the larger of the two.
+//! # Turning
+//!
+//! `D >= D_min = l - 2r - (v_A + v_B)^2 / (4 (l - 2r))` at every instant (the
+//! offset is at most `r` at the steps, and inside a linear step `D` dips by
+//! at most `|v_B - v_A|^2 / (4 D)` below its smaller end value). The
+//! rotation bound of [`heuristics::rotation_time_bound`] is kept with that
+//! lever arm: the direction turns at most `(v_A + v_B) / D_min` per unit
+//! time. And the midpoint shares the speed budget with the turn: by the
+//! parallelogram law `|v_M|^2 + |v_B - v_A|^2 / 4 = (|v_A|^2 + |v_B|^2) / 2
+//! <= (V_A^2 + V_B^2) / 2 =: V^2`, and `|v_B - v_A| >= D |theta'|`, so
+//! `hypot(|v_M|, D_min |theta'| / 2) <= V` at every instant; integrating
+//! (Minkowski's inequality) gives `T >= hypot(L_M, D_min turn / 2) / V`,
+//! with `L_M` the midpoint's path length (of its class) and `turn` the net
+//! turn still to do. This part enters the tied minimum like the other three.
+//! In the corridor it is what the bound gains from the corner: the ladder
+//! must turn by 90 degrees while its midpoint goes round.
 
 use crate::model::{PairState, Point};
 use crate::sim::Instance;
@@ -61,6 +74,8 @@ use heuristics::{
     coupled_min_max, erode, inscribed_disk_sum,
 };
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
 
 /// Parameters of [`PairLowerBound`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -76,6 +91,13 @@ pub struct BoundParams {
     /// At most this many (vertex, word) states per point; the reach is then
     /// the cost of the first unsettled state (default: `200000`).
     pub max_states: usize,
+    /// With `Some(s)`, an estimate is assembled from exact bounds at the
+    /// corners of the `s`-grid cell around each point, computed once and
+    /// cached ([`heuristics::ClassBounds::from_neighbours`]: still
+    /// admissible, at most about `0.3 s` below the exact value per point):
+    /// for worlds with many obstacles, where an exact query takes long
+    /// (default: `None`, exact queries).
+    pub cache_cell: Option<f64>,
 }
 
 impl Default for BoundParams {
@@ -84,6 +106,7 @@ impl Default for BoundParams {
             arc_segments: 8,
             reach_factor: 2.0,
             max_states: 200_000,
+            cache_cell: None,
         }
     }
 }
@@ -100,6 +123,9 @@ pub struct LowerBoundParts {
     pub robot_b: f64,
     /// The midpoint alone, its best class.
     pub midpoint: f64,
+    /// The midpoint alone while the ladder turns: its best class's length
+    /// and the turn's sweep share the robots' speed budget.
+    pub midpoint_turning: f64,
     /// The rotation bound.
     pub rotation: f64,
 }
@@ -116,6 +142,7 @@ impl LowerBoundParts {
         self.robot_a
             .max(self.robot_b)
             .max(self.midpoint)
+            .max(self.midpoint_turning)
             .max(self.rotation)
     }
 }
@@ -147,12 +174,25 @@ pub struct FieldStats {
 #[derive(Debug, Clone)]
 pub struct PairLowerBound {
     fields: [ClassField; 3],
+    /// Each field's region (lower-left, upper-right), if bounded.
+    regions: [Option<[[f64; 2]; 2]>; 3],
+    cache: Option<Arc<Cache>>,
     punctures: Punctures,
     speeds: [f64; 2],
     tolerance: f64,
     arm: f64,
     slack: f64,
     goal_angle: f64,
+}
+
+/// Exact class bounds at the grid corners visited so far, by corner index.
+type CornerMap = Mutex<HashMap<(i64, i64), Arc<ClassBounds>>>;
+
+/// Exact class bounds at grid corners, per field.
+#[derive(Debug)]
+struct Cache {
+    cell: f64,
+    maps: [CornerMap; 3],
 }
 
 /// A world's obstacles as point lists.
@@ -341,6 +381,14 @@ impl PairLowerBound {
                 holes.segment_word(xy(ga), xy(gm)),
             ),
         ];
+        let regions = points.clone().map(|(_, _, rho, _)| {
+            world.bounds.map(|b| {
+                [
+                    [b.min.x + rho, b.min.y + rho],
+                    [b.max.x - rho, b.max.y - rho],
+                ]
+            })
+        });
         let fields = points.map(|(g, start, rho, origin)| {
             let polys: Vec<Vec<[f64; 2]>> = obstacles
                 .iter()
@@ -402,6 +450,13 @@ impl PairLowerBound {
         };
         PairLowerBound {
             fields,
+            regions,
+            cache: params.cache_cell.filter(|c| *c > 0.0).map(|cell| {
+                Arc::new(Cache {
+                    cell,
+                    maps: Default::default(),
+                })
+            }),
             punctures: holes,
             speeds,
             tolerance: tol,
@@ -431,12 +486,11 @@ impl PairLowerBound {
         let [a, b] = s.pos.map(|p| [p.x, p.y]);
         let m = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
         let mut bounds: [ClassBounds; 3] = Default::default();
-        for (f, (p, out)) in self
-            .fields
-            .iter()
-            .zip([a, b, m].into_iter().zip(&mut bounds))
-        {
-            f.classes_into(p, out);
+        for (i, (p, out)) in [a, b, m].into_iter().zip(&mut bounds).enumerate() {
+            match &self.cache {
+                Some(cache) => *out = self.cached(cache, i, p),
+                None => self.fields[i].classes_into(p, out),
+            }
         }
         let scales = [
             1.0 / self.speeds[0],
@@ -450,23 +504,73 @@ impl PairLowerBound {
         ];
         let tol = self.tolerance;
         let alone = |i: usize| scales[i] * (bounds[i].min() - tol).max(0.0);
-        let parts: [CoupledPart<'_>; 3] = std::array::from_fn(|i| CoupledPart {
-            bounds: &bounds[i],
-            suffix: suffixes[i],
-            scale: scales[i],
-            offset: tol,
-        });
-        let tied = coupled_min_max(&parts);
         let theta = heuristics::ladder_angle(a, b);
         let turn = (heuristics::angle_between(theta, self.goal_angle) - self.slack).max(0.0);
         let rotation = turn * self.arm / (self.speeds[0] + self.speeds[1]);
+        // The midpoint while the ladder turns: |v_M|^2 + (D theta' / 2)^2 <=
+        // (v_A^2 + v_B^2) / 2 at every instant, so the time is at least
+        // hypot(L_M, D_min turn / 2) / sqrt((v_A^2 + v_B^2) / 2).
+        let sweep = self.arm * turn / 2.0;
+        let budget = ((self.speeds[0].powi(2) + self.speeds[1].powi(2)) / 2.0).sqrt();
+        let mut parts: [CoupledPart<'_>; 4] = std::array::from_fn(|i| {
+            let j = i.min(2);
+            CoupledPart {
+                bounds: &bounds[j],
+                suffix: suffixes[j],
+                scale: scales[j],
+                offset: tol,
+                quadrature: 0.0,
+            }
+        });
+        parts[3].scale = 1.0 / budget;
+        parts[3].quadrature = sweep;
+        let tied = coupled_min_max(&parts);
         LowerBoundParts {
             tied,
             robot_a: alone(0),
             robot_b: alone(1),
             midpoint: alone(2),
+            midpoint_turning: (bounds[2].min() - tol).max(0.0).hypot(sweep) / budget,
             rotation,
         }
+    }
+
+    /// Field `i`'s bounds at `p` from the cached exact bounds at the
+    /// corners of `p`'s grid cell that are joined to `p` by a free segment
+    /// and lie in the field's region (exact at `p` if there is none).
+    fn cached(&self, cache: &Cache, i: usize, p: [f64; 2]) -> ClassBounds {
+        let field = &self.fields[i];
+        let (ix, iy) = (
+            (p[0] / cache.cell).floor() as i64,
+            (p[1] / cache.cell).floor() as i64,
+        );
+        let in_region = |q: [f64; 2]| match self.regions[i] {
+            None => true,
+            Some([lo, hi]) => q[0] >= lo[0] && q[0] <= hi[0] && q[1] >= lo[1] && q[1] <= hi[1],
+        };
+        let mut near: Vec<(Arc<ClassBounds>, heuristics::ClassKey, f64)> = Vec::new();
+        for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+            let c = (ix + dx, iy + dy);
+            let q = [c.0 as f64 * cache.cell, c.1 as f64 * cache.cell];
+            if !in_region(q) || !field.segment_free(p, q) {
+                continue;
+            }
+            let at_q = {
+                let mut map = cache.maps[i].lock().expect("cache lock");
+                map.entry(c)
+                    .or_insert_with(|| Arc::new(field.classes(q)))
+                    .clone()
+            };
+            let d = (p[0] - q[0]).hypot(p[1] - q[1]);
+            near.push((at_q, self.punctures.segment_key(p, q), d));
+        }
+        if near.is_empty() {
+            return field.classes(p);
+        }
+        let refs: Vec<(&ClassBounds, heuristics::ClassKey, f64)> =
+            near.iter().map(|(b, k, d)| (b.as_ref(), *k, *d)).collect();
+        let g = field.goal();
+        ClassBounds::from_neighbours((p[0] - g[0]).hypot(p[1] - g[1]), &refs)
     }
 
     /// The bound at `s`.
