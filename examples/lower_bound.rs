@@ -8,8 +8,10 @@
 //! For each scene: the old bound (`PairBound`: each robot alone on a
 //! rasterized field, the midpoint, the rotation), the new one
 //! (`PairLowerBound`: the robots and the midpoint tied to one homotopy
-//! class, exact shortest paths among the obstacles) with its components,
-//! the time to build it and the mean time of one estimate.
+//! class, exact shortest paths among the obstacles, the midpoint sharing
+//! the speed budget with the turn), the new one decoupled (each point
+//! alone), its components, the time to build it and the mean time of one
+//! estimate, exact and with the corner cache of 5 units (warm).
 
 use ladder::search::PairBound;
 use ladder::search::bound::{BoundParams, PairLowerBound};
@@ -42,8 +44,20 @@ fn main() {
     let tol = 0.1;
     let params = BoundParams::default();
     println!(
-        "{:<16} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>6} {:>9} {:>9}",
-        "scene", "old", "new", "tied", "A", "B", "mid", "rot", "holes", "build ms", "query us"
+        "{:<16} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>6} {:>5} {:>8} {:>8} {:>8}",
+        "scene",
+        "old",
+        "new",
+        "decoup",
+        "A",
+        "B",
+        "mid",
+        "mid+rot",
+        "rot",
+        "holes",
+        "build ms",
+        "query us",
+        "cached"
     );
     for (name, inst) in scenes() {
         let old = PairBound::new(
@@ -70,19 +84,46 @@ fn main() {
         }
         let query = t1.elapsed().as_secs_f64() * 1e6 / f64::from(n);
         assert!(acc.is_finite());
+        // The same with the corner cache (5 units), warmed by one pass.
+        let cached = PairLowerBound::new(
+            &inst,
+            tol,
+            &BoundParams {
+                cache_cell: Some(5.0),
+                ..params
+            },
+        );
+        let states: Vec<_> = (0..n)
+            .map(|k| {
+                let mut s = inst.start;
+                s.pos[0].x += f64::from(k) * 0.01;
+                s
+            })
+            .collect();
+        for s in &states {
+            acc += cached.estimate(s);
+        }
+        let t2 = Instant::now();
+        for s in &states {
+            acc += cached.estimate(s);
+        }
+        let query_cached = t2.elapsed().as_secs_f64() * 1e6 / f64::from(n);
+        assert!(acc.is_finite());
         println!(
-            "{:<16} {:>8.1} {:>8.1} {:>8.1} {:>8.1} {:>8.1} {:>8.1} {:>8.1} {:>6} {:>9.1} {:>9.1}",
+            "{:<16} {:>7.1} {:>7.1} {:>7.1} {:>7.1} {:>7.1} {:>7.1} {:>7.1} {:>6.1} {:>5} {:>8.1} {:>8.1} {:>8.1}",
             name,
             old,
             p.max(),
-            p.tied,
+            p.decoupled(),
             p.robot_a,
             p.robot_b,
             p.midpoint,
+            p.midpoint_turning,
             p.rotation,
             b.punctures().len(),
             build,
-            query
+            query,
+            query_cached
         );
         for (who, s) in ["A", "B", "mid"].iter().zip(b.field_stats()) {
             println!(

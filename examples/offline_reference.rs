@@ -11,7 +11,11 @@
 //! cargo run --release --example offline_reference -- fig8 fig8-rotate
 //! cargo run --release --example offline_reference -- --seconds 60 --weights 1.5,1.25,1.1 --focal 1.1,1.05 fig8
 //! cargo run --release --example offline_reference -- --heuristic old fig8
+//! cargo run --release --example offline_reference -- --cache-cell 5 den312d-room
 //! ```
+//!
+//! `--cache-cell S` assembles the heuristic from cached exact bounds at the
+//! corners of an `S` grid (for maps with many obstacles; `LB` stays exact).
 //!
 //! The last row of each scene is today's reference for comparison: weighted
 //! A* (w = 1.5) over the search robots' inadmissible `PairHeuristic`
@@ -42,6 +46,7 @@ struct Args {
     focal: Vec<f64>,
     old: bool,
     max_nodes: u64,
+    cache_cell: Option<f64>,
 }
 
 fn parse() -> Result<Args, String> {
@@ -52,6 +57,7 @@ fn parse() -> Result<Args, String> {
         focal: vec![1.1, 1.05],
         old: false,
         max_nodes: 30_000_000,
+        cache_cell: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(x) = it.next() {
@@ -82,6 +88,13 @@ fn parse() -> Result<Args, String> {
                 a.max_nodes = value("--max-nodes")?
                     .parse()
                     .map_err(|e| format!("--max-nodes: expected a count ({e})"))?
+            }
+            "--cache-cell" => {
+                a.cache_cell = Some(
+                    value("--cache-cell")?
+                        .parse()
+                        .map_err(|e| format!("--cache-cell: expected a length ({e})"))?,
+                )
             }
             "--heuristic" => match value("--heuristic")?.as_str() {
                 "new" => a.old = false,
@@ -363,8 +376,15 @@ fn main() {
             goal: inst.goal,
             params: ModelParams::default(),
         };
-        let new = PairLowerBound::new(&inst, tol, &BoundParams::default());
-        let lb = new.estimate(&inst.start);
+        let lb = PairLowerBound::new(&inst, tol, &BoundParams::default()).estimate(&inst.start);
+        let new = PairLowerBound::new(
+            &inst,
+            tol,
+            &BoundParams {
+                cache_cell: args.cache_cell,
+                ..BoundParams::default()
+            },
+        );
         let old = PairBound::new(
             &inst.pair,
             &inst.world,

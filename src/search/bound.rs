@@ -94,8 +94,9 @@ pub struct BoundParams {
     /// With `Some(s)`, an estimate is assembled from exact bounds at the
     /// corners of the `s`-grid cell around each point, computed once and
     /// cached ([`heuristics::ClassBounds::from_neighbours`]: still
-    /// admissible, at most about `0.3 s` below the exact value per point):
-    /// for worlds with many obstacles, where an exact query takes long
+    /// admissible, and per point at most twice the distance to the nearest
+    /// corner used, so a cell diagonal, below the exact class bound): for
+    /// worlds with many obstacles, where an exact query takes long
     /// (default: `None`, exact queries).
     pub cache_cell: Option<f64>,
 }
