@@ -77,7 +77,7 @@ enum Kind {
         partner_speed: Option<f64>,
     },
     Search {
-        config: SearchConfig,
+        config: Box<SearchConfig>,
         partner_speed: Option<f64>,
     },
     Alg3(RobotType),
@@ -257,7 +257,7 @@ impl PolicySpec {
                 known.extend(["partner_speed", "adapt", "deadline_ms"]);
                 params.done(&known)?;
                 Kind::Search {
-                    config,
+                    config: Box::new(config),
                     partner_speed,
                 }
             }
@@ -321,10 +321,10 @@ impl PolicySpec {
         PolicySpec {
             text: parts.join(":"),
             kind: Kind::Search {
-                config: SearchConfig {
+                config: Box::new(SearchConfig {
                     budget,
-                    ..config.clone()
-                },
+                    ..(**config).clone()
+                }),
                 partner_speed: *partner_speed,
             },
         }
@@ -356,7 +356,7 @@ impl PolicySpec {
                 config,
                 partner_speed,
             } => Box::new(SearchPolicy::new(
-                config.clone(),
+                (**config).clone(),
                 partner_speed.unwrap_or(partner),
             )),
             Kind::Alg3(ty) => {

@@ -20,6 +20,8 @@ fn model_of(inst: &Instance) -> LadderModel {
         world: inst.world.clone(),
         goal: inst.goal,
         params: ModelParams::default(),
+        guide: None,
+        clearance: None,
     }
 }
 

@@ -6,6 +6,8 @@
 //!   goal, 4- or 8-connected without corner cutting, the Moving AI rules);
 //! * a [`DiskField`]: a lower bound on the continuous shortest path of a
 //!   disk's centre among the grid's blocked cells, with its proof;
+//! * the exact Euclidean [`distance_transform`] of a binary grid, linear in
+//!   its size (Felzenszwalb and Huttenlocher 2012), for clearance maps;
 //! * time lower bounds for a rigid pair of robots carrying a ladder:
 //!   [`translation_time_bound`], [`rotation_time_bound`] and their maximum
 //!   [`pair_time_lower_bound`].
@@ -38,12 +40,14 @@
 
 mod disk;
 mod distance;
+mod edt;
 mod field;
 mod grid;
 mod pair;
 
 pub use disk::DiskField;
 pub use distance::{OCTILE_STRETCH, euclidean, manhattan, octile};
+pub use edt::distance_transform;
 pub use field::DistanceField;
 pub use grid::{Connectivity, OccupancyGrid};
 pub use pair::{

@@ -113,18 +113,23 @@ impl<D: Domain> LssLrta<D> {
         let engine = &self.engine;
         let n = engine.len();
         self.value.clear();
-        self.heap.clear();
+        // The open nodes seed the queue (heapified in linear time).
+        let mut seeds = std::mem::take(&mut self.heap).into_vec();
+        seeds.clear();
+        let mut closed_left = 0usize;
         for id in 0..n {
             let node = engine.node(id);
             if node.closed {
                 self.value.push(f64::INFINITY);
+                closed_left += 1;
             } else {
                 self.value.push(node.h);
                 if node.h < f64::INFINITY {
-                    self.heap.push(Pending { value: node.h, id });
+                    seeds.push(Pending { value: node.h, id });
                 }
             }
         }
+        self.heap = BinaryHeap::from(seeds);
         // Reverse the recorded edges of closed nodes (counting sort by target).
         self.pred_start.clear();
         self.pred_start.resize(n + 1, 0);
@@ -145,9 +150,17 @@ impl<D: Domain> LssLrta<D> {
                 fill[v] += 1;
             }
         }
+        // Only the closed nodes learn: once every one of them is settled the
+        // remaining queue cannot change their values.
         while let Some(Pending { value, id }) = self.heap.pop() {
             if value > self.value[id] {
                 continue;
+            }
+            if engine.node(id).closed {
+                closed_left -= 1;
+                if closed_left == 0 {
+                    break;
+                }
             }
             for &(u, c) in &self.preds[self.pred_start[id]..self.pred_start[id + 1]] {
                 let candidate = c + value;

@@ -533,7 +533,11 @@ pub enum HeuristicKind {
     Admissible,
     /// The larger of [`PairBound`] and [`Lattice`] (inadmissible).
     Lattice,
-    /// `Admissible` in a world without obstacles, `Lattice` otherwise.
+    /// The larger of the configuration-space cost-to-go
+    /// ([`super::ctg::CtgField`]) and [`PairBound`] without the rotation
+    /// gain (the field models turning itself).
+    Field,
+    /// `Admissible` in a world without obstacles, `Field` otherwise.
     Auto,
 }
 
@@ -557,6 +561,9 @@ pub struct HeuristicParams {
     pub field_cell: f64,
     /// The lattice, when used.
     pub lattice: LatticeParams,
+    /// The configuration-space cost-to-go, when used.
+    #[serde(default)]
+    pub field: super::ctg::CtgParams,
 }
 
 impl Default for HeuristicParams {
@@ -567,6 +574,7 @@ impl Default for HeuristicParams {
             rotation_gain: 2.5,
             field_cell: 5.0,
             lattice: LatticeParams::default(),
+            field: super::ctg::CtgParams::default(),
         }
     }
 }
@@ -578,11 +586,22 @@ pub struct PairHeuristic {
     pub bound: Arc<PairBound>,
     /// The lattice, if used.
     pub lattice: Option<Arc<Lattice>>,
+    /// The configuration-space cost-to-go, if used (shared between robots
+    /// with identical inputs, see [`super::ctg::CtgField::shared`]).
+    pub field: Option<Arc<super::ctg::CtgField>>,
     /// The tie-break weight.
     pub tie_break: f64,
     /// The factor on the rotation bound.
     pub rotation_gain: f64,
+    /// With a field: the field value below which [`PairBound`] is also
+    /// consulted ([`FIELD_NEAR`] cells' time at the slower speed).
+    pub field_near: f64,
 }
+
+/// With a field, [`PairBound`] is consulted where the field is below this
+/// many cells' time at the slower speed: near the goal, where the
+/// interpolated field is least accurate and the bound nearly exact.
+pub const FIELD_NEAR: f64 = 4.0;
 
 impl PairHeuristic {
     /// Builds the heuristic for `pair` (with believed speeds).
@@ -602,10 +621,28 @@ impl PairHeuristic {
             params.field_cell,
             region,
         ));
-        let use_lattice = match params.kind {
-            HeuristicKind::Admissible => false,
-            HeuristicKind::Lattice => true,
+        let use_lattice = params.kind == HeuristicKind::Lattice;
+        let use_field = match params.kind {
+            HeuristicKind::Field => true,
             HeuristicKind::Auto => !world.obstacles.is_empty(),
+            _ => false,
+        };
+        let field = match (use_field, region) {
+            (true, [a, b, ..]) => Some(super::ctg::CtgField::shared(
+                pair,
+                world,
+                goal,
+                Some(&PairState::new(*a, *b)),
+                &params.field,
+            )),
+            (true, _) => Some(super::ctg::CtgField::shared(
+                pair,
+                world,
+                goal,
+                None,
+                &params.field,
+            )),
+            _ => None,
         };
         let lattice = use_lattice
             .then(|| Lattice::new(pair, world, goal, region, &params.lattice))
@@ -614,9 +651,13 @@ impl PairHeuristic {
                 _ => true,
             })
             .map(Arc::new);
+        let vmin = pair.robots[0].max_speed.min(pair.robots[1].max_speed);
+        let field_near = field.as_ref().map_or(0.0, |f| FIELD_NEAR * f.cell() / vmin);
         PairHeuristic {
             bound,
             lattice,
+            field,
+            field_near,
             tie_break: params.tie_break,
             rotation_gain: params.rotation_gain,
         }
@@ -625,6 +666,23 @@ impl PairHeuristic {
 
 impl planners::Heuristic<PairState> for PairHeuristic {
     fn estimate(&self, s: &PairState) -> f64 {
+        if let Some(f) = &self.field {
+            // The field is the time of a rigid motion on the lattice, above
+            // the admissible bound wherever interpolation is not what
+            // decides: the bound (and its tie-break) is consulted only
+            // within `FIELD_NEAR` cells' time of the goal.
+            let h = f.estimate(s);
+            if h > self.field_near {
+                return h;
+            }
+            let parts = self.bound.parts(s);
+            let h = h.max(parts.max());
+            return if self.tie_break > 0.0 && h.is_finite() {
+                h + self.tie_break * (parts.sum() - parts.max())
+            } else {
+                h
+            };
+        }
         let mut parts = self.bound.parts(s);
         parts.rotation *= self.rotation_gain;
         let mut h = parts.max();

@@ -5,7 +5,9 @@
 //! [`SearchPolicy`] is a robot that plans with any
 //! [`planners::RealTimePlanner`] every step.
 
+pub mod clearance;
 pub mod compare;
+pub mod ctg;
 pub mod heuristic;
 pub mod model;
 pub mod policy;

@@ -50,6 +50,18 @@ pub struct ActionParams {
     /// Also offer pivots: the leader stands still while the follower turns
     /// the ladder about it, at every non-zero turn level (default: `true`).
     pub pivots: bool,
+    /// Also offer the cost-to-go field's descent velocities when the model
+    /// has a field ([`LadderModel::guide`], see
+    /// [`super::ctg::CtgField::descent_actions`]): the leader-follower
+    /// primitives offer headings relative to the leader's goal direction
+    /// only, so a rigid motion along an arbitrary direction is otherwise
+    /// missing (default: `true`).
+    #[serde(default = "yes")]
+    pub descent: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl Default for ActionParams {
@@ -59,13 +71,15 @@ impl Default for ActionParams {
             speed_fractions: vec![1.0],
             turn_levels: vec![0.0, 1.0, -1.0, 0.5, -0.5],
             pivots: true,
+            descent: true,
         }
     }
 }
 
 impl ActionParams {
     /// The number of actions per state: `2 * headings * speeds * turns + 2`,
-    /// plus `2 * (non-zero turns)` with pivots.
+    /// plus `2 * (non-zero turns)` with pivots (plus the field's 3 descent
+    /// velocities when the model has a field).
     ///
     /// ```
     /// assert_eq!(ladder::search::ActionParams::default().len(), 90);
@@ -130,6 +144,11 @@ pub struct ModelParams {
     pub finish_tolerance: f64,
     /// Quantization of keys.
     pub key: KeyParams,
+    /// Whether successors that the clearance grid proves free skip the
+    /// exact swept test (see [`LadderModel::clearance`]); the successors are
+    /// the same either way, only faster (default: `true`).
+    #[serde(default = "yes")]
+    pub fast_accept: bool,
 }
 
 impl Default for ModelParams {
@@ -139,6 +158,7 @@ impl Default for ModelParams {
             offset_margin: 1.0,
             finish_tolerance: 0.1,
             key: KeyParams::default(),
+            fast_accept: true,
         }
     }
 }
@@ -157,6 +177,13 @@ pub struct LadderModel {
     pub goal: PairState,
     /// Model parameters.
     pub params: ModelParams,
+    /// The cost-to-go field whose descent velocities are offered as actions
+    /// (with [`ActionParams::descent`]); `None` offers none.
+    pub guide: Option<std::sync::Arc<super::ctg::CtgField>>,
+    /// A clearance grid of the world: successors it proves free skip the
+    /// exact swept test ([`super::clearance::StepCertificate`]; the same
+    /// successors, faster); `None` tests every successor exactly.
+    pub clearance: Option<std::sync::Arc<super::clearance::ClearanceGrid>>,
 }
 
 /// A pair of velocities, A's first.
@@ -234,6 +261,9 @@ impl LadderModel {
                 }
             }
         }
+        if let (true, Some(g)) = (p.descent, &self.guide) {
+            g.descent_actions(s, speeds, l, out);
+        }
     }
 
     /// Whether both robots are within the finish tolerance of their goals.
@@ -271,11 +301,36 @@ impl Domain for LadderModel {
     }
 
     fn successors(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
-        let mut actions = Vec::with_capacity(self.params.actions.len());
+        let mut actions = Vec::with_capacity(self.params.actions.len() + 3);
         self.actions(s, &mut actions);
+        // The largest displacement of a ladder point in one step bounds
+        // what the certificate must prove.
+        let vmax = self.pair.robots[0]
+            .max_speed
+            .max(self.pair.robots[1].max_speed);
+        let cert = self.clearance.as_ref().map(|g| {
+            let turn =
+                2.0 * vmax / (self.pair.ladder_length - 2.0 * self.pair.robots[0].radius).max(1.0);
+            super::clearance::StepCertificate::new(
+                g,
+                &self.pair,
+                s,
+                2.0 * (vmax + self.pair.ladder_length / 2.0 * turn),
+            )
+        });
+        let limit =
+            self.pair.robots[0].radius.min(self.pair.robots[1].radius) - self.params.offset_margin;
         for a in actions {
             let next = self.apply(s, &a);
-            if next != *s && self.valid(s, &next) {
+            let valid = match &cert {
+                Some(c) => {
+                    next.offset(self.pair.ladder_length) <= limit
+                        && (c.certifies(s, &next, self.pair.ladder_length)
+                            || self.world.check_step(&self.pair, s, &next).is_none())
+                }
+                None => self.valid(s, &next),
+            };
+            if next != *s && valid {
                 out.push(Successor {
                     state: next,
                     action: a,

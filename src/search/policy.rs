@@ -128,16 +128,13 @@ struct Mind {
     planner: Box<dyn RealTimePlanner<LadderModel> + Send>,
     /// How often the planner forgot what it learned (see `plan`).
     resets: u32,
+    /// Wall time of building the heuristic and the model, milliseconds.
+    prepared_ms: f64,
 }
 
 fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: PairState) -> Mind {
     let goal = PairState { pos: obs.goals() };
-    let model = LadderModel {
-        pair,
-        world: obs.world.clone(),
-        goal,
-        params: config.model.clone(),
-    };
+    let t0 = Instant::now();
     let heuristic = PairHeuristic::new(
         &pair,
         obs.world,
@@ -146,11 +143,27 @@ fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: P
         &start.pos,
         &config.heuristic,
     );
+    let model = LadderModel {
+        pair,
+        world: obs.world.clone(),
+        goal,
+        params: config.model.clone(),
+        guide: heuristic.field.clone(),
+        clearance: heuristic
+            .field
+            .as_ref()
+            .filter(|_| config.model.fast_accept)
+            .map(|f| f.clearance().clone()),
+    };
+    // A field shared with the partner (a cache hit) is charged its true
+    // build time.
+    let field_ms = heuristic.field.as_ref().map_or(0.0, |f| f.stats().build_ms);
     Mind {
         model,
         heuristic,
         planner: config.planner.build(config.budget),
         resets: 0,
+        prepared_ms: (t0.elapsed().as_secs_f64() * 1e3).max(field_ms),
     }
 }
 
@@ -266,6 +279,10 @@ pub struct SearchPolicy {
     last_state: Option<PairState>,
     /// How many stalls were broken.
     stall_breaks: u32,
+    /// Preparation (heuristic and model builds), milliseconds, summed.
+    preparation_ms: f64,
+    /// The pair action this robot planned at its last step.
+    last_plan: Option<PairAction>,
 }
 
 impl SearchPolicy {
@@ -281,7 +298,29 @@ impl SearchPolicy {
             revisions: 0,
             last_state: None,
             stall_breaks: 0,
+            preparation_ms: 0.0,
+            last_plan: None,
         }
+    }
+
+    /// Wall time this robot spent preparing (building its heuristic, the
+    /// cost-to-go field included, and its model; again after each belief
+    /// revision), milliseconds. A field shared with an identical partner
+    /// through the cache is charged its true build time. Not part of the
+    /// per-move planning times.
+    pub fn preparation_ms(&self) -> f64 {
+        self.preparation_ms
+    }
+
+    /// The pair action (A's velocity first) this robot planned at its last
+    /// step, `None` before the first step or when it planned nothing.
+    pub fn last_plan(&self) -> Option<PairAction> {
+        self.last_plan
+    }
+
+    /// The cost-to-go field of this robot's current heuristic, if any.
+    pub fn field(&self) -> Option<&std::sync::Arc<super::ctg::CtgField>> {
+        self.mind.as_ref().and_then(|m| m.heuristic.field.as_ref())
     }
 
     /// The current belief of the partner's maximum speed.
@@ -347,9 +386,10 @@ impl Policy for SearchPolicy {
             max_speed: self.partner_speed,
         };
         let config = &self.config;
+        let prep = &mut self.preparation_ms;
         let mind = self.mind.get_or_insert_with(|| {
             let robots = obs.by_side(me, partner);
-            build_mind(
+            let m = build_mind(
                 config,
                 Pair {
                     robots,
@@ -357,9 +397,12 @@ impl Policy for SearchPolicy {
                 },
                 obs,
                 s,
-            )
+            );
+            *prep += m.prepared_ms;
+            m
         });
         let mut action = plan(mind, config, &s, &mut self.stats);
+        self.last_plan = action;
         let me_i = obs.side.index();
         let stalled = self.last_state == Some(s);
         if stalled && action.is_none_or(|a| a[me_i].norm() < 1e-9) {
@@ -506,12 +549,6 @@ pub fn offline_plan(
     let goal = instance.goal;
     let mut params = config.model.clone();
     params.key = offline.key;
-    let model = LadderModel {
-        pair: instance.pair,
-        world: instance.world.clone(),
-        goal,
-        params,
-    };
     let max_expansions = offline.max_expansions;
     let t0 = Instant::now();
     let h = PairHeuristic::new(
@@ -522,6 +559,18 @@ pub fn offline_plan(
         &instance.start.pos,
         &config.heuristic,
     );
+    let model = LadderModel {
+        pair: instance.pair,
+        world: instance.world.clone(),
+        goal,
+        params,
+        guide: h.field.clone(),
+        clearance: h
+            .field
+            .as_ref()
+            .filter(|_| config.model.fast_accept)
+            .map(|f| f.clearance().clone()),
+    };
     let mut engine = planners::AStar::with_weight(offline.weight);
     // Keys merge continuous states: keep every node's first path, so the
     // plan is a valid action sequence from the start.

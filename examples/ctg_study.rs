@@ -1,0 +1,541 @@
+//! The cost-to-go study: runs search configurations on the shipped scenes,
+//! the corridor lengths and seeded calibration scenes, and prints one table.
+//!
+//! ```text
+//! cargo run --release --example ctg_study -- [--scenes LIST] [--variants LIST] [--threads N] [--anatomy]
+//! ```
+//!
+//! - `LIST` of scenes, comma-separated: a built-in name (`fig8`, ...), a
+//!   scenario file, `corridor-L`, `cal-N` (calibration scene of seed N), or
+//!   the groups `shipped`, `corridors` (400..530 step 10), `cal` (seeds
+//!   1..=16) (default: `shipped,corridors`).
+//! - `LIST` of variants: `default` (the default configuration), `old` (the
+//!   configuration before the cost-to-go: the coarse lattice, no descent
+//!   actions), or `default` with overrides joined by `+`, e.g.
+//!   `default+budget=32+cell=8` (keys: `budget`, `cell`, `descent`, `fast`,
+//!   `kind`, `planner`, `gain`, `stall`).
+//! - `--anatomy` prints, per run, where the steps above the field's start
+//!   value went (see `docs/search.md`).
+//!
+//! Columns: finish time; `/bound`: over the admissible `PairBound` at the
+//! start; `/ctg`: over the cost-to-go field's value at the start (the
+//! rigid ladder's optimum on the lattice, the best estimate of the optimum
+//! available); `stall%`: share of steps whose progress of the field is
+//! below a quarter of a unit of time; `prep`: the larger robot's
+//! preparation (ms, wall); per-move planning time median and p99 over both
+//! robots (ms, wall); `cpuprep`: the preparation's CPU time (ms, the
+//! thread's CPU clock, Linux); `cpumean`: the mean CPU time of a move (ms);
+//! expansions per move.
+
+use ladder::model::{Pair, PairState, Point, Robot};
+use ladder::policy::{Observation, PlanningStats, Policy};
+use ladder::scenario_file;
+use ladder::search::ctg::{CtgField, CtgParams};
+use ladder::search::{
+    HeuristicKind, PairAction, PairBound, PlannerKind, SearchConfig, SearchPolicy,
+};
+use ladder::sim::{Instance, SimConfig, simulate};
+use ladder::world::{Bounds, Obstacle, World};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use std::sync::{Arc, Mutex};
+
+/// The threshold of a stalled step: progress of the field below this many
+/// units of time.
+const STALL_PROGRESS: f64 = 0.25;
+
+struct Scene {
+    name: String,
+    instance: Instance,
+    step_limit: u64,
+}
+
+fn shipped() -> Vec<String> {
+    [
+        "fig8",
+        "fig8-rotate",
+        "den312d-room",
+        "den312d-passage",
+        "corridor-460",
+        "fig3-L200",
+        "fig3-L400",
+        "fig4-L200",
+        "fig4-L400",
+        "fig6",
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+/// A seeded calibration scene: a room with random rectangles and circles, a
+/// ladder of length 40..200, speeds from (1,1), (1,2), (2,1), (1,0.5); start
+/// on the left, goal on the right, both free and connected.
+fn calibration(seed: u64) -> Scene {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let speeds = [(1.0, 1.0), (1.0, 2.0), (2.0, 1.0), (1.0, 0.5)][(seed % 4) as usize];
+    loop {
+        let l = [40.0, 60.0, 80.0, 100.0, 120.0, 150.0, 200.0][rng.random_range(0..7)];
+        let w = 600.0 + (l - 40.0) * 1.5;
+        let h = 400.0 + (l - 40.0);
+        let bounds = Bounds::new(Point::new(0.0, 0.0), Point::new(w, h)).expect("bounds");
+        let mut world = World::bounded(bounds);
+        let count = rng.random_range(4..12);
+        for _ in 0..count {
+            let c = Point::new(
+                rng.random_range(0.2 * w..0.8 * w),
+                rng.random_range(0.05 * h..0.95 * h),
+            );
+            if rng.random_bool(0.5) {
+                let sx = rng.random_range(10.0..70.0);
+                let sy = rng.random_range(10.0..70.0);
+                world.obstacles.push(
+                    Obstacle::rectangle(
+                        c - ladder::model::Vector::new(sx, sy) / 2.0,
+                        c + ladder::model::Vector::new(sx, sy) / 2.0,
+                    )
+                    .expect("rect"),
+                );
+            } else {
+                let r = rng.random_range(8.0..35.0);
+                let pts: Vec<Point> = (0..24)
+                    .map(|i| {
+                        let a = std::f64::consts::TAU * i as f64 / 24.0;
+                        Point::new(c.x + r * a.cos(), c.y + r * a.sin())
+                    })
+                    .collect();
+                world
+                    .obstacles
+                    .push(Obstacle::convex_hull(&pts).expect("circle"));
+            }
+        }
+        let pair = Pair {
+            robots: [
+                Robot {
+                    radius: 10.0,
+                    max_speed: speeds.0,
+                },
+                Robot {
+                    radius: 10.0,
+                    max_speed: speeds.1,
+                },
+            ],
+            ladder_length: l,
+        };
+        let mut pose = |x0: f64, x1: f64| -> Option<PairState> {
+            for _ in 0..200 {
+                let m = Point::new(
+                    rng.random_range(x0..x1),
+                    rng.random_range(0.15 * h..0.85 * h),
+                );
+                let a = rng.random_range(0.0..std::f64::consts::TAU);
+                let u = ladder::model::Vector::new(a.cos(), a.sin()) * (l / 2.0);
+                let s = PairState::new(m - u, m + u);
+                if world.check_state(&pair, &s).is_none() {
+                    return Some(s);
+                }
+            }
+            None
+        };
+        let (Some(start), Some(goal)) = (pose(0.02 * w, 0.2 * w), pose(0.8 * w, 0.98 * w)) else {
+            continue;
+        };
+        let instance = Instance {
+            pair,
+            world,
+            start,
+            goal,
+        };
+        if instance.validate().is_err() {
+            continue;
+        }
+        let f = CtgField::shared(
+            &pair,
+            &instance.world,
+            &goal,
+            Some(&start),
+            &CtgParams::default(),
+        );
+        if !f.estimate(&start).is_finite() {
+            continue;
+        }
+        return Scene {
+            name: format!("cal-{seed}"),
+            instance,
+            step_limit: 6000,
+        };
+    }
+}
+
+fn scene(name: &str) -> Vec<Scene> {
+    match name {
+        "shipped" => shipped().iter().flat_map(|n| scene(n)).collect(),
+        "corridors" => (400..=530)
+            .step_by(10)
+            .flat_map(|l| scene(&format!("corridor-{l}")))
+            .collect(),
+        "cal" => (1..=16).map(calibration).collect(),
+        _ if name.starts_with("cal-") => {
+            vec![calibration(name[4..].parse().expect("cal-N: N a seed"))]
+        }
+        _ => {
+            let s = scenario_file::resolve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let limit = if name.starts_with("corridor") {
+                6000
+            } else {
+                s.run.step_limit.unwrap_or(3000).max(3000)
+            };
+            vec![Scene {
+                name: s.name,
+                instance: s.instance,
+                step_limit: limit,
+            }]
+        }
+    }
+}
+
+fn variant(spec: &str) -> SearchConfig {
+    let mut parts = spec.split('+');
+    let base = parts.next().unwrap_or("default");
+    let mut c = SearchConfig::default();
+    match base {
+        "default" => {}
+        "old" => {
+            c.heuristic.kind = HeuristicKind::Lattice;
+            c.model.actions.descent = false;
+        }
+        _ => panic!("variant `{base}`: expected default or old"),
+    }
+    for kv in parts {
+        let (k, v) = kv
+            .split_once('=')
+            .unwrap_or_else(|| panic!("override `{kv}`: expected KEY=VALUE"));
+        match k {
+            "budget" => c.budget = v.parse().expect("budget"),
+            "cell" => c.heuristic.field.cell = Some(v.parse().expect("cell")),
+            "descent" => c.model.actions.descent = v.parse().expect("descent"),
+            "fast" => c.model.fast_accept = v.parse().expect("fast"),
+            "gain" => c.heuristic.rotation_gain = v.parse().expect("gain"),
+            "kind" => {
+                c.heuristic.kind = match v {
+                    "field" => HeuristicKind::Field,
+                    "lattice" => HeuristicKind::Lattice,
+                    "admissible" => HeuristicKind::Admissible,
+                    "auto" => HeuristicKind::Auto,
+                    _ => panic!("kind {v}"),
+                }
+            }
+            "planner" => c.planner = PlannerKind::parse(v).expect("planner"),
+            _ => panic!("override key `{k}`"),
+        }
+    }
+    c
+}
+
+/// This thread's CPU time in nanoseconds (Linux; `None` elsewhere): the
+/// planning times of a loaded machine are wall times inflated by other
+/// processes, the CPU time is not.
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+/// A search robot that also records the pair action it planned each step
+/// and the CPU time of each decision (preparation apart).
+struct Recorder {
+    inner: SearchPolicy,
+    plans: Arc<Mutex<Vec<Option<PairAction>>>>,
+    cpu_ms: Vec<f64>,
+    prep_cpu_ms: f64,
+}
+
+impl Policy for Recorder {
+    fn name(&self) -> String {
+        self.inner.name()
+    }
+    fn decide(&mut self, obs: &Observation<'_>) -> ladder::model::Vector {
+        let prep = self.inner.preparation_ms();
+        let t0 = thread_cpu_ns();
+        let v = self.inner.decide(obs);
+        if let (Some(t0), Some(t1)) = (t0, thread_cpu_ns()) {
+            let ms = (t1 - t0) as f64 / 1e6;
+            if self.inner.preparation_ms() != prep {
+                // This decision built the heuristic: charge it to preparation
+                // less the last move's planning time.
+                let plan = self
+                    .inner
+                    .planning_stats()
+                    .and_then(|p| p.last())
+                    .map_or(0.0, |l| l.1);
+                self.prep_cpu_ms += (ms - plan).max(0.0);
+                self.cpu_ms.push(plan.min(ms));
+            } else {
+                self.cpu_ms.push(ms);
+            }
+        }
+        self.plans.lock().unwrap().push(self.inner.last_plan());
+        v
+    }
+    fn planning_stats(&self) -> Option<&PlanningStats> {
+        self.inner.planning_stats()
+    }
+}
+
+struct Row {
+    scene: String,
+    variant: String,
+    outcome: String,
+    finish: Option<u64>,
+    bound: f64,
+    ctg0: f64,
+    stalled: f64,
+    prep_ms: f64,
+    median: f64,
+    p99: f64,
+    exp: f64,
+    cpu_prep: f64,
+    cpu_median: f64,
+    cpu_p99: f64,
+    anatomy: String,
+}
+
+fn run(scene: &Scene, vname: &str) -> Row {
+    let inst = &scene.instance;
+    let config = variant(vname);
+    let speeds = [inst.pair.robots[0].max_speed, inst.pair.robots[1].max_speed];
+    let plans = [0, 1].map(|_| Arc::new(Mutex::new(Vec::new())));
+    let mut a = Recorder {
+        inner: SearchPolicy::new(config.clone(), speeds[1]),
+        plans: plans[0].clone(),
+        cpu_ms: Vec::new(),
+        prep_cpu_ms: 0.0,
+    };
+    let mut b = Recorder {
+        inner: SearchPolicy::new(config.clone(), speeds[0]),
+        plans: plans[1].clone(),
+        cpu_ms: Vec::new(),
+        prep_cpu_ms: 0.0,
+    };
+    let sim = SimConfig {
+        step_limit: scene.step_limit,
+        ..SimConfig::default()
+    };
+    let (sum, trace) = simulate(inst, &sim, [&mut a, &mut b]).expect("valid instance");
+    let bound = PairBound::new(
+        &inst.pair,
+        &inst.world,
+        &inst.goal,
+        sim.finish_tolerance,
+        5.0,
+        &inst.start.pos,
+    )
+    .estimate(&inst.start);
+    let instrument = CtgField::shared(
+        &inst.pair,
+        &inst.world,
+        &inst.goal,
+        Some(&inst.start),
+        &CtgParams::default(),
+    );
+    let states: Vec<PairState> = trace
+        .steps
+        .iter()
+        .map(|s| PairState { pos: s.pos })
+        .collect();
+    let hs: Vec<f64> = states.iter().map(|s| instrument.estimate(s)).collect();
+    let steps = states.len().saturating_sub(1);
+    let mut stalled = 0usize;
+    let (mut loss_stall, mut loss_move) = (0.0, 0.0);
+    for t in 0..steps {
+        let p = hs[t] - hs[t + 1];
+        if p < STALL_PROGRESS {
+            stalled += 1;
+            loss_stall += 1.0 - p;
+        } else {
+            loss_move += 1.0 - p;
+        }
+    }
+    let mut all = PlanningStats::default();
+    for p in [a.planning_stats(), b.planning_stats()]
+        .into_iter()
+        .flatten()
+    {
+        for (e, ms) in p.expansions().iter().zip(p.millis()) {
+            all.record(*e, *ms);
+        }
+    }
+    let summary = all.summary();
+    // The kernel's thread CPU clock ticks coarsely: report the mean CPU
+    // time per move (sum over the run over the moves), and the wall-time
+    // quantiles.
+    let cpu: Vec<f64> = a.cpu_ms.iter().chain(&b.cpu_ms).copied().collect();
+    let cpu_median = cpu.iter().sum::<f64>() / cpu.len().max(1) as f64;
+    let cpu_p99 = f64::NAN;
+    let pa = plans[0].lock().unwrap();
+    let pb = plans[1].lock().unwrap();
+    let disagree = pa.iter().zip(pb.iter()).filter(|(x, y)| x != y).count();
+    // Revisited keys: steps whose state shares the key of an earlier state.
+    let model_key = |s: &PairState| {
+        let k = &config.model.key;
+        let unit = speeds[0].min(speeds[1]);
+        let mid = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        (
+            (mid.x / (k.cell * unit)).round() as i64,
+            (mid.y / (k.cell * unit)).round() as i64,
+            (ab.y.atan2(ab.x).to_degrees() / k.angle_deg).round() as i64,
+            (ab.norm() / (k.stretch * unit)).round() as i64,
+        )
+    };
+    let mut seen = std::collections::HashSet::new();
+    let revisits = states.iter().filter(|s| !seen.insert(model_key(s))).count();
+    if std::env::var("CTG_SLOW").is_ok() {
+        let m = a.inner.planning_stats().expect("stats").millis();
+        let mut idx: Vec<usize> = (0..m.len()).collect();
+        idx.sort_by(|x, y| m[*y].total_cmp(&m[*x]));
+        let top: Vec<String> = idx
+            .iter()
+            .take(12)
+            .map(|i| format!("{i}:{:.1}", m[*i]))
+            .collect();
+        eprintln!("{} slowest A moves: {}", scene.name, top.join(" "));
+    }
+    let anatomy = format!(
+        "loss {:.1} = stalled {} steps ({:.1}) + moving ({:.1}); end h {:.1}; plans differ {}; key revisits {}",
+        steps as f64 - hs[0],
+        stalled,
+        loss_stall,
+        loss_move,
+        hs.last().copied().unwrap_or(f64::NAN),
+        disagree,
+        revisits
+    );
+    Row {
+        scene: scene.name.clone(),
+        variant: vname.to_string(),
+        outcome: sum.outcome.label().to_string(),
+        finish: sum.outcome.finish_time(),
+        bound,
+        ctg0: hs[0],
+        stalled: stalled as f64 / steps.max(1) as f64,
+        prep_ms: a.inner.preparation_ms().max(b.inner.preparation_ms()),
+        median: summary.median_ms,
+        p99: summary.p99_ms,
+        exp: summary.mean_expansions,
+        cpu_prep: a.prep_cpu_ms.max(b.prep_cpu_ms),
+        cpu_median,
+        cpu_p99,
+        anatomy,
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut scenes = "shipped,corridors".to_string();
+    let mut variants = "default".to_string();
+    let mut threads = 0usize;
+    let mut anatomy = false;
+    let mut probe = false;
+    let mut i = 0;
+    while i < args.len() {
+        match args[i].as_str() {
+            "--scenes" => {
+                scenes = args[i + 1].clone();
+                i += 1;
+            }
+            "--variants" => {
+                variants = args[i + 1].clone();
+                i += 1;
+            }
+            "--threads" => {
+                threads = args[i + 1].parse().expect("--threads N");
+                i += 1;
+            }
+            "--anatomy" => anatomy = true,
+            "--probe" => probe = true,
+            other => panic!("unknown argument `{other}`"),
+        }
+        i += 1;
+    }
+    if threads > 0 {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build_global()
+            .expect("pool");
+    }
+    let scenes: Vec<Scene> = scenes.split(',').flat_map(scene).collect();
+    if probe {
+        for sc in &scenes {
+            let i = &sc.instance;
+            let f = CtgField::new(
+                &i.pair,
+                &i.world,
+                &i.goal,
+                Some(&i.start),
+                &variant(&variants).heuristic.field,
+            );
+            println!(
+                "{}: l {} obstacles {} h(start) {:.1} {:?}",
+                sc.name,
+                i.pair.ladder_length,
+                i.world.obstacles.len(),
+                f.estimate(&i.start),
+                f.stats()
+            );
+        }
+        return;
+    }
+    let variants: Vec<String> = variants.split(',').map(String::from).collect();
+    let jobs: Vec<(usize, &String)> = (0..scenes.len())
+        .flat_map(|s| variants.iter().map(move |v| (s, v)))
+        .collect();
+    let rows: Vec<Row> = jobs.par_iter().map(|(s, v)| run(&scenes[*s], v)).collect();
+    println!(
+        "{:<16} {:<28} {:<10} {:>6} {:>8} {:>6} {:>8} {:>6} {:>7} {:>8} {:>8} {:>6} | {:>7} {:>7} {:>6} {:>5}",
+        "scene",
+        "variant",
+        "outcome",
+        "finish",
+        "bound",
+        "/bound",
+        "ctg",
+        "/ctg",
+        "stall%",
+        "prep",
+        "median",
+        "p99",
+        "cpuprep",
+        "cpumean",
+        "",
+        "exp"
+    );
+    for r in &rows {
+        let f = r.finish.map_or("-".into(), |t| t.to_string());
+        let ratio = |x: f64| {
+            r.finish
+                .map_or("-".into(), |t| format!("{:.3}", t as f64 / x))
+        };
+        println!(
+            "{:<16} {:<28} {:<10} {:>6} {:>8.1} {:>6} {:>8.1} {:>6} {:>6.1}% {:>8.0} {:>8.3} {:>6.2} | {:>7.0} {:>7.3} {:>6.0} {:>5.1}",
+            r.scene,
+            r.variant,
+            r.outcome,
+            f,
+            r.bound,
+            ratio(r.bound),
+            r.ctg0,
+            ratio(r.ctg0),
+            100.0 * r.stalled,
+            r.prep_ms,
+            r.median,
+            r.p99,
+            r.cpu_prep,
+            r.cpu_median,
+            r.cpu_p99,
+            r.exp
+        );
+        if anatomy {
+            println!("    {}", r.anatomy);
+        }
+    }
+}

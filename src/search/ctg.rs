@@ -1,0 +1,1037 @@
+//! The cost-to-go of the rigid ladder's configuration space
+//! ([`CtgField`]): Dijkstra from the goal over a lattice of midpoint and
+//! direction, with edge costs in time for the two robots' speed limits and
+//! exact collision tests, queried by interpolation.
+//!
+//! # The model
+//!
+//! - **Configuration** `q = (m, theta)`: the ladder's midpoint `m` and the
+//!   *directed* angle `theta` of the vector from robot A to robot B in
+//!   `[0, 2 pi)` (A and B have their own goals, so `theta` and `theta + pi`
+//!   differ). The robot centres are `m -/+ (l / 2) u(theta)`, as in the
+//!   rigid ladder (distance `D = l`).
+//! - **Lattice**: midpoints on a square grid of cell `c` aligned with the
+//!   goal midpoint, directions in steps of `dtheta` starting at the goal's,
+//!   so that the goal configuration is a node. The rule for `c` and
+//!   `dtheta` is [`CtgParams`]: `(l / 2) dtheta` (how far a robot moves in
+//!   one angle step) is about `c`.
+//! - **Validity** of a configuration: both robot disks (radius `r`) and the
+//!   ladder segment clear of the obstacles and inside the bounds, tested with
+//!   the [`ClearanceGrid`] and, near contact, exactly (see
+//!   [`super::clearance`]); no margin is added or relaxed. A lattice node
+//!   stands for its cell (the box of half a cell and half an angle step
+//!   around it): if the node's own configuration is not free but some
+//!   configuration in its cell may be (its slack is above minus the largest
+//!   body displacement within the cell), a short local search for the
+//!   configuration of largest slack in the cell picks a *representative*
+//!   (`CtgParams::representatives`). This is what lets a coarse lattice
+//!   thread passages thinner than a cell (the corridor's corner at
+//!   l = 530 is a free region about 4 x 7 units wide at 45 degrees).
+//! - **Edges**: 16 midpoint directions (the 8 neighbours and the 8 knight
+//!   moves) each combined with an angle step of -1, 0 or +1, and the two
+//!   pure rotations: 50 per node. The cost is the time both robots need
+//!   at their speed limits to move along the chords between the two
+//!   configurations, `max(|dA| / v_A, |dB| / v_B)` (turning about either
+//!   robot or the midpoint and translating are all covered). An edge is
+//!   valid when both ends are and the motion between them (straight in
+//!   `(m, theta)`) is free: proven when the two ends' slacks add up to more
+//!   than the largest body displacement along the edge, else by bisection
+//!   with exact tests of the intermediate configurations, down to body
+//!   displacements of [`CtgParams::edge_tolerance`].
+//! - **Values**: Dijkstra from the goal node (value 0), `f32`, over the
+//!   valid nodes reachable from it (validity is evaluated lazily, when the
+//!   search first touches a node). Nodes never reached are infinite: no
+//!   valid configuration of the lattice connects them to the goal.
+//! - **Query** ([`CtgField::value_at`]): trilinear interpolation over the 8
+//!   surrounding nodes when all are finite; otherwise the least over the
+//!   finite ones of their value plus the time to move rigidly to them (the
+//!   "best neighbour plus the distance to it"), over the 8 and if need be
+//!   the 64 surrounding nodes; infinite only when none of those is finite.
+
+use super::clearance::{ClearanceGrid, ClearanceParams, ladder_slack};
+use crate::model::{Pair, PairState, Point, Vector};
+use crate::world::World;
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+/// Parameters of the [`CtgField`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CtgParams {
+    /// The midpoint cell `c`; `None` picks it by the rule
+    /// `c = clamp(l / cells_per_ladder, min_cell, max_cell)` (default: `None`).
+    pub cell: Option<f64>,
+    /// Cells per ladder length in the rule for `c` (default: `20`).
+    pub cells_per_ladder: f64,
+    /// Smallest cell of the rule (default: `2`).
+    pub min_cell: f64,
+    /// Largest cell of the rule (default: `10`).
+    pub max_cell: f64,
+    /// How far a robot moves in one angle step, in cells: `dtheta` is the
+    /// nearest divisor of a full turn to `angle_factor * 2 c / l`, and at
+    /// least 16 steps make a turn (default: `1`).
+    pub angle_factor: f64,
+    /// Whether a node whose own configuration collides may stand for a free
+    /// configuration in its cell (default: `true`).
+    pub representatives: bool,
+    /// Largest body displacement between two configurations an edge test
+    /// accepts without testing between them (default: `0.5`).
+    pub edge_tolerance: f64,
+    /// Largest number of lattice nodes (dense storage); a larger lattice
+    /// grows the cell until it fits (default: `30000000`).
+    pub max_nodes: usize,
+    /// The clearance grid.
+    pub clearance: ClearanceParams,
+}
+
+impl Default for CtgParams {
+    fn default() -> Self {
+        CtgParams {
+            cell: None,
+            cells_per_ladder: 20.0,
+            min_cell: 2.0,
+            max_cell: 10.0,
+            angle_factor: 1.0,
+            representatives: true,
+            edge_tolerance: 0.5,
+            max_nodes: 30_000_000,
+            clearance: ClearanceParams::default(),
+        }
+    }
+}
+
+/// What a build did, for reports.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct CtgStats {
+    /// Wall time of the build (clearance grid included), milliseconds.
+    pub build_ms: f64,
+    /// Of which the clearance grid, milliseconds.
+    pub clearance_ms: f64,
+    /// The midpoint cell.
+    pub cell: f64,
+    /// Angle steps per turn.
+    pub angles: usize,
+    /// Lattice nodes (dense).
+    pub nodes: usize,
+    /// Nodes whose validity was evaluated.
+    pub touched: usize,
+    /// Nodes reached from the goal.
+    pub reached: usize,
+    /// Reached nodes that stand for a representative configuration.
+    pub representatives: usize,
+    /// Edges whose validity needed tests between the ends.
+    pub bisected: usize,
+    /// Slack evaluations of configurations (nodes, representatives, edges).
+    pub slack_evals: usize,
+}
+
+/// A rigid configuration: midpoint and directed angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Conf {
+    m: Point,
+    theta: f64,
+}
+
+/// Node flags of a build.
+const TOUCHED: u8 = 1;
+const VALID: u8 = 2;
+const REP: u8 = 4;
+const DONE: u8 = 8;
+
+/// The cost-to-go of the rigid ladder (see the module docs).
+///
+/// ```
+/// use ladder::search::ctg::{CtgField, CtgParams};
+/// let inst = ladder::search::scenarios::fig8();
+/// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &CtgParams::default());
+/// let h = f.estimate(&inst.start);
+/// // The straight translation (400) hits the square; both robots pass it
+/// // on the same side, about 476 for the rigid translation.
+/// assert!(h > 470.0 && h < 500.0, "{h}");
+/// assert!(f.estimate(&inst.goal) < 1.0);
+/// ```
+#[derive(Debug, Clone)]
+pub struct CtgField {
+    origin: Point,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    na: usize,
+    theta0: f64,
+    dtheta: f64,
+    half: f64,
+    speeds: [f64; 2],
+    value: Vec<f32>,
+    /// Representative offsets in 1/254 of a cell and of an angle step.
+    rep: Vec<[i8; 3]>,
+    grid: std::sync::Arc<ClearanceGrid>,
+    stats: CtgStats,
+}
+
+/// The 16 midpoint moves.
+const XY_MOVES: [(i64, i64); 16] = [
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+    (2, 1),
+    (2, -1),
+    (-2, 1),
+    (-2, -1),
+    (1, 2),
+    (1, -2),
+    (-1, 2),
+    (-1, -2),
+];
+
+fn unit(theta: f64) -> Vector {
+    Vector::new(theta.cos(), theta.sin())
+}
+
+/// The shortest signed angle from `a` to `b`.
+fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (b - a).rem_euclid(std::f64::consts::TAU);
+    if d > std::f64::consts::PI {
+        d - std::f64::consts::TAU
+    } else {
+        d
+    }
+}
+
+impl CtgField {
+    /// Builds the field for `pair` (speeds as believed; the smaller radius
+    /// for both robots) in `world` towards `goal`. With `start`, a start
+    /// that does not connect shrinks the cell (by 0.7, twice at most)
+    /// before giving up.
+    pub fn new(
+        pair: &Pair,
+        world: &World,
+        goal: &PairState,
+        start: Option<&PairState>,
+        params: &CtgParams,
+    ) -> CtgField {
+        let t0 = Instant::now();
+        let mut region: Vec<Point> = goal.pos.to_vec();
+        if let Some(s) = start {
+            region.extend(s.pos);
+        }
+        let grid = std::sync::Arc::new(ClearanceGrid::new(world, &region, &params.clearance));
+        let clearance_ms = t0.elapsed().as_secs_f64() * 1e3;
+        let l = pair.ladder_length;
+        let mut cell = params.cell.unwrap_or(
+            (l / params.cells_per_ladder.max(1e-9)).clamp(params.min_cell, params.max_cell),
+        );
+        let mut field = CtgField::build(pair, &grid, goal, cell, params);
+        for _ in 0..2 {
+            match start {
+                Some(s) if !field.estimate(s).is_finite() => {
+                    cell *= 0.7;
+                    field = CtgField::build(pair, &grid, goal, cell, params);
+                }
+                _ => break,
+            }
+        }
+        field.stats.clearance_ms = clearance_ms;
+        field.stats.build_ms = t0.elapsed().as_secs_f64() * 1e3;
+        field
+    }
+
+    /// [`CtgField::new`] through a process-wide cache keyed by all the
+    /// inputs: two robots with identical observations and beliefs share one
+    /// build (each still reports the build's own time, [`CtgStats::build_ms`]).
+    /// The cache holds weak references: a field lives as long as a robot
+    /// uses it.
+    pub fn shared(
+        pair: &Pair,
+        world: &World,
+        goal: &PairState,
+        start: Option<&PairState>,
+        params: &CtgParams,
+    ) -> std::sync::Arc<CtgField> {
+        use std::sync::{Arc, Mutex, OnceLock, Weak};
+        static CACHE: OnceLock<Mutex<std::collections::HashMap<String, Weak<CtgField>>>> =
+            OnceLock::new();
+        let key = serde_json::to_string(&(pair, world, goal, start, params))
+            .expect("the inputs serialize");
+        let cache = CACHE.get_or_init(Default::default);
+        if let Some(f) = cache
+            .lock()
+            .expect("cache lock")
+            .get(&key)
+            .and_then(Weak::upgrade)
+        {
+            return f;
+        }
+        let f = Arc::new(CtgField::new(pair, world, goal, start, params));
+        let mut map = cache.lock().expect("cache lock");
+        map.retain(|_, w| w.strong_count() > 0);
+        map.insert(key, Arc::downgrade(&f));
+        f
+    }
+
+    /// The clearance grid the field was built on (shared).
+    pub fn clearance(&self) -> &std::sync::Arc<ClearanceGrid> {
+        &self.grid
+    }
+
+    /// What the build did.
+    pub fn stats(&self) -> &CtgStats {
+        &self.stats
+    }
+
+    /// The midpoint cell.
+    pub fn cell(&self) -> f64 {
+        self.cell
+    }
+
+    fn build(
+        pair: &Pair,
+        grid: &std::sync::Arc<ClearanceGrid>,
+        goal: &PairState,
+        cell: f64,
+        params: &CtgParams,
+    ) -> CtgField {
+        let l = pair.ladder_length;
+        let half = l / 2.0;
+        let r = pair.robots[0].radius.min(pair.robots[1].radius);
+        let speeds = [pair.robots[0].max_speed, pair.robots[1].max_speed];
+        let gm = nalgebra::center(&goal.pos[0], &goal.pos[1]);
+        let gab = goal.pos[1] - goal.pos[0];
+        let theta0 = gab.y.atan2(gab.x).rem_euclid(std::f64::consts::TAU);
+        let (lo, hi) = grid.extent();
+        let mut cell = cell;
+        let (mut nx, mut ny, mut na, mut origin);
+        loop {
+            let target = (params.angle_factor * 2.0 * cell / l).max(1e-6);
+            na = ((std::f64::consts::TAU / target).round() as usize).max(16);
+            let kx = ((gm.x - lo.x) / cell).ceil().max(0.0);
+            let ky = ((gm.y - lo.y) / cell).ceil().max(0.0);
+            origin = Point::new(gm.x - kx * cell, gm.y - ky * cell);
+            nx = ((hi.x - origin.x) / cell).ceil().max(0.0) as usize + 1;
+            ny = ((hi.y - origin.y) / cell).ceil().max(0.0) as usize + 1;
+            if nx * ny * na <= params.max_nodes.max(1000) {
+                break;
+            }
+            cell *= 1.1;
+        }
+        let dtheta = std::f64::consts::TAU / na as f64;
+        let n = nx * ny * na;
+        let mut field = CtgField {
+            origin,
+            cell,
+            nx,
+            ny,
+            na,
+            theta0,
+            dtheta,
+            half,
+            speeds,
+            value: vec![f32::INFINITY; n],
+            rep: vec![[0; 3]; n],
+            grid: grid.clone(),
+            stats: CtgStats {
+                cell,
+                angles: na,
+                nodes: n,
+                ..CtgStats::default()
+            },
+        };
+        let mut b = Builder::new(&mut field, r, params);
+        b.run(gm, theta0);
+        field
+    }
+
+    /// The lattice coordinates of a node index.
+    #[inline]
+    fn coords(&self, i: usize) -> (usize, usize, usize) {
+        let ia = i % self.na;
+        let rest = i / self.na;
+        (rest % self.nx, rest / self.nx, ia)
+    }
+
+    #[inline]
+    fn index(&self, ix: usize, iy: usize, ia: usize) -> usize {
+        (iy * self.nx + ix) * self.na + ia
+    }
+
+    /// The configuration of node `(ix, iy, ia)` without its representative offset.
+    #[inline]
+    fn node_conf(&self, ix: usize, iy: usize, ia: usize) -> Conf {
+        Conf {
+            m: Point::new(
+                self.origin.x + ix as f64 * self.cell,
+                self.origin.y + iy as f64 * self.cell,
+            ),
+            theta: self.theta0 + ia as f64 * self.dtheta,
+        }
+    }
+
+    /// The configuration node `i` stands for (its representative, if any).
+    #[inline]
+    fn conf(&self, i: usize) -> Conf {
+        let (ix, iy, ia) = self.coords(i);
+        let mut q = self.node_conf(ix, iy, ia);
+        let o = self.rep[i];
+        if o != [0; 3] {
+            q.m.x += f64::from(o[0]) / 254.0 * self.cell;
+            q.m.y += f64::from(o[1]) / 254.0 * self.cell;
+            q.theta += f64::from(o[2]) / 254.0 * self.dtheta;
+        }
+        q
+    }
+
+    /// The time both robots need to move rigidly from `a` to `b` along
+    /// their chords at their speed limits.
+    #[inline]
+    fn time(&self, a: &Conf, b: &Conf) -> f64 {
+        let (ua, ub) = (unit(a.theta) * self.half, unit(b.theta) * self.half);
+        let dm = b.m - a.m;
+        let da = dm - (ub - ua);
+        let db = dm + (ub - ua);
+        (da.norm() / self.speeds[0]).max(db.norm() / self.speeds[1])
+    }
+
+    /// The field at midpoint `m` and direction `theta` (see the module docs).
+    pub fn value_at(&self, m: Point, theta: f64) -> f64 {
+        let fx = ((m.x - self.origin.x) / self.cell).clamp(0.0, (self.nx - 1) as f64);
+        let fy = ((m.y - self.origin.y) / self.cell).clamp(0.0, (self.ny - 1) as f64);
+        let fa = (angle_diff(self.theta0, theta) / self.dtheta).rem_euclid(self.na as f64);
+        let x0 = (fx.floor() as usize).min(self.nx.saturating_sub(2));
+        let y0 = (fy.floor() as usize).min(self.ny.saturating_sub(2));
+        let a0 = (fa.floor() as usize) % self.na;
+        let (tx, ty, ta) = (fx - x0 as f64, fy - y0 as f64, fa - fa.floor());
+        let mut acc = 0.0;
+        let mut all = true;
+        for d in 0..8usize {
+            let (dx, dy, da) = (d & 1, (d >> 1) & 1, d >> 2);
+            let ix = (x0 + dx).min(self.nx - 1);
+            let iy = (y0 + dy).min(self.ny - 1);
+            let ia = (a0 + da) % self.na;
+            let v = self.value[self.index(ix, iy, ia)];
+            if !v.is_finite() {
+                all = false;
+                break;
+            }
+            let w = (if dx == 1 { tx } else { 1.0 - tx })
+                * (if dy == 1 { ty } else { 1.0 - ty })
+                * (if da == 1 { ta } else { 1.0 - ta });
+            acc += w * f64::from(v);
+        }
+        if all {
+            return acc;
+        }
+        let q = Conf { m, theta };
+        let best = self.best_of(&q, x0 as i64, y0 as i64, a0 as i64, 0, 1);
+        if best.is_finite() {
+            return best;
+        }
+        self.best_of(&q, x0 as i64, y0 as i64, a0 as i64, -1, 2)
+    }
+
+    /// The least `value + time to it` over the nodes `x0 + lo ..= x0 + hi` (and so on).
+    fn best_of(&self, q: &Conf, x0: i64, y0: i64, a0: i64, lo: i64, hi: i64) -> f64 {
+        let mut best = f64::INFINITY;
+        for dy in lo..=hi {
+            let iy = y0 + dy;
+            if iy < 0 || iy >= self.ny as i64 {
+                continue;
+            }
+            for dx in lo..=hi {
+                let ix = x0 + dx;
+                if ix < 0 || ix >= self.nx as i64 {
+                    continue;
+                }
+                for da in lo..=hi {
+                    let ia = (a0 + da).rem_euclid(self.na as i64) as usize;
+                    let i = self.index(ix as usize, iy as usize, ia);
+                    let v = self.value[i];
+                    if v.is_finite() {
+                        best = best.min(f64::from(v) + self.time(q, &self.conf(i)));
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// The field at the midpoint and direction of `s` (its distance may differ from l).
+    pub fn estimate(&self, s: &PairState) -> f64 {
+        let m = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        self.value_at(m, ab.y.atan2(ab.x))
+    }
+
+    /// The gradient of [`value_at`](Self::value_at) in `(x, y, theta)` by
+    /// central differences over a quarter cell and a quarter angle step;
+    /// `None` where the field is infinite nearby.
+    pub fn gradient(&self, m: Point, theta: f64) -> Option<(Vector, f64)> {
+        let hx = self.cell / 4.0;
+        let ha = self.dtheta / 4.0;
+        let f = |dx: f64, dy: f64, da: f64| self.value_at(m + Vector::new(dx, dy), theta + da);
+        let gx = (f(hx, 0.0, 0.0) - f(-hx, 0.0, 0.0)) / (2.0 * hx);
+        let gy = (f(0.0, hx, 0.0) - f(0.0, -hx, 0.0)) / (2.0 * hx);
+        let ga = (f(0.0, 0.0, ha) - f(0.0, 0.0, -ha)) / (2.0 * ha);
+        (gx.is_finite() && gy.is_finite() && ga.is_finite()).then(|| (Vector::new(gx, gy), ga))
+    }
+
+    /// The lattice value of the node nearest to `(m, theta)`, and the
+    /// configuration of its best neighbour (the next node of its lattice
+    /// path), as robot centres; `None` if that node is not reached.
+    pub fn next_on_path(&self, m: Point, theta: f64) -> Option<(f64, PairState)> {
+        let fx = ((m.x - self.origin.x) / self.cell).round();
+        let fy = ((m.y - self.origin.y) / self.cell).round();
+        if fx < 0.0 || fy < 0.0 || fx >= self.nx as f64 || fy >= self.ny as f64 {
+            return None;
+        }
+        let fa = (angle_diff(self.theta0, theta) / self.dtheta)
+            .round()
+            .rem_euclid(self.na as f64) as usize
+            % self.na;
+        let i = self.index(fx as usize, fy as usize, fa);
+        let v = self.value[i];
+        if !v.is_finite() {
+            return None;
+        }
+        let here = self.conf(i);
+        let (ix, iy, ia) = (fx as i64, fy as i64, fa as i64);
+        let mut best: Option<(f64, usize)> = None;
+        for (dx, dy, da) in moves() {
+            let (jx, jy) = (ix + dx, iy + dy);
+            if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
+                continue;
+            }
+            let ja = (ia + da).rem_euclid(self.na as i64) as usize;
+            let j = self.index(jx as usize, jy as usize, ja);
+            let vj = self.value[j];
+            if vj.is_finite() && vj < v {
+                let c = f64::from(vj) + self.time(&here, &self.conf(j));
+                if best.is_none_or(|(b, _)| c < b) {
+                    best = Some((c, j));
+                }
+            }
+        }
+        best.map(|(_, j)| {
+            let q = self.conf(j);
+            let u = unit(q.theta) * self.half;
+            (f64::from(v), PairState::new(q.m - u, q.m + u))
+        })
+    }
+
+    /// Whether the rigid configuration with centres `a`, `b` (distance l) is
+    /// free, by the field's own test (exact up to rounding).
+    pub fn is_free(&self, m: Point, theta: f64, radius: f64) -> bool {
+        let u = unit(theta) * self.half;
+        ladder_slack(&self.grid, m - u, m + u, radius, 1.0) > 0.0
+    }
+}
+
+impl CtgField {
+    /// The field's *descent* velocities at `s` for robots of maximum speeds
+    /// `speeds` carrying a ladder of length `ladder`, appended to `out` (A's
+    /// velocity first): the steepest descent of the field for the pair.
+    ///
+    /// The field is a function of the midpoint and direction; as a function
+    /// of the robot centres its partial gradients are
+    /// `G_A = g_m / 2 - g_theta n / D` and `G_B = g_m / 2 + g_theta n / D`
+    /// (`n` the ladder's normal, `D` the robots' distance). The descent that
+    /// lets each robot move at most its speed is each robot at full speed
+    /// against its own partial gradient. Three velocities pairs are added:
+    /// that one; the same with the robots' distance restored towards `l`
+    /// (half the error each, within the speeds); and the restored one at
+    /// half speed (for fine motion near contact). None where the field has
+    /// no finite gradient.
+    ///
+    /// ```
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// let inst = ladder::search::scenarios::fig8();
+    /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
+    /// let mut out = Vec::new();
+    /// f.descent_actions(&inst.start, [1.0, 1.0], 100.0, &mut out);
+    /// assert_eq!(out.len(), 3);
+    /// // Both robots head right (towards the goal) and up, round the square.
+    /// assert!(out[0].iter().all(|v| v.x > 0.3 && v.y > 0.0 && (v.norm() - 1.0).abs() < 1e-9));
+    /// ```
+    pub fn descent_actions(
+        &self,
+        s: &PairState,
+        speeds: [f64; 2],
+        ladder: f64,
+        out: &mut Vec<[Vector; 2]>,
+    ) {
+        let ab = s.pos[1] - s.pos[0];
+        let d = ab.norm();
+        if d < 1e-9 {
+            return;
+        }
+        let u = ab / d;
+        let n = Vector::new(-u.y, u.x);
+        let m = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let Some((gm, gt)) = self.gradient(m, ab.y.atan2(ab.x)) else {
+            return;
+        };
+        let g = [gm / 2.0 - n * (gt / d), gm / 2.0 + n * (gt / d)];
+        let dir = |i: usize| {
+            let norm = g[i].norm();
+            if norm > 1e-12 {
+                -g[i] / norm * speeds[i]
+            } else {
+                Vector::zeros()
+            }
+        };
+        let free = [dir(0), dir(1)];
+        out.push(free);
+        // Restore the distance: after the step it is about d + u.(b - a).
+        let change = u.dot(&(free[1] - free[0]));
+        let fix = (ladder - d) - change;
+        let restored = [
+            crate::policy::clamp_length(free[0] - u * (fix / 2.0), speeds[0]),
+            crate::policy::clamp_length(free[1] + u * (fix / 2.0), speeds[1]),
+        ];
+        out.push(restored);
+        out.push([restored[0] * 0.5, restored[1] * 0.5]);
+    }
+}
+
+/// All 50 lattice moves `(dx, dy, dangle)`.
+fn moves() -> impl Iterator<Item = (i64, i64, i64)> {
+    XY_MOVES
+        .iter()
+        .flat_map(|&(dx, dy)| [-1i64, 0, 1].map(move |da| (dx, dy, da)))
+        .chain([(0, 0, 1), (0, 0, -1)])
+}
+
+/// A monotone priority queue of `(f32 value, node)` (a radix heap on the
+/// value's bits: non-negative floats order as their bit patterns). Pops
+/// never go below the last popped value, as Dijkstra's pops do not.
+struct RadixHeap {
+    last: u32,
+    buckets: Vec<Vec<(u32, u32)>>,
+    len: usize,
+}
+
+impl RadixHeap {
+    fn new() -> RadixHeap {
+        RadixHeap {
+            last: 0,
+            buckets: (0..33).map(|_| Vec::new()).collect(),
+            len: 0,
+        }
+    }
+
+    #[inline]
+    fn bucket(&self, key: u32) -> usize {
+        (32 - (key ^ self.last).leading_zeros()) as usize
+    }
+
+    #[inline]
+    fn push(&mut self, v: f32, i: usize) {
+        let key = v.to_bits();
+        debug_assert!(key >= self.last, "monotone");
+        let b = self.bucket(key);
+        self.buckets[b].push((key, i as u32));
+        self.len += 1;
+    }
+
+    fn pop(&mut self) -> Option<(f32, usize)> {
+        if self.len == 0 {
+            return None;
+        }
+        if self.buckets[0].is_empty() {
+            let b = (1..33)
+                .find(|&b| !self.buckets[b].is_empty())
+                .expect("len > 0");
+            let items = std::mem::take(&mut self.buckets[b]);
+            self.last = items.iter().map(|e| e.0).min().expect("non-empty");
+            for e in &items {
+                let nb = self.bucket(e.0);
+                self.buckets[nb].push(*e);
+            }
+            // Keep the allocation.
+            let mut items = items;
+            items.clear();
+            if self.buckets[b].is_empty() {
+                self.buckets[b] = items;
+            }
+        }
+        let (key, i) = self.buckets[0].pop().expect("bucket 0 holds the minimum");
+        self.len -= 1;
+        Some((f32::from_bits(key), i as usize))
+    }
+}
+
+/// The state of one build.
+struct Builder<'a> {
+    f: &'a mut CtgField,
+    r: f64,
+    flags: Vec<u8>,
+    slack: Vec<f32>,
+    cap: f64,
+    tolerance: f64,
+    reps: bool,
+    /// Per move: (dx, dy, da, largest body displacement).
+    moves: Vec<(i64, i64, i64, f64)>,
+    /// Per move: the offset of the neighbour's index when it does not wrap.
+    /// Per move and angle bin: the time of the node-to-node edge.
+    cost: Vec<f32>,
+    /// Per angle bin: half the ladder along its direction.
+    units: Vec<Vector>,
+    evals: std::cell::Cell<usize>,
+}
+
+impl<'a> Builder<'a> {
+    fn new(f: &'a mut CtgField, r: f64, params: &CtgParams) -> Builder<'a> {
+        let n = f.value.len();
+        let moves: Vec<(i64, i64, i64, f64)> = moves()
+            .map(|(dx, dy, da)| {
+                let dm = ((dx * dx + dy * dy) as f64).sqrt() * f.cell;
+                (dx, dy, da, dm + f.half * f.dtheta * da.abs() as f64)
+            })
+            .collect();
+        let dmax = moves.iter().map(|m| m.3).fold(0.0, f64::max);
+        let mut cost = Vec::with_capacity(moves.len() * f.na);
+        for &(dx, dy, da, _) in &moves {
+            for ia in 0..f.na {
+                let a = f.node_conf(0, 0, ia);
+                let mut b = a;
+                b.m += Vector::new(dx as f64, dy as f64) * f.cell;
+                b.theta += da as f64 * f.dtheta;
+                cost.push(f.time(&a, &b) as f32);
+            }
+        }
+        Builder {
+            r,
+            flags: vec![0; n],
+            slack: vec![0.0; n],
+            cap: dmax,
+            tolerance: params.edge_tolerance,
+            reps: params.representatives,
+            moves,
+            cost,
+            units: (0..f.na)
+                .map(|ia| unit(f.theta0 + ia as f64 * f.dtheta) * f.half)
+                .collect(),
+            evals: std::cell::Cell::new(0),
+            f,
+        }
+    }
+
+    fn slack_of(&self, q: &Conf) -> f64 {
+        self.slack_with(q.m, unit(q.theta) * self.f.half)
+    }
+
+    /// The slack of the configuration with midpoint `m` and half-ladder vector `u`.
+    #[inline]
+    fn slack_with(&self, m: Point, u: Vector) -> f64 {
+        self.evals.set(self.evals.get() + 1);
+        ladder_slack(&self.f.grid, m - u, m + u, self.r, self.cap)
+    }
+
+    /// Evaluates node `i` (validity, slack, representative) once.
+    #[inline]
+    fn touch(&mut self, i: usize) -> bool {
+        let fl = self.flags[i];
+        if fl & TOUCHED != 0 {
+            return fl & VALID != 0;
+        }
+        self.evaluate(i)
+    }
+
+    fn evaluate(&mut self, i: usize) -> bool {
+        self.f.stats.touched += 1;
+        let (ix, iy, ia) = self.f.coords(i);
+        let q = self.f.node_conf(ix, iy, ia);
+        let s = self.slack_with(q.m, self.units[ia]);
+        if s > 0.0 {
+            self.flags[i] = TOUCHED | VALID;
+            self.slack[i] = s as f32;
+            return true;
+        }
+        // Every body point moves at most this far within the cell.
+        let reach =
+            self.f.cell * std::f64::consts::FRAC_1_SQRT_2 + self.f.half * self.f.dtheta / 2.0;
+        if let Some((off, s)) = (self.reps && s > -reach)
+            .then(|| self.representative(&q, s))
+            .flatten()
+        {
+            self.flags[i] = TOUCHED | VALID | REP;
+            self.slack[i] = s as f32;
+            self.f.rep[i] = off;
+            return true;
+        }
+        self.flags[i] = TOUCHED;
+        false
+    }
+
+    /// Compass search for a configuration of larger slack in the cell of
+    /// `q` (whose slack is `s0 <= 0`): steps of a quarter cell (and a
+    /// quarter angle step) along each axis, halved when no step improves,
+    /// at most 24 evaluations, stopping at a slack of a quarter cell.
+    fn representative(&self, q: &Conf, s0: f64) -> Option<([i8; 3], f64)> {
+        // Offsets in units of (cell, cell, dtheta), within [-0.5, 0.5].
+        let mut best = [0.0f64; 3];
+        let mut best_s = s0;
+        let mut step = 0.25;
+        let at = |o: &[f64; 3]| Conf {
+            m: q.m + Vector::new(o[0], o[1]) * self.f.cell,
+            theta: q.theta + o[2] * self.f.dtheta,
+        };
+        let mut evals = 0;
+        let enough = 0.25 * self.f.cell;
+        'search: while step >= 1.0 / 16.0 && best_s < enough {
+            let mut improved = false;
+            for axis in 0..3 {
+                for sign in [1.0, -1.0] {
+                    if evals >= 24 {
+                        break 'search;
+                    }
+                    let mut o = best;
+                    o[axis] = (o[axis] + sign * step).clamp(-0.5, 0.5);
+                    if o == best {
+                        continue;
+                    }
+                    evals += 1;
+                    let s = self.slack_of(&at(&o));
+                    if s > best_s {
+                        best_s = s;
+                        best = o;
+                        improved = true;
+                        break;
+                    }
+                }
+            }
+            if !improved {
+                step /= 2.0;
+            }
+        }
+        if best_s <= 0.0 {
+            return None;
+        }
+        // Quantize, and re-test the quantized configuration.
+        let off = best.map(|v| (v * 254.0).round().clamp(-127.0, 127.0) as i8);
+        if off == [0; 3] {
+            return None;
+        }
+        let qo = Conf {
+            m: q.m + Vector::new(f64::from(off[0]), f64::from(off[1])) / 254.0 * self.f.cell,
+            theta: q.theta + f64::from(off[2]) / 254.0 * self.f.dtheta,
+        };
+        let s = self.slack_of(&qo);
+        (s > 0.0).then_some((off, s))
+    }
+
+    /// Whether the straight motion from `a` (slack `sa`) to `b` (slack `sb`)
+    /// is free; `dmax` bounds every body point's displacement along it.
+    fn motion_free(&self, a: &Conf, sa: f64, b: &Conf, sb: f64, dmax: f64, depth: u32) -> bool {
+        if sa + sb > dmax {
+            return true;
+        }
+        if dmax <= self.tolerance || depth == 0 {
+            return dmax <= self.tolerance;
+        }
+        let mid = Conf {
+            m: nalgebra::center(&a.m, &b.m),
+            theta: a.theta + angle_diff(a.theta, b.theta) / 2.0,
+        };
+        let sm = self.slack_of(&mid);
+        sm > 0.0
+            && self.motion_free(a, sa, &mid, sm, dmax / 2.0, depth - 1)
+            && self.motion_free(&mid, sm, b, sb, dmax / 2.0, depth - 1)
+    }
+
+    /// The neighbour of node `i` by move `k`, if inside the lattice.
+    #[inline]
+    fn neighbour(&self, i: usize, k: usize) -> Option<usize> {
+        let (ix, iy, ia) = self.f.coords(i);
+        let (dx, dy, da, _) = self.moves[k];
+        let (jx, jy) = (ix as i64 + dx, iy as i64 + dy);
+        if jx < 0 || jy < 0 || jx >= self.f.nx as i64 || jy >= self.f.ny as i64 {
+            return None;
+        }
+        let ja = (ia as i64 + da).rem_euclid(self.f.na as i64) as usize;
+        Some(self.f.index(jx as usize, jy as usize, ja))
+    }
+
+    /// The time of the edge from node `i` (angle bin `ia`) by move `k` to node `j`.
+    #[inline]
+    fn edge_cost(&self, i: usize, ia: usize, k: usize, j: usize) -> f32 {
+        if (self.flags[i] | self.flags[j]) & REP == 0 {
+            self.cost[k * self.f.na + ia]
+        } else {
+            self.f.time(&self.f.conf(i), &self.f.conf(j)) as f32
+        }
+    }
+
+    /// Whether the edge between valid nodes `i` and `j` (move `k` from `i`) is free.
+    fn edge_free(&mut self, i: usize, k: usize, j: usize) -> bool {
+        let (si, sj) = (f64::from(self.slack[i]), f64::from(self.slack[j]));
+        let plain = (self.flags[i] | self.flags[j]) & REP == 0;
+        let d = if plain {
+            self.moves[k].3
+        } else {
+            let (qi, qj) = (self.f.conf(i), self.f.conf(j));
+            (qj.m - qi.m).norm() + self.f.half * angle_diff(qi.theta, qj.theta).abs()
+        };
+        if si + sj > d {
+            return true;
+        }
+        self.f.stats.bisected += 1;
+        let (qi, qj) = (self.f.conf(i), self.f.conf(j));
+        self.motion_free(&qi, si, &qj, sj, d, 8)
+    }
+
+    /// Dijkstra from the goal with lazy edge tests: a node's best edge is
+    /// tested when the node is about to be settled; if it is blocked, the
+    /// next best edge from a settled neighbour is tried, and so on (each
+    /// edge is tested at most once).
+    fn run(&mut self, gm: Point, theta0: f64) {
+        const SEED: u8 = u8::MAX;
+        let n = self.f.value.len();
+        let gx = (((gm.x - self.f.origin.x) / self.f.cell).round() as usize).min(self.f.nx - 1);
+        let gy = (((gm.y - self.f.origin.y) / self.f.cell).round() as usize).min(self.f.ny - 1);
+        let goal = self.f.index(gx, gy, 0);
+        let goal_conf = Conf {
+            m: gm,
+            theta: theta0,
+        };
+        let mut heap = RadixHeap::new();
+        // The move each node's tentative value came by (from the settled
+        // parent), and the moves known to be blocked (rare: a map).
+        let mut parent = vec![SEED; n];
+        let mut blocked: std::collections::HashMap<usize, u64> = Default::default();
+        let mut seeds = Vec::new();
+        if self.touch(goal) {
+            seeds.push(goal);
+        } else {
+            // The goal's own node collides: seed its free neighbours at
+            // their time to the goal.
+            for k in 0..self.moves.len() {
+                if let Some(j) = self.neighbour(goal, k) {
+                    if !self.touch(j) {
+                        continue;
+                    }
+                    seeds.push(j);
+                }
+            }
+        }
+        for &j in &seeds {
+            let c = self.f.time(&goal_conf, &self.f.conf(j)) as f32;
+            if c < self.f.value[j] {
+                self.f.value[j] = c;
+                heap.push(c, j);
+            }
+        }
+        let mut reached = 0usize;
+        let mut reps = 0usize;
+        let nm = self.moves.len();
+        // The reverse of move k (the move from the neighbour back).
+        let reverse: Vec<usize> = (0..nm)
+            .map(|k| {
+                let (dx, dy, da, _) = self.moves[k];
+                (0..nm)
+                    .find(|&r| {
+                        let m = self.moves[r];
+                        (m.0, m.1, m.2) == (-dx, -dy, -da)
+                    })
+                    .expect("the moves are symmetric")
+            })
+            .collect();
+        let (nx, ny, na) = (self.f.nx as i64, self.f.ny as i64, self.f.na as i64);
+        let delta: Vec<i64> = self
+            .moves
+            .iter()
+            .map(|&(dx, dy, da, _)| (dy * nx + dx) * na + da)
+            .collect();
+        while let Some((v, j)) = heap.pop() {
+            if self.flags[j] & DONE != 0 || v > self.f.value[j] {
+                continue;
+            }
+            let pk = parent[j];
+            if pk != SEED {
+                // The edge from the parent i by move pk reached j.
+                let k = usize::from(pk);
+                let i = self
+                    .neighbour(j, reverse[k])
+                    .expect("the parent is a neighbour");
+                if !self.edge_free(i, k, j) {
+                    let mask = blocked.entry(j).or_insert(0);
+                    *mask |= 1u64 << k;
+                    let mask = *mask;
+                    // The best other edge from a settled neighbour.
+                    let mut best = (f32::INFINITY, SEED);
+                    for (r, &kk) in reverse.iter().enumerate() {
+                        if mask & (1u64 << kk) != 0 {
+                            continue;
+                        }
+                        let Some(i2) = self
+                            .neighbour(j, r)
+                            .filter(|&i2| self.flags[i2] & DONE != 0)
+                        else {
+                            continue;
+                        };
+                        let c = self.f.value[i2] + self.edge_cost(i2, i2 % self.f.na, kk, j);
+                        if c < best.0 {
+                            best = (c, kk as u8);
+                        }
+                    }
+                    self.f.value[j] = best.0;
+                    parent[j] = best.1;
+                    if best.0.is_finite() {
+                        heap.push(best.0, j);
+                    }
+                    continue;
+                }
+            }
+            self.flags[j] |= DONE;
+            reached += 1;
+            if self.flags[j] & REP != 0 {
+                reps += 1;
+            }
+            let (ix, iy, ia) = self.f.coords(j);
+            let (ix, iy, ia) = (ix as i64, iy as i64, ia as i64);
+            let interior = ix >= 2 && iy >= 2 && ix < nx - 2 && iy < ny - 2;
+            for (k, &dk) in delta.iter().enumerate() {
+                let (dx, dy, da, _) = self.moves[k];
+                let t = if interior {
+                    // Neighbours inside the lattice: an index offset, the
+                    // angle wrapping at the ends of a turn.
+                    let wrap = if ia + da < 0 {
+                        na
+                    } else if ia + da >= na {
+                        -na
+                    } else {
+                        0
+                    };
+                    (j as i64 + dk + wrap) as usize
+                } else {
+                    let (tx, ty) = (ix + dx, iy + dy);
+                    if tx < 0 || ty < 0 || tx >= nx || ty >= ny {
+                        continue;
+                    }
+                    let ta = (ia + da).rem_euclid(na);
+                    ((ty * nx + tx) * na + ta) as usize
+                };
+                if self.flags[t] & DONE != 0 || !self.touch(t) {
+                    continue;
+                }
+                let nv = v + self.edge_cost(j, ia as usize, k, t);
+                if nv < self.f.value[t] {
+                    self.f.value[t] = nv;
+                    parent[t] = k as u8;
+                    heap.push(nv, t);
+                }
+            }
+        }
+        // Values of nodes never settled stay infinite.
+        for (i, fl) in self.flags.iter().enumerate() {
+            if fl & DONE == 0 {
+                self.f.value[i] = f32::INFINITY;
+            }
+        }
+        self.f.stats.reached = reached;
+        self.f.stats.representatives = reps;
+        self.f.stats.slack_evals = self.evals.get();
+    }
+}
