@@ -8,20 +8,23 @@
 //! - `LIST` of scenes, comma-separated: a built-in name (`fig8`, ...), a
 //!   scenario file, `corridor-L`, `cal-N` (calibration scene of seed N), or
 //!   the groups `shipped`, `corridors` (400..530 step 10), `cal` (seeds
-//!   1..=16) (default: `shipped,corridors`).
+//!   1..=16), `tune` (the calibration set: fig8, fig8-rotate, both den312d
+//!   scenes, the corridors and `cal`) (default: `shipped,corridors`).
 //! - `LIST` of variants: `default` (the default configuration), `old` (the
 //!   configuration before the cost-to-go: the coarse lattice, no descent
 //!   actions), or `default` with overrides joined by `+`, e.g.
-//!   `default+budget=32+cell=8` (keys: `budget`, `cell`, `descent`, `fast`,
-//!   `kind`, `planner`, `gain`, `stall`).
+//!   `default+budget=32+cell=8` (keys: `budget`, `cell`, `nodes` (the field's
+//!   target nodes), `maxcell`, `reps`, `descent`, `fast`, `kind`, `planner`,
+//!   `gain`, `stretch`, `tie`).
 //! - `--anatomy` prints, per run, where the steps above the field's start
 //!   value went (see `docs/search.md`).
 //!
 //! Columns: finish time; `/bound`: over the admissible `PairBound` at the
 //! start; `/ctg`: over the cost-to-go field's value at the start (the
 //! rigid ladder's optimum on the lattice, the best estimate of the optimum
-//! available); `stall%`: share of steps whose progress of the field is
-//! below a quarter of a unit of time; `prep`: the larger robot's
+//! available); `stall%`: share of stalled steps, those around which the
+//! field progresses by less than a quarter of a unit of time per step over
+//! a window of 8 steps; `prep`: the larger robot's
 //! preparation (ms, wall); per-move planning time median and p99 over both
 //! robots (ms, wall); `cpuprep`: the preparation's CPU time (ms, the
 //! thread's CPU clock, Linux); `cpumean`: the mean CPU time of a move (ms);
@@ -42,8 +45,26 @@ use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
 
 /// The threshold of a stalled step: progress of the field below this many
-/// units of time.
+/// units of time per step, averaged over a window of [`STALL_WINDOW`] steps
+/// around it (a per-step test would count the lumpy progress of non-rigid
+/// motions, a fast robot running ahead and waiting, as stalls).
 const STALL_PROGRESS: f64 = 0.25;
+/// The window of the stall test, steps (centred on the step, clipped at the
+/// ends of the run).
+const STALL_WINDOW: usize = 8;
+
+/// Which steps `t -> t + 1` of a run whose field values are `hs` are stalled.
+fn stalled_steps(hs: &[f64]) -> Vec<bool> {
+    let steps = hs.len().saturating_sub(1);
+    (0..steps)
+        .map(|t| {
+            let lo = t.saturating_sub(STALL_WINDOW / 2);
+            let hi = (lo + STALL_WINDOW).min(steps);
+            let lo = hi.saturating_sub(STALL_WINDOW);
+            (hs[lo] - hs[hi]) < STALL_PROGRESS * (hi - lo) as f64
+        })
+        .collect()
+}
 
 struct Scene {
     name: String,
@@ -175,6 +196,17 @@ fn scene(name: &str) -> Vec<Scene> {
             .flat_map(|l| scene(&format!("corridor-{l}")))
             .collect(),
         "cal" => (1..=16).map(calibration).collect(),
+        "tune" => [
+            "fig8",
+            "fig8-rotate",
+            "den312d-room",
+            "den312d-passage",
+            "corridors",
+            "cal",
+        ]
+        .iter()
+        .flat_map(|n| scene(n))
+        .collect(),
         _ if name.starts_with("cal-") => {
             vec![calibration(name[4..].parse().expect("cal-N: N a seed"))]
         }
@@ -213,9 +245,16 @@ fn variant(spec: &str) -> SearchConfig {
         match k {
             "budget" => c.budget = v.parse().expect("budget"),
             "cell" => c.heuristic.field.cell = Some(v.parse().expect("cell")),
+            "nodes" => c.heuristic.field.target_nodes = v.parse().expect("nodes"),
+            "maxcell" => c.heuristic.field.max_cell = v.parse().expect("maxcell"),
+            "reps" => c.heuristic.field.representatives = v.parse().expect("reps"),
+            "dirs" => c.heuristic.field.directions = v.parse().expect("dirs"),
             "descent" => c.model.actions.descent = v.parse().expect("descent"),
             "fast" => c.model.fast_accept = v.parse().expect("fast"),
             "gain" => c.heuristic.rotation_gain = v.parse().expect("gain"),
+            "stretch" => c.heuristic.stretch_weight = v.parse().expect("stretch"),
+            "tie" => c.heuristic.tie_break = v.parse().expect("tie"),
+            "escape" => c.stall.escape = v.parse().expect("escape"),
             "kind" => {
                 c.heuristic.kind = match v {
                     "field" => HeuristicKind::Field,
@@ -330,12 +369,19 @@ fn run(scene: &Scene, vname: &str) -> Row {
         &inst.start.pos,
     )
     .estimate(&inst.start);
+    // The instrument: the default field (`CTG_INSTRUMENT=variant`: the
+    // variant's own field parameters, for diagnosis).
+    let iparams = if std::env::var("CTG_INSTRUMENT").is_ok_and(|v| v == "variant") {
+        config.heuristic.field
+    } else {
+        CtgParams::default()
+    };
     let instrument = CtgField::shared(
         &inst.pair,
         &inst.world,
         &inst.goal,
         Some(&inst.start),
-        &CtgParams::default(),
+        &iparams,
     );
     let states: Vec<PairState> = trace
         .steps
@@ -346,9 +392,52 @@ fn run(scene: &Scene, vname: &str) -> Row {
     let steps = states.len().saturating_sub(1);
     let mut stalled = 0usize;
     let (mut loss_stall, mut loss_move) = (0.0, 0.0);
+    if std::env::var("CTG_PROGRESS").is_ok() {
+        for t in 0..steps {
+            let p = hs[t] - hs[t + 1];
+            if !(0.9..=1.1).contains(&p) {
+                let s = &states[t];
+                let d = s.pos[1] - s.pos[0];
+                eprintln!(
+                    "{} t={t} progress {p:.3} h {:.1} m ({:.1},{:.1}) angle {:.1} D {:.2} vA ({:.2},{:.2}) vB ({:.2},{:.2})",
+                    scene.name,
+                    hs[t],
+                    (s.pos[0].x + s.pos[1].x) / 2.0,
+                    (s.pos[0].y + s.pos[1].y) / 2.0,
+                    d.y.atan2(d.x).to_degrees(),
+                    d.norm(),
+                    trace.steps[t].vel[0].x,
+                    trace.steps[t].vel[0].y,
+                    trace.steps[t].vel[1].x,
+                    trace.steps[t].vel[1].y
+                );
+            }
+        }
+    }
+    let verbose = std::env::var("CTG_STALLS").is_ok();
+    let stall_flags = stalled_steps(&hs);
     for t in 0..steps {
         let p = hs[t] - hs[t + 1];
-        if p < STALL_PROGRESS {
+        if stall_flags[t] {
+            if verbose {
+                let s = &states[t];
+                let d = s.pos[1] - s.pos[0];
+                eprintln!(
+                    "{} stalled t={t} progress {p:.2} h {:.1} A ({:.1},{:.1}) B ({:.1},{:.1}) angle {:.1} D {:.2} vA ({:.2},{:.2}) vB ({:.2},{:.2})",
+                    scene.name,
+                    hs[t],
+                    s.pos[0].x,
+                    s.pos[0].y,
+                    s.pos[1].x,
+                    s.pos[1].y,
+                    d.y.atan2(d.x).to_degrees(),
+                    d.norm(),
+                    trace.steps[t].vel[0].x,
+                    trace.steps[t].vel[0].y,
+                    trace.steps[t].vel[1].x,
+                    trace.steps[t].vel[1].y
+                );
+            }
             stalled += 1;
             loss_stall += 1.0 - p;
         } else {
@@ -387,6 +476,28 @@ fn run(scene: &Scene, vname: &str) -> Row {
             (ab.norm() / (k.stretch * unit)).round() as i64,
         )
     };
+    // The variant's own heuristic along the executed path against the field
+    // (the best estimate of the true cost-to-go), and against the time the
+    // run actually took from each state.
+    let used = ladder::search::PairHeuristic::new(
+        &inst.pair,
+        &inst.world,
+        &inst.goal,
+        config.model.finish_tolerance,
+        &inst.start.pos,
+        &config.heuristic,
+    );
+    let hu: Vec<f64> = states
+        .iter()
+        .map(|s| planners::Heuristic::estimate(&used, s))
+        .collect();
+    let under: f64 = hu.iter().zip(&hs).map(|(u, f)| f - u).sum::<f64>() / hu.len().max(1) as f64;
+    let rest: f64 = hs
+        .iter()
+        .enumerate()
+        .map(|(t, f)| (steps - t) as f64 - f)
+        .sum::<f64>()
+        / hs.len().max(1) as f64;
     let mut seen = std::collections::HashSet::new();
     let revisits = states.iter().filter(|s| !seen.insert(model_key(s))).count();
     if std::env::var("CTG_SLOW").is_ok() {
@@ -401,14 +512,21 @@ fn run(scene: &Scene, vname: &str) -> Row {
         eprintln!("{} slowest A moves: {}", scene.name, top.join(" "));
     }
     let anatomy = format!(
-        "loss {:.1} = stalled {} steps ({:.1}) + moving ({:.1}); end h {:.1}; plans differ {}; key revisits {}",
+        "loss {:.1} = stalled {} steps ({:.1}) + moving ({:.1}); end h {:.1}; h below field {:.1} (start {:.1}); time left above field {:.1}; plans differ {}; key revisits {}; detected stalls {} / {}, escape steps {} / {}",
         steps as f64 - hs[0],
         stalled,
         loss_stall,
         loss_move,
         hs.last().copied().unwrap_or(f64::NAN),
+        under,
+        hs[0] - hu[0],
+        rest,
         disagree,
-        revisits
+        revisits,
+        a.inner.stalls(),
+        b.inner.stalls(),
+        a.inner.escape_steps(),
+        b.inner.escape_steps()
     );
     Row {
         scene: scene.name.clone(),
@@ -464,6 +582,14 @@ fn main() {
             .expect("pool");
     }
     let scenes: Vec<Scene> = scenes.split(',').flat_map(scene).collect();
+    let scenes: Vec<Scene> = {
+        // Scenes named twice (groups overlap) run once.
+        let mut seen = std::collections::HashSet::new();
+        scenes
+            .into_iter()
+            .filter(|s| seen.insert(s.name.clone()))
+            .collect()
+    };
     if probe {
         for sc in &scenes {
             let i = &sc.instance;
@@ -536,6 +662,34 @@ fn main() {
         );
         if anatomy {
             println!("    {}", r.anatomy);
+        }
+    }
+    if variants.len() > 1 || scenes.len() > 1 {
+        println!(
+            "\nsummary over {} scenes (ratios to the field's start value; stall% over all steps):",
+            scenes.len()
+        );
+        for v in &variants {
+            let rs: Vec<&Row> = rows.iter().filter(|r| &r.variant == v).collect();
+            let ratios: Vec<f64> = rs
+                .iter()
+                .filter_map(|r| r.finish.map(|t| t as f64 / r.ctg0))
+                .collect();
+            let gmean =
+                (ratios.iter().map(|x| x.ln()).sum::<f64>() / ratios.len().max(1) as f64).exp();
+            let worst = ratios.iter().copied().fold(f64::NAN, f64::max);
+            let stall = rs.iter().map(|r| r.stalled).fold(0.0, f64::max);
+            let cpu = rs.iter().map(|r| r.cpu_median).sum::<f64>() / rs.len().max(1) as f64;
+            println!(
+                "  {:<36} reached {:>3}/{:<3} gmean {:.4} worst {:.3} max stall {:>5.1}% mean cpu/move {:.3} ms",
+                v,
+                ratios.len(),
+                rs.len(),
+                gmean,
+                worst,
+                100.0 * stall,
+                cpu
+            );
         }
     }
 }

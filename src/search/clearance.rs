@@ -324,11 +324,180 @@ impl Geometry {
     }
 }
 
+impl Geometry {
+    /// The exact verdict of [`World::check_step`] on the motion `from` ->
+    /// `to` of `pair` with `substeps` sub-steps (the world's
+    /// [`crate::world::CheckParams::substeps`]): `Some(true)` if it is free,
+    /// `Some(false)` if it collides, `None` when some shape comes within
+    /// `1e-7` of touching (then only the simulator's own test decides).
+    ///
+    /// The same shapes as the simulator's: each robot disk swept along its
+    /// segment (a capsule) against the obstacles; the ladder's convex hull
+    /// between consecutive sub-steps against the obstacles (separating axes:
+    /// the polygon's edge normals and the normals of the six lines through
+    /// pairs of the hull's four points, a superset of the hull's edge
+    /// normals); the disks and the ladder's ends inside the bounds at every
+    /// sub-step.
+    ///
+    /// ```
+    /// use ladder::search::clearance::Geometry;
+    /// use ladder::model::{PairState, Point, Vector};
+    /// let inst = ladder::search::scenarios::fig8();
+    /// let g = Geometry::new(&inst.world);
+    /// let s = inst.start;
+    /// let right = Vector::new(1.0, 0.0);
+    /// let next = PairState::new(s.pos[0] + right, s.pos[1] + right);
+    /// assert_eq!(g.step_free(&inst.pair, &s, &next, 4), Some(true));
+    /// // Into the square's side: robot A at (239, 150) steps to (241, 150).
+    /// let a = PairState::new(Point::new(229.0, 150.0), Point::new(229.0, 50.0));
+    /// let b = PairState::new(Point::new(241.0, 150.0), Point::new(241.0, 50.0));
+    /// assert_eq!(g.step_free(&inst.pair, &a, &b, 4), Some(false));
+    /// ```
+    pub fn step_free(
+        &self,
+        pair: &crate::model::Pair,
+        from: &crate::model::PairState,
+        to: &crate::model::PairState,
+        substeps: u32,
+    ) -> Option<bool> {
+        const EPS: f64 = 1e-7;
+        let mut unsure = false;
+        // Robot disks: capsules against the obstacles (the bounds below).
+        for i in 0..2 {
+            let r = pair.robots[i].radius;
+            let d = self.segment_obstacles(from.pos[i], to.pos[i], r + 1.0);
+            if d < r - EPS {
+                return Some(false);
+            }
+            if d <= r + EPS {
+                unsure = true;
+            }
+        }
+        // The ladder, sub-step by sub-step.
+        let l = pair.ladder_length;
+        let n = if from == to { 1 } else { substeps.max(1) };
+        let ends = |t: f64| {
+            crate::model::PairState::new(
+                from.pos[0].lerp(&to.pos[0], t),
+                from.pos[1].lerp(&to.pos[1], t),
+            )
+            .ladder_ends(l)
+        };
+        let mut prev = ends(0.0);
+        if let Some(b) = &self.bounds {
+            for j in 1..=n {
+                let t = f64::from(j) / f64::from(n);
+                let e = ends(t);
+                for p in e {
+                    let c = bounds_distance(b, p);
+                    if c < -EPS {
+                        return Some(false);
+                    }
+                    if c <= EPS {
+                        unsure = true;
+                    }
+                }
+                let s = crate::model::PairState::new(
+                    from.pos[0].lerp(&to.pos[0], t),
+                    from.pos[1].lerp(&to.pos[1], t),
+                );
+                for i in 0..2 {
+                    let c = bounds_distance(b, s.pos[i]) - pair.robots[i].radius;
+                    if c < -EPS {
+                        return Some(false);
+                    }
+                    if c <= EPS {
+                        unsure = true;
+                    }
+                }
+            }
+        }
+        for j in 1..=n {
+            let next = ends(f64::from(j) / f64::from(n));
+            let quad = [prev[0], prev[1], next[1], next[0]];
+            match self.quad_clear(&quad, EPS) {
+                Some(true) => {}
+                Some(false) => return Some(false),
+                None => unsure = true,
+            }
+            prev = next;
+        }
+        if unsure { None } else { Some(true) }
+    }
+
+    /// Distance from the segment to the obstacles only (not the bounds),
+    /// at least `cap`.
+    fn segment_obstacles(&self, a: Point, b: Point, cap: f64) -> f64 {
+        let (lo, hi) = (a.inf(&b), a.sup(&b));
+        self.segment_all(a, b, lo, hi, cap)
+    }
+
+    /// Whether the convex hull of `quad` meets no obstacle: `Some(true)`
+    /// separated by more than `eps`, `Some(false)` overlapping by more than
+    /// `eps` on every candidate axis, `None` in between.
+    fn quad_clear(&self, quad: &[Point; 4], eps: f64) -> Option<bool> {
+        let lo = quad.iter().fold(quad[0], |m, p| m.inf(p));
+        let hi = quad.iter().fold(quad[0], |m, p| m.sup(p));
+        let mut axes: [Vector; 6] = [Vector::zeros(); 6];
+        let mut k = 0;
+        for i in 0..4 {
+            for j in i + 1..4 {
+                let d = quad[j] - quad[i];
+                let n = Vector::new(-d.y, d.x);
+                let len = n.norm();
+                if len > 1e-12 {
+                    axes[k] = n / len;
+                    k += 1;
+                }
+            }
+        }
+        let mut unsure = false;
+        for poly in &self.polys {
+            if poly.box_gap(lo, hi) > eps {
+                continue;
+            }
+            // The largest separation over the candidate axes.
+            let mut sep = f64::NEG_INFINITY;
+            let mut check = |axis: &Vector| {
+                let (mut a0, mut a1) = (f64::INFINITY, f64::NEG_INFINITY);
+                for p in quad {
+                    let v = axis.dot(&p.coords);
+                    a0 = a0.min(v);
+                    a1 = a1.max(v);
+                }
+                let (mut b0, mut b1) = (f64::INFINITY, f64::NEG_INFINITY);
+                for p in &poly.verts {
+                    let v = axis.dot(&p.coords);
+                    b0 = b0.min(v);
+                    b1 = b1.max(v);
+                }
+                sep = sep.max((b0 - a1).max(a0 - b1));
+            };
+            for a in &axes[..k] {
+                check(a);
+            }
+            for nrm in &poly.normals {
+                check(nrm);
+            }
+            if sep > eps {
+                continue;
+            }
+            if sep < -eps {
+                return Some(false);
+            }
+            unsure = true;
+        }
+        if unsure { None } else { Some(true) }
+    }
+}
+
 /// Parameters of the [`ClearanceGrid`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ClearanceParams {
-    /// Sample spacing h in world units; the grid's lower bound is off by at
-    /// most `sqrt(2) h` (default: `1`, so that a 900 x 900 workspace costs
+    /// Sample spacing h in world units; the grid's lower bound is at most
+    /// `2 sqrt(2) h` below the clearance (the nearest sample is within
+    /// `h / sqrt(2)` of the point, the seeds within `h / sqrt(2)` of the
+    /// obstacles, and the bound allows for both twice) (default: `1`, so that a 900 x 900 workspace costs
     /// about 0.8 M samples and a few tens of milliseconds).
     pub resolution: f64,
 }
@@ -449,13 +618,79 @@ impl ClearanceGrid {
         self.h
     }
 
+    /// The samples connected to the one nearest `from` (4-neighbours) whose
+    /// grid value exceeds `above` (so, up to the grid's error, whose
+    /// clearance does), as indices for [`ClearanceGrid::sample`]; empty if
+    /// `from` is outside the grid or not above. Their number times `h^2`
+    /// is the area of the free region around `from`.
+    ///
+    /// ```
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+    /// use ladder::model::Point;
+    /// let w = ladder::search::scenarios::fig8().world;
+    /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+    /// let area = g.reachable(Point::new(100.0, 100.0), 0.0).len() as f64;
+    /// // The room less the square, up to the grid's error at the edges.
+    /// assert!((area - (600.0 * 400.0 - 100.0 * 100.0)).abs() < 0.02 * area);
+    /// ```
+    pub fn reachable(&self, from: Point, above: f64) -> Vec<u32> {
+        let fx = ((from.x - self.origin.x) / self.h).round();
+        let fy = ((from.y - self.origin.y) / self.h).round();
+        if fx < 0.0 || fy < 0.0 || fx >= self.nx as f64 || fy >= self.ny as f64 {
+            return Vec::new();
+        }
+        let ok = |i: usize| f64::from(self.dist[i]) > above;
+        let start = fy as usize * self.nx + fx as usize;
+        if !ok(start) {
+            return Vec::new();
+        }
+        let mut seen = vec![false; self.dist.len()];
+        let mut out = vec![start as u32];
+        seen[start] = true;
+        let mut k = 0;
+        while k < out.len() {
+            let i = out[k] as usize;
+            k += 1;
+            let (x, y) = (i % self.nx, i / self.nx);
+            let mut visit = |j: usize| {
+                if !seen[j] && ok(j) {
+                    seen[j] = true;
+                    out.push(j as u32);
+                }
+            };
+            if x > 0 {
+                visit(i - 1);
+            }
+            if x + 1 < self.nx {
+                visit(i + 1);
+            }
+            if y > 0 {
+                visit(i - self.nx);
+            }
+            if y + 1 < self.ny {
+                visit(i + self.nx);
+            }
+        }
+        out
+    }
+
+    /// The position of sample `i` (an index from [`ClearanceGrid::reachable`]).
+    pub fn sample(&self, i: u32) -> Point {
+        let i = i as usize;
+        Point::new(
+            self.origin.x + (i % self.nx) as f64 * self.h,
+            self.origin.y + (i / self.nx) as f64 * self.h,
+        )
+    }
+
     /// The rectangle the grid covers (its first and last samples).
     pub fn extent(&self) -> (Point, Point) {
         let span = Vector::new((self.nx - 1) as f64, (self.ny - 1) as f64) * self.h;
         (self.origin, self.origin + span)
     }
 
-    /// A lower bound on the clearance of `p` (`-INFINITY` outside the grid).
+    /// A lower bound on the clearance of `p` where it is positive, at most
+    /// 0 inside an obstacle (`-INFINITY` outside the grid).
     ///
     /// Proof: let `o` be the point of the obstacles or of the outside of the
     /// bounds nearest to `p` (it lies in the grid, which covers the
@@ -463,6 +698,9 @@ impl ClearanceGrid {
     /// `o`; `|o - b| <= h / sqrt(2)`, so `b` is a seed. The grid's value at
     /// `q` is at most `|q - b| <= |q - p| + |p - o| + h / sqrt(2)`, so the
     /// clearance `|p - o|` is at least `grid(q) - |q - p| - h / sqrt(2)`.
+    /// Conversely the nearest seed to `q` lies within `h / sqrt(2)` of an
+    /// obstacle, so the bound is at most `2 |q - p| + sqrt(2) h <= 2 sqrt(2) h`
+    /// below the clearance.
     #[inline]
     pub fn lower(&self, p: Point) -> f64 {
         let fx = (p.x - self.origin.x) / self.h;

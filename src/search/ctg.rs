@@ -12,36 +12,42 @@
 //!   rigid ladder (distance `D = l`).
 //! - **Lattice**: midpoints on a square grid of cell `c` aligned with the
 //!   goal midpoint, directions in steps of `dtheta` starting at the goal's,
-//!   so that the goal configuration is a node. The rule for `c` and
-//!   `dtheta` is [`CtgParams`]: `(l / 2) dtheta` (how far a robot moves in
-//!   one angle step) is about `c`.
+//!   so that the goal configuration is a node. `(l / 2) dtheta` (how far a
+//!   robot moves in one angle step) is about `c`, and `c` is the finest cell
+//!   whose lattice holds about 250,000 valid nodes (the rule is on
+//!   [`CtgParams`]). Nodes are stored in blocks of 4 x 4 x 8 allocated when
+//!   the search first touches one, so a corridor whose legs admit few
+//!   directions costs only the nodes it has.
 //! - **Validity** of a configuration: both robot disks (radius `r`) and the
 //!   ladder segment clear of the obstacles and inside the bounds, tested with
-//!   the [`ClearanceGrid`] and, near contact, exactly (see
-//!   [`super::clearance`]); no margin is added or relaxed. A lattice node
-//!   stands for its cell (the box of half a cell and half an angle step
-//!   around it): if the node's own configuration is not free but some
-//!   configuration in its cell may be (its slack is above minus the largest
-//!   body displacement within the cell), a short local search for the
-//!   configuration of largest slack in the cell picks a *representative*
-//!   (`CtgParams::representatives`). This is what lets a coarse lattice
-//!   thread passages thinner than a cell (the corridor's corner at
-//!   l = 530 is a free region about 4 x 7 units wide at 45 degrees).
-//! - **Edges**: 16 midpoint directions (the 8 neighbours and the 8 knight
-//!   moves) each combined with an angle step of -1, 0 or +1, and the two
-//!   pure rotations: 50 per node. The cost is the time both robots need
-//!   at their speed limits to move along the chords between the two
-//!   configurations, `max(|dA| / v_A, |dB| / v_B)` (turning about either
-//!   robot or the midpoint and translating are all covered). An edge is
-//!   valid when both ends are and the motion between them (straight in
+//!   the [`ClearanceGrid`] where it proves clearance and exactly near contact
+//!   (see [`super::clearance`]): exact up to floating-point rounding, with no
+//!   margin added or relaxed. A lattice node stands for its cell (the box
+//!   of half a cell and half an angle step around it): if the node's own
+//!   configuration is not free but some configuration in its cell may be
+//!   (its slack is above minus the largest body displacement within the
+//!   cell), a short local search for a configuration of larger slack in the
+//!   cell picks a *representative* (`CtgParams::representatives`). This is
+//!   what lets the lattice thread passages thinner than a cell (the
+//!   corridor's corner at l = 530 is a free region about 4 x 7 units wide
+//!   at 45 degrees).
+//! - **Edges**: 32 midpoint directions (the 8 neighbours, the 8 knight
+//!   moves, the moves by (3, 1) and (3, 2); `CtgParams::directions` = 16
+//!   keeps the first 16) each combined with an angle step of -1, 0 or +1,
+//!   and the two pure rotations: 98 per node. The cost is the time both
+//!   robots need at their speed limits to move along the chords between
+//!   the two configurations, `max(|dA| / v_A, |dB| / v_B)` (turning about
+//!   either robot or the midpoint and translating are all covered). An edge
+//!   is valid when both ends are and the motion between them (straight in
 //!   `(m, theta)`) is free: proven when the two ends' slacks add up to more
 //!   than the largest body displacement along the edge, else by bisection
 //!   with exact tests of the intermediate configurations, down to body
 //!   displacements of [`CtgParams::edge_tolerance`].
 //! - **Values**: Dijkstra from the goal node (value 0), `f32`, over the
 //!   valid nodes reachable from it (validity is evaluated lazily, when the
-//!   search first touches a node). Nodes never reached are infinite: no
-//!   valid configuration of the lattice connects them to the goal.
+//!   search first touches a node; an edge is tested only when it would
+//!   settle a node). Nodes never reached are infinite: no valid
+//!   configuration of the lattice connects them to the goal.
 //! - **Query** ([`CtgField::value_at`]): trilinear interpolation over the 8
 //!   surrounding nodes when all are finite; otherwise the least over the
 //!   finite ones of their value plus the time to move rigidly to them (the
@@ -55,13 +61,25 @@ use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
 /// Parameters of the [`CtgField`].
+///
+/// **The rule for the cell** (when [`CtgParams::cell`] is `None`): the
+/// finest cell whose lattice holds about [`CtgParams::target_nodes`] valid
+/// nodes, `c = (A pi l f / N)^(1/3)` clamped to `[min_cell, max_cell]`,
+/// where `A` is the area of the free region around the goal's midpoint (the
+/// clearance grid's samples with positive clearance connected to it), `f`
+/// the share of valid configurations among 2000 seeded random ones with
+/// the midpoint in that region, and `pi l / c` the number of angle steps
+/// (see `angle_factor`). So the lattice is fine where the workspace is
+/// small or the ladder tightly constrained (the corridor's legs admit few
+/// directions: `f` is small) and coarse in large open rooms, at about the
+/// same preparation time.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CtgParams {
-    /// The midpoint cell `c`; `None` picks it by the rule
-    /// `c = clamp(l / cells_per_ladder, min_cell, max_cell)` (default: `None`).
+    /// The midpoint cell `c`; `None` picks it by the rule above (default: `None`).
     pub cell: Option<f64>,
-    /// Cells per ladder length in the rule for `c` (default: `20`).
-    pub cells_per_ladder: f64,
+    /// The number of valid nodes the rule aims at (default: `250000`: about
+    /// half a second of preparation with 32 directions).
+    pub target_nodes: f64,
     /// Smallest cell of the rule (default: `2`).
     pub min_cell: f64,
     /// Largest cell of the rule (default: `10`).
@@ -70,14 +88,19 @@ pub struct CtgParams {
     /// nearest divisor of a full turn to `angle_factor * 2 c / l`, and at
     /// least 16 steps make a turn (default: `1`).
     pub angle_factor: f64,
+    /// Midpoint directions of the lattice's moves: 16 (the 8 neighbours and
+    /// the knight moves; a straight line's length is overestimated by at
+    /// most 2.7 %) or 32 (also the moves by (3, 1) and (3, 2): at most
+    /// 0.7 %, twice the edges) (default: `32`).
+    pub directions: usize,
     /// Whether a node whose own configuration collides may stand for a free
     /// configuration in its cell (default: `true`).
     pub representatives: bool,
     /// Largest body displacement between two configurations an edge test
     /// accepts without testing between them (default: `0.5`).
     pub edge_tolerance: f64,
-    /// Largest number of lattice nodes (dense storage); a larger lattice
-    /// grows the cell until it fits (default: `30000000`).
+    /// Largest number of node slots a build may allocate; a larger lattice
+    /// grows the cell by 30 % and starts again (default: `12000000`).
     pub max_nodes: usize,
     /// The clearance grid.
     pub clearance: ClearanceParams,
@@ -87,13 +110,14 @@ impl Default for CtgParams {
     fn default() -> Self {
         CtgParams {
             cell: None,
-            cells_per_ladder: 20.0,
+            target_nodes: 250_000.0,
             min_cell: 2.0,
             max_cell: 10.0,
             angle_factor: 1.0,
+            directions: 32,
             representatives: true,
             edge_tolerance: 0.5,
-            max_nodes: 30_000_000,
+            max_nodes: 12_000_000,
             clearance: ClearanceParams::default(),
         }
     }
@@ -110,8 +134,14 @@ pub struct CtgStats {
     pub cell: f64,
     /// Angle steps per turn.
     pub angles: usize,
-    /// Lattice nodes (dense).
+    /// Lattice nodes of the bounding box (most never allocated).
     pub nodes: usize,
+    /// Node slots allocated (blocks of 128 nodes around the touched ones).
+    pub allocated: usize,
+    /// The free area `A` of the cell rule.
+    pub free_area: f64,
+    /// The share `f` of valid configurations of the cell rule.
+    pub valid_share: f64,
     /// Nodes whose validity was evaluated.
     pub touched: usize,
     /// Nodes reached from the goal.
@@ -160,14 +190,33 @@ pub struct CtgField {
     dtheta: f64,
     half: f64,
     speeds: [f64; 2],
+    /// The midpoint moves of the lattice.
+    xy: &'static [(i64, i64)],
+    /// Per angle step: half the ladder along its direction.
+    units: Vec<Vector>,
+    /// Blocks of `BX x BY x BA` nodes: the block grid's size and, per block
+    /// of it, the index of its storage (`NONE` if never allocated).
+    blocks: [usize; 3],
+    table: Vec<u32>,
+    /// Per allocated block: its place in the block grid.
+    block_at: Vec<[u16; 3]>,
+    /// Per node slot: the value (infinite if not reached).
     value: Vec<f32>,
-    /// Representative offsets in 1/254 of a cell and of an angle step.
+    /// Per node slot: the representative's offset in 1/254 of a cell and of
+    /// an angle step.
     rep: Vec<[i8; 3]>,
     grid: std::sync::Arc<ClearanceGrid>,
     stats: CtgStats,
 }
 
-/// The 16 midpoint moves.
+/// Block sides: 4 x 4 midpoint cells x 8 angle steps.
+const BX: usize = 4;
+const BY: usize = 4;
+const BA: usize = 8;
+const BLOCK: usize = BX * BY * BA;
+const NONE: u32 = u32::MAX;
+
+/// The 16 midpoint moves: the 8 neighbours and the 8 knight moves.
 const XY_MOVES: [(i64, i64); 16] = [
     (1, 0),
     (-1, 0),
@@ -185,6 +234,42 @@ const XY_MOVES: [(i64, i64); 16] = [
     (1, -2),
     (-1, 2),
     (-1, -2),
+];
+
+/// The 32 midpoint moves: the 16 and the moves by (3, 1) and (3, 2).
+const XY_MOVES_32: [(i64, i64); 32] = [
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+    (2, 1),
+    (2, -1),
+    (-2, 1),
+    (-2, -1),
+    (1, 2),
+    (1, -2),
+    (-1, 2),
+    (-1, -2),
+    (3, 1),
+    (3, -1),
+    (-3, 1),
+    (-3, -1),
+    (1, 3),
+    (1, -3),
+    (-1, 3),
+    (-1, -3),
+    (3, 2),
+    (3, -2),
+    (-3, 2),
+    (-3, -2),
+    (2, 3),
+    (2, -3),
+    (-2, 3),
+    (-2, -3),
 ];
 
 fn unit(theta: f64) -> Vector {
@@ -220,10 +305,8 @@ impl CtgField {
         }
         let grid = std::sync::Arc::new(ClearanceGrid::new(world, &region, &params.clearance));
         let clearance_ms = t0.elapsed().as_secs_f64() * 1e3;
-        let l = pair.ladder_length;
-        let mut cell = params.cell.unwrap_or(
-            (l / params.cells_per_ladder.max(1e-9)).clamp(params.min_cell, params.max_cell),
-        );
+        let rule = cell_rule(pair, &grid, goal, params);
+        let mut cell = params.cell.unwrap_or(rule.0);
         let mut field = CtgField::build(pair, &grid, goal, cell, params);
         for _ in 0..2 {
             match start {
@@ -234,6 +317,8 @@ impl CtgField {
                 _ => break,
             }
         }
+        field.stats.free_area = rule.1;
+        field.stats.valid_share = rule.2;
         field.stats.clearance_ms = clearance_ms;
         field.stats.build_ms = t0.elapsed().as_secs_f64() * 1e3;
         field
@@ -294,6 +379,24 @@ impl CtgField {
         cell: f64,
         params: &CtgParams,
     ) -> CtgField {
+        let mut cell = cell;
+        loop {
+            if let Some(f) = CtgField::try_build(pair, grid, goal, cell, params) {
+                return f;
+            }
+            cell *= 1.3;
+        }
+    }
+
+    /// One build at cell `cell`; `None` if it would allocate more than
+    /// [`CtgParams::max_nodes`] node slots.
+    fn try_build(
+        pair: &Pair,
+        grid: &std::sync::Arc<ClearanceGrid>,
+        goal: &PairState,
+        cell: f64,
+        params: &CtgParams,
+    ) -> Option<CtgField> {
         let l = pair.ladder_length;
         let half = l / 2.0;
         let r = pair.robots[0].radius.min(pair.robots[1].radius);
@@ -302,23 +405,18 @@ impl CtgField {
         let gab = goal.pos[1] - goal.pos[0];
         let theta0 = gab.y.atan2(gab.x).rem_euclid(std::f64::consts::TAU);
         let (lo, hi) = grid.extent();
-        let mut cell = cell;
-        let (mut nx, mut ny, mut na, mut origin);
-        loop {
-            let target = (params.angle_factor * 2.0 * cell / l).max(1e-6);
-            na = ((std::f64::consts::TAU / target).round() as usize).max(16);
-            let kx = ((gm.x - lo.x) / cell).ceil().max(0.0);
-            let ky = ((gm.y - lo.y) / cell).ceil().max(0.0);
-            origin = Point::new(gm.x - kx * cell, gm.y - ky * cell);
-            nx = ((hi.x - origin.x) / cell).ceil().max(0.0) as usize + 1;
-            ny = ((hi.y - origin.y) / cell).ceil().max(0.0) as usize + 1;
-            if nx * ny * na <= params.max_nodes.max(1000) {
-                break;
-            }
-            cell *= 1.1;
+        let target = (params.angle_factor * 2.0 * cell / l).max(1e-6);
+        let na = ((std::f64::consts::TAU / target).round() as usize).clamp(16, 1 << 15);
+        let kx = ((gm.x - lo.x) / cell).ceil().max(0.0);
+        let ky = ((gm.y - lo.y) / cell).ceil().max(0.0);
+        let origin = Point::new(gm.x - kx * cell, gm.y - ky * cell);
+        let nx = ((hi.x - origin.x) / cell).ceil().max(0.0) as usize + 1;
+        let ny = ((hi.y - origin.y) / cell).ceil().max(0.0) as usize + 1;
+        if nx > (u16::MAX as usize) * BX || ny > (u16::MAX as usize) * BY {
+            return None;
         }
         let dtheta = std::f64::consts::TAU / na as f64;
-        let n = nx * ny * na;
+        let blocks = [nx.div_ceil(BX), ny.div_ceil(BY), na.div_ceil(BA)];
         let mut field = CtgField {
             origin,
             cell,
@@ -329,32 +427,71 @@ impl CtgField {
             dtheta,
             half,
             speeds,
-            value: vec![f32::INFINITY; n],
-            rep: vec![[0; 3]; n],
+            xy: if params.directions >= 32 {
+                &XY_MOVES_32
+            } else {
+                &XY_MOVES
+            },
+            units: (0..na)
+                .map(|ia| unit(theta0 + ia as f64 * dtheta) * half)
+                .collect(),
+            blocks,
+            table: vec![NONE; blocks[0] * blocks[1] * blocks[2]],
+            block_at: Vec::new(),
+            value: Vec::new(),
+            rep: Vec::new(),
             grid: grid.clone(),
             stats: CtgStats {
                 cell,
                 angles: na,
-                nodes: n,
+                nodes: nx * ny * na,
                 ..CtgStats::default()
             },
         };
         let mut b = Builder::new(&mut field, r, params);
-        b.run(gm, theta0);
-        field
+        if !b.run(gm, theta0) {
+            return None;
+        }
+        field.stats.allocated = field.value.len();
+        Some(field)
     }
 
-    /// The lattice coordinates of a node index.
+    /// The index of the block of node `(ix, iy, ia)` in the block grid.
+    #[inline]
+    fn block_key(&self, ix: usize, iy: usize, ia: usize) -> usize {
+        ((iy / BY) * self.blocks[0] + ix / BX) * self.blocks[2] + ia / BA
+    }
+
+    /// The slot of node `(ix, iy, ia)` within its block.
+    #[inline]
+    fn offset(ix: usize, iy: usize, ia: usize) -> usize {
+        ((iy % BY) * BX + ix % BX) * BA + ia % BA
+    }
+
+    /// The storage slot of node `(ix, iy, ia)`, if its block is allocated.
+    #[inline]
+    fn slot(&self, ix: usize, iy: usize, ia: usize) -> Option<usize> {
+        let b = self.table[self.block_key(ix, iy, ia)];
+        (b != NONE).then(|| b as usize * BLOCK + Self::offset(ix, iy, ia))
+    }
+
+    /// The value of node `(ix, iy, ia)` (infinite if never reached).
+    #[inline]
+    fn node_value(&self, ix: usize, iy: usize, ia: usize) -> f32 {
+        self.slot(ix, iy, ia)
+            .map_or(f32::INFINITY, |i| self.value[i])
+    }
+
+    /// The lattice coordinates of a slot.
     #[inline]
     fn coords(&self, i: usize) -> (usize, usize, usize) {
-        let ia = i % self.na;
-        let rest = i / self.na;
-        (rest % self.nx, rest / self.nx, ia)
-    }
-
-    #[inline]
-    fn index(&self, ix: usize, iy: usize, ia: usize) -> usize {
-        (iy * self.nx + ix) * self.na + ia
+        let [kx, ky, ka] = self.block_at[i / BLOCK];
+        let o = i % BLOCK;
+        (
+            usize::from(kx) * BX + (o / BA) % BX,
+            usize::from(ky) * BY + o / (BA * BX),
+            usize::from(ka) * BA + o % BA,
+        )
     }
 
     /// The configuration of node `(ix, iy, ia)` without its representative offset.
@@ -369,7 +506,7 @@ impl CtgField {
         }
     }
 
-    /// The configuration node `i` stands for (its representative, if any).
+    /// The configuration slot `i` stands for (its representative, if any).
     #[inline]
     fn conf(&self, i: usize) -> Conf {
         let (ix, iy, ia) = self.coords(i);
@@ -387,11 +524,35 @@ impl CtgField {
     /// their chords at their speed limits.
     #[inline]
     fn time(&self, a: &Conf, b: &Conf) -> f64 {
-        let (ua, ub) = (unit(a.theta) * self.half, unit(b.theta) * self.half);
-        let dm = b.m - a.m;
+        self.time_u(
+            a.m,
+            unit(a.theta) * self.half,
+            b.m,
+            unit(b.theta) * self.half,
+        )
+    }
+
+    /// [`Self::time`] from midpoints and half-ladder vectors.
+    #[inline]
+    fn time_u(&self, am: Point, ua: Vector, bm: Point, ub: Vector) -> f64 {
+        let dm = bm - am;
         let da = dm - (ub - ua);
         let db = dm + (ub - ua);
         (da.norm() / self.speeds[0]).max(db.norm() / self.speeds[1])
+    }
+
+    /// The midpoint and half-ladder vector of the configuration slot `i`
+    /// stands for (the angle table for a node without representative).
+    #[inline]
+    fn conf_u(&self, i: usize) -> (Point, Vector) {
+        if self.rep[i] == [0; 3] {
+            let (ix, iy, ia) = self.coords(i);
+            let q = self.node_conf(ix, iy, ia);
+            (q.m, self.units[ia])
+        } else {
+            let q = self.conf(i);
+            (q.m, unit(q.theta) * self.half)
+        }
     }
 
     /// The field at midpoint `m` and direction `theta` (see the module docs).
@@ -410,7 +571,7 @@ impl CtgField {
             let ix = (x0 + dx).min(self.nx - 1);
             let iy = (y0 + dy).min(self.ny - 1);
             let ia = (a0 + da) % self.na;
-            let v = self.value[self.index(ix, iy, ia)];
+            let v = self.node_value(ix, iy, ia);
             if !v.is_finite() {
                 all = false;
                 break;
@@ -434,6 +595,7 @@ impl CtgField {
     /// The least `value + time to it` over the nodes `x0 + lo ..= x0 + hi` (and so on).
     fn best_of(&self, q: &Conf, x0: i64, y0: i64, a0: i64, lo: i64, hi: i64) -> f64 {
         let mut best = f64::INFINITY;
+        let uq = unit(q.theta) * self.half;
         for dy in lo..=hi {
             let iy = y0 + dy;
             if iy < 0 || iy >= self.ny as i64 {
@@ -446,10 +608,13 @@ impl CtgField {
                 }
                 for da in lo..=hi {
                     let ia = (a0 + da).rem_euclid(self.na as i64) as usize;
-                    let i = self.index(ix as usize, iy as usize, ia);
+                    let Some(i) = self.slot(ix as usize, iy as usize, ia) else {
+                        continue;
+                    };
                     let v = self.value[i];
                     if v.is_finite() {
-                        best = best.min(f64::from(v) + self.time(q, &self.conf(i)));
+                        let (m, u) = self.conf_u(i);
+                        best = best.min(f64::from(v) + self.time_u(q.m, uq, m, u));
                     }
                 }
             }
@@ -490,7 +655,7 @@ impl CtgField {
             .round()
             .rem_euclid(self.na as f64) as usize
             % self.na;
-        let i = self.index(fx as usize, fy as usize, fa);
+        let i = self.slot(fx as usize, fy as usize, fa)?;
         let v = self.value[i];
         if !v.is_finite() {
             return None;
@@ -498,13 +663,15 @@ impl CtgField {
         let here = self.conf(i);
         let (ix, iy, ia) = (fx as i64, fy as i64, fa as i64);
         let mut best: Option<(f64, usize)> = None;
-        for (dx, dy, da) in moves() {
+        for (dx, dy, da) in moves(self.xy) {
             let (jx, jy) = (ix + dx, iy + dy);
             if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
                 continue;
             }
             let ja = (ia + da).rem_euclid(self.na as i64) as usize;
-            let j = self.index(jx as usize, jy as usize, ja);
+            let Some(j) = self.slot(jx as usize, jy as usize, ja) else {
+                continue;
+            };
             let vj = self.value[j];
             if vj.is_finite() && vj < v {
                 let c = f64::from(vj) + self.time(&here, &self.conf(j));
@@ -518,6 +685,123 @@ impl CtgField {
             let u = unit(q.theta) * self.half;
             (f64::from(v), PairState::new(q.m - u, q.m + u))
         })
+    }
+
+    /// The field's lattice path from near `s`: the reached node among the
+    /// 8 (else the 64) around `s` whose value plus the time to reach it is
+    /// least, then the chain of best neighbours, at most `nodes` long
+    /// (shorter at the goal), as configurations (robot centres); empty if no
+    /// node near `s` is reached.
+    ///
+    /// ```
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// let inst = ladder::search::scenarios::fig8();
+    /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
+    /// let path = f.path_from(&inst.start, 5);
+    /// assert_eq!(path.len(), 5);
+    /// let h: Vec<f64> = path.iter().map(|s| f.estimate(s)).collect();
+    /// assert!(h.windows(2).all(|w| w[1] < w[0]));
+    /// ```
+    pub fn path_from(&self, s: &PairState, nodes: usize) -> Vec<PairState> {
+        let m = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        let q = Conf {
+            m,
+            theta: ab.y.atan2(ab.x),
+        };
+        let fx = ((m.x - self.origin.x) / self.cell).clamp(0.0, (self.nx - 1) as f64);
+        let fy = ((m.y - self.origin.y) / self.cell).clamp(0.0, (self.ny - 1) as f64);
+        let fa = (angle_diff(self.theta0, q.theta) / self.dtheta).rem_euclid(self.na as f64);
+        let (x0, y0, a0) = (fx.floor() as i64, fy.floor() as i64, fa.floor() as i64);
+        let mut start = None;
+        for (lo, hi) in [(0, 1), (-1, 2)] {
+            let mut best = (f64::INFINITY, 0usize);
+            for dy in lo..=hi {
+                for dx in lo..=hi {
+                    for da in lo..=hi {
+                        let (ix, iy) = (x0 + dx, y0 + dy);
+                        if ix < 0 || iy < 0 || ix >= self.nx as i64 || iy >= self.ny as i64 {
+                            continue;
+                        }
+                        let ia = (a0 + da).rem_euclid(self.na as i64) as usize;
+                        let Some(i) = self.slot(ix as usize, iy as usize, ia) else {
+                            continue;
+                        };
+                        let v = self.value[i];
+                        if v.is_finite() {
+                            let c = f64::from(v) + self.time(&q, &self.conf(i));
+                            if c < best.0 {
+                                best = (c, i);
+                            }
+                        }
+                    }
+                }
+            }
+            if best.0.is_finite() {
+                start = Some(best.1);
+                break;
+            }
+        }
+        let Some(mut i) = start else {
+            return Vec::new();
+        };
+        let rigid = |i: usize| {
+            let q = self.conf(i);
+            let u = unit(q.theta) * self.half;
+            PairState::new(q.m - u, q.m + u)
+        };
+        let mut out = vec![rigid(i)];
+        while out.len() < nodes {
+            let (ix, iy, ia) = self.coords(i);
+            let here = self.conf(i);
+            let v = self.value[i];
+            let mut best: Option<(f64, usize)> = None;
+            for (dx, dy, da) in moves(self.xy) {
+                let (jx, jy) = (ix as i64 + dx, iy as i64 + dy);
+                if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
+                    continue;
+                }
+                let ja = (ia as i64 + da).rem_euclid(self.na as i64) as usize;
+                let Some(j) = self.slot(jx as usize, jy as usize, ja) else {
+                    continue;
+                };
+                let vj = self.value[j];
+                if vj.is_finite() && vj < v {
+                    let c = f64::from(vj) + self.time(&here, &self.conf(j));
+                    if best.is_none_or(|(b, _)| c < b) {
+                        best = Some((c, j));
+                    }
+                }
+            }
+            let Some((_, j)) = best else {
+                break;
+            };
+            i = j;
+            out.push(rigid(i));
+        }
+        out
+    }
+
+    /// Every node reached from the goal: its value and the configuration it
+    /// stands for (its representative, if any) as robot centres.
+    ///
+    /// ```
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// let inst = ladder::search::scenarios::fig8();
+    /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
+    /// let (v, s) = f.reached().min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
+    /// assert!(v < 1e-6 && (s.pos[0] - inst.goal.pos[0]).norm() < 1e-6);
+    /// ```
+    pub fn reached(&self) -> impl Iterator<Item = (f64, PairState)> + '_ {
+        self.value
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.is_finite())
+            .map(|(i, v)| {
+                let q = self.conf(i);
+                let u = unit(q.theta) * self.half;
+                (f64::from(*v), PairState::new(q.m - u, q.m + u))
+            })
     }
 
     /// Whether the rigid configuration with centres `a`, `b` (distance l) is
@@ -595,10 +879,10 @@ impl CtgField {
     }
 }
 
-/// All 50 lattice moves `(dx, dy, dangle)`.
-fn moves() -> impl Iterator<Item = (i64, i64, i64)> {
-    XY_MOVES
-        .iter()
+/// All lattice moves `(dx, dy, dangle)` over the midpoint moves `xy`: each
+/// combined with an angle step of -1, 0 or +1, and the two pure rotations.
+fn moves(xy: &'static [(i64, i64)]) -> impl Iterator<Item = (i64, i64, i64)> {
+    xy.iter()
         .flat_map(|&(dx, dy)| [-1i64, 0, 1].map(move |da| (dx, dy, da)))
         .chain([(0, 0, 1), (0, 0, -1)])
 }
@@ -662,18 +946,56 @@ impl RadixHeap {
     }
 }
 
+/// The rule for the cell (see [`CtgParams`]): the cell, the free area `A`
+/// and the valid share `f`.
+fn cell_rule(
+    pair: &Pair,
+    grid: &ClearanceGrid,
+    goal: &PairState,
+    params: &CtgParams,
+) -> (f64, f64, f64) {
+    use rand::{RngExt, SeedableRng};
+    let l = pair.ladder_length;
+    let r = pair.robots[0].radius.min(pair.robots[1].radius);
+    let gm = nalgebra::center(&goal.pos[0], &goal.pos[1]);
+    let free = grid.reachable(gm, 0.0);
+    let h = grid.resolution();
+    let area = free.len() as f64 * h * h;
+    if free.is_empty() {
+        return (params.max_cell, 0.0, 0.0);
+    }
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x6c61_6464_6572);
+    const SAMPLES: usize = 2000;
+    let mut valid = 0usize;
+    for _ in 0..SAMPLES {
+        let m = grid.sample(free[rng.random_range(0..free.len())]);
+        let u = unit(rng.random_range(0.0..std::f64::consts::TAU)) * (l / 2.0);
+        if ladder_slack(grid, m - u, m + u, r, 1.0) > 0.0 {
+            valid += 1;
+        }
+    }
+    // At least one valid configuration in a hundred: a sampling that finds
+    // (almost) none would otherwise ask for a needlessly fine cell.
+    let share = (valid as f64 / SAMPLES as f64).max(0.01);
+    let c = (area * std::f64::consts::PI * l * share / params.target_nodes.max(1.0)).cbrt()
+        / params.angle_factor.max(1e-9).cbrt();
+    (c.clamp(params.min_cell, params.max_cell), area, share)
+}
+
 /// The state of one build.
 struct Builder<'a> {
     f: &'a mut CtgField,
     r: f64,
+    /// Per node slot.
     flags: Vec<u8>,
     slack: Vec<f32>,
+    parent: Vec<u8>,
+    max_slots: usize,
     cap: f64,
     tolerance: f64,
     reps: bool,
     /// Per move: (dx, dy, da, largest body displacement).
     moves: Vec<(i64, i64, i64, f64)>,
-    /// Per move: the offset of the neighbour's index when it does not wrap.
     /// Per move and angle bin: the time of the node-to-node edge.
     cost: Vec<f32>,
     /// Per angle bin: half the ladder along its direction.
@@ -681,10 +1003,15 @@ struct Builder<'a> {
     evals: std::cell::Cell<usize>,
 }
 
+/// The most slack evaluations a representative search makes.
+const REP_EVALS: usize = 12;
+
+/// The parent move of a seed (and of nodes not yet reached).
+const SEED: u8 = u8::MAX;
+
 impl<'a> Builder<'a> {
     fn new(f: &'a mut CtgField, r: f64, params: &CtgParams) -> Builder<'a> {
-        let n = f.value.len();
-        let moves: Vec<(i64, i64, i64, f64)> = moves()
+        let moves: Vec<(i64, i64, i64, f64)> = moves(f.xy)
             .map(|(dx, dy, da)| {
                 let dm = ((dx * dx + dy * dy) as f64).sqrt() * f.cell;
                 (dx, dy, da, dm + f.half * f.dtheta * da.abs() as f64)
@@ -703,8 +1030,10 @@ impl<'a> Builder<'a> {
         }
         Builder {
             r,
-            flags: vec![0; n],
-            slack: vec![0.0; n],
+            flags: Vec::new(),
+            slack: Vec::new(),
+            parent: Vec::new(),
+            max_slots: params.max_nodes,
             cap: dmax,
             tolerance: params.edge_tolerance,
             reps: params.representatives,
@@ -718,6 +1047,27 @@ impl<'a> Builder<'a> {
         }
     }
 
+    /// The slot of node `(ix, iy, ia)`, allocating its block if need be.
+    #[inline]
+    fn slot_alloc(&mut self, ix: usize, iy: usize, ia: usize) -> usize {
+        let key = self.f.block_key(ix, iy, ia);
+        let mut b = self.f.table[key];
+        if b == NONE {
+            b = self.f.block_at.len() as u32;
+            self.f.table[key] = b;
+            self.f
+                .block_at
+                .push([(ix / BX) as u16, (iy / BY) as u16, (ia / BA) as u16]);
+            let n = self.f.value.len() + BLOCK;
+            self.f.value.resize(n, f32::INFINITY);
+            self.f.rep.resize(n, [0; 3]);
+            self.flags.resize(n, 0);
+            self.slack.resize(n, 0.0);
+            self.parent.resize(n, SEED);
+        }
+        b as usize * BLOCK + CtgField::offset(ix, iy, ia)
+    }
+
     fn slack_of(&self, q: &Conf) -> f64 {
         self.slack_with(q.m, unit(q.theta) * self.f.half)
     }
@@ -729,7 +1079,7 @@ impl<'a> Builder<'a> {
         ladder_slack(&self.f.grid, m - u, m + u, self.r, self.cap)
     }
 
-    /// Evaluates node `i` (validity, slack, representative) once.
+    /// Evaluates the node in slot `i` (validity, slack, representative) once.
     #[inline]
     fn touch(&mut self, i: usize) -> bool {
         let fl = self.flags[i];
@@ -768,7 +1118,7 @@ impl<'a> Builder<'a> {
     /// Compass search for a configuration of larger slack in the cell of
     /// `q` (whose slack is `s0 <= 0`): steps of a quarter cell (and a
     /// quarter angle step) along each axis, halved when no step improves,
-    /// at most 24 evaluations, stopping at a slack of a quarter cell.
+    /// at most [`REP_EVALS`] evaluations, stopping at a slack of a quarter cell.
     fn representative(&self, q: &Conf, s0: f64) -> Option<([i8; 3], f64)> {
         // Offsets in units of (cell, cell, dtheta), within [-0.5, 0.5].
         let mut best = [0.0f64; 3];
@@ -784,7 +1134,7 @@ impl<'a> Builder<'a> {
             let mut improved = false;
             for axis in 0..3 {
                 for sign in [1.0, -1.0] {
-                    if evals >= 24 {
+                    if evals >= REP_EVALS {
                         break 'search;
                     }
                     let mut o = best;
@@ -841,9 +1191,10 @@ impl<'a> Builder<'a> {
             && self.motion_free(&mid, sm, b, sb, dmax / 2.0, depth - 1)
     }
 
-    /// The neighbour of node `i` by move `k`, if inside the lattice.
+    /// The neighbour of slot `i` by move `k`, if inside the lattice
+    /// (allocating its block).
     #[inline]
-    fn neighbour(&self, i: usize, k: usize) -> Option<usize> {
+    fn neighbour(&mut self, i: usize, k: usize) -> Option<usize> {
         let (ix, iy, ia) = self.f.coords(i);
         let (dx, dy, da, _) = self.moves[k];
         let (jx, jy) = (ix as i64 + dx, iy as i64 + dy);
@@ -851,20 +1202,22 @@ impl<'a> Builder<'a> {
             return None;
         }
         let ja = (ia as i64 + da).rem_euclid(self.f.na as i64) as usize;
-        Some(self.f.index(jx as usize, jy as usize, ja))
+        Some(self.slot_alloc(jx as usize, jy as usize, ja))
     }
 
-    /// The time of the edge from node `i` (angle bin `ia`) by move `k` to node `j`.
+    /// The time of the edge from slot `i` (angle bin `ia`) by move `k` to slot `j`.
     #[inline]
     fn edge_cost(&self, i: usize, ia: usize, k: usize, j: usize) -> f32 {
         if (self.flags[i] | self.flags[j]) & REP == 0 {
             self.cost[k * self.f.na + ia]
         } else {
-            self.f.time(&self.f.conf(i), &self.f.conf(j)) as f32
+            let (mi, ui) = self.f.conf_u(i);
+            let (mj, uj) = self.f.conf_u(j);
+            self.f.time_u(mi, ui, mj, uj) as f32
         }
     }
 
-    /// Whether the edge between valid nodes `i` and `j` (move `k` from `i`) is free.
+    /// Whether the edge between valid slots `i` and `j` (move `k` from `i`) is free.
     fn edge_free(&mut self, i: usize, k: usize, j: usize) -> bool {
         let (si, sj) = (f64::from(self.slack[i]), f64::from(self.slack[j]));
         let plain = (self.flags[i] | self.flags[j]) & REP == 0;
@@ -885,22 +1238,19 @@ impl<'a> Builder<'a> {
     /// Dijkstra from the goal with lazy edge tests: a node's best edge is
     /// tested when the node is about to be settled; if it is blocked, the
     /// next best edge from a settled neighbour is tried, and so on (each
-    /// edge is tested at most once).
-    fn run(&mut self, gm: Point, theta0: f64) {
-        const SEED: u8 = u8::MAX;
-        let n = self.f.value.len();
+    /// edge is tested at most once). `false` if the build would allocate
+    /// more than the allowed slots.
+    fn run(&mut self, gm: Point, theta0: f64) -> bool {
         let gx = (((gm.x - self.f.origin.x) / self.f.cell).round() as usize).min(self.f.nx - 1);
         let gy = (((gm.y - self.f.origin.y) / self.f.cell).round() as usize).min(self.f.ny - 1);
-        let goal = self.f.index(gx, gy, 0);
+        let goal = self.slot_alloc(gx, gy, 0);
         let goal_conf = Conf {
             m: gm,
             theta: theta0,
         };
         let mut heap = RadixHeap::new();
-        // The move each node's tentative value came by (from the settled
-        // parent), and the moves known to be blocked (rare: a map).
-        let mut parent = vec![SEED; n];
-        let mut blocked: std::collections::HashMap<usize, u64> = Default::default();
+        // The moves known to be blocked, per slot (rare: a map).
+        let mut blocked: std::collections::HashMap<usize, u128> = Default::default();
         let mut seeds = Vec::new();
         if self.touch(goal) {
             seeds.push(goal);
@@ -939,16 +1289,11 @@ impl<'a> Builder<'a> {
             })
             .collect();
         let (nx, ny, na) = (self.f.nx as i64, self.f.ny as i64, self.f.na as i64);
-        let delta: Vec<i64> = self
-            .moves
-            .iter()
-            .map(|&(dx, dy, da, _)| (dy * nx + dx) * na + da)
-            .collect();
         while let Some((v, j)) = heap.pop() {
             if self.flags[j] & DONE != 0 || v > self.f.value[j] {
                 continue;
             }
-            let pk = parent[j];
+            let pk = self.parent[j];
             if pk != SEED {
                 // The edge from the parent i by move pk reached j.
                 let k = usize::from(pk);
@@ -957,27 +1302,28 @@ impl<'a> Builder<'a> {
                     .expect("the parent is a neighbour");
                 if !self.edge_free(i, k, j) {
                     let mask = blocked.entry(j).or_insert(0);
-                    *mask |= 1u64 << k;
+                    *mask |= 1u128 << k;
                     let mask = *mask;
                     // The best other edge from a settled neighbour.
                     let mut best = (f32::INFINITY, SEED);
                     for (r, &kk) in reverse.iter().enumerate() {
-                        if mask & (1u64 << kk) != 0 {
+                        if mask & (1u128 << kk) != 0 {
                             continue;
                         }
-                        let Some(i2) = self
-                            .neighbour(j, r)
-                            .filter(|&i2| self.flags[i2] & DONE != 0)
-                        else {
+                        let Some(i2) = self.neighbour(j, r) else {
                             continue;
                         };
-                        let c = self.f.value[i2] + self.edge_cost(i2, i2 % self.f.na, kk, j);
+                        if self.flags[i2] & DONE == 0 {
+                            continue;
+                        }
+                        let ia2 = self.f.coords(i2).2;
+                        let c = self.f.value[i2] + self.edge_cost(i2, ia2, kk, j);
                         if c < best.0 {
                             best = (c, kk as u8);
                         }
                     }
                     self.f.value[j] = best.0;
-                    parent[j] = best.1;
+                    self.parent[j] = best.1;
                     if best.0.is_finite() {
                         heap.push(best.0, j);
                     }
@@ -991,37 +1337,31 @@ impl<'a> Builder<'a> {
             }
             let (ix, iy, ia) = self.f.coords(j);
             let (ix, iy, ia) = (ix as i64, iy as i64, ia as i64);
-            let interior = ix >= 2 && iy >= 2 && ix < nx - 2 && iy < ny - 2;
-            for (k, &dk) in delta.iter().enumerate() {
+            for k in 0..nm {
                 let (dx, dy, da, _) = self.moves[k];
-                let t = if interior {
-                    // Neighbours inside the lattice: an index offset, the
-                    // angle wrapping at the ends of a turn.
-                    let wrap = if ia + da < 0 {
-                        na
-                    } else if ia + da >= na {
-                        -na
-                    } else {
-                        0
-                    };
-                    (j as i64 + dk + wrap) as usize
-                } else {
-                    let (tx, ty) = (ix + dx, iy + dy);
-                    if tx < 0 || ty < 0 || tx >= nx || ty >= ny {
-                        continue;
-                    }
-                    let ta = (ia + da).rem_euclid(na);
-                    ((ty * nx + tx) * na + ta) as usize
-                };
+                let (tx, ty) = (ix + dx, iy + dy);
+                if tx < 0 || ty < 0 || tx >= nx || ty >= ny {
+                    continue;
+                }
+                let mut ta = ia + da;
+                if ta < 0 {
+                    ta += na;
+                } else if ta >= na {
+                    ta -= na;
+                }
+                let t = self.slot_alloc(tx as usize, ty as usize, ta as usize);
                 if self.flags[t] & DONE != 0 || !self.touch(t) {
                     continue;
                 }
                 let nv = v + self.edge_cost(j, ia as usize, k, t);
                 if nv < self.f.value[t] {
                     self.f.value[t] = nv;
-                    parent[t] = k as u8;
+                    self.parent[t] = k as u8;
                     heap.push(nv, t);
                 }
+            }
+            if self.f.value.len() > self.max_slots {
+                return false;
             }
         }
         // Values of nodes never settled stay infinite.
@@ -1033,5 +1373,6 @@ impl<'a> Builder<'a> {
         self.f.stats.reached = reached;
         self.f.stats.representatives = reps;
         self.f.stats.slack_evals = self.evals.get();
+        true
     }
 }

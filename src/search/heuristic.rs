@@ -564,6 +564,19 @@ pub struct HeuristicParams {
     /// The configuration-space cost-to-go, when used.
     #[serde(default)]
     pub field: super::ctg::CtgParams,
+    /// With the field: the weight of the robots' distance error,
+    /// `|D - D_goal| / (2 min(v_A, v_B))`, added to the field, which sees
+    /// only the midpoint and the direction. A robot that runs ahead by `d`
+    /// moves the midpoint by `d / 2`, which the field credits; the slower
+    /// robot has to make it up, so the credit is withdrawn here. Without it
+    /// the descent velocities stretch the ladder to the offset limit and
+    /// the pair stalls when it must contract (default: `1`).
+    #[serde(default = "one")]
+    pub stretch_weight: f64,
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 impl Default for HeuristicParams {
@@ -575,6 +588,7 @@ impl Default for HeuristicParams {
             field_cell: 5.0,
             lattice: LatticeParams::default(),
             field: super::ctg::CtgParams::default(),
+            stretch_weight: 1.0,
         }
     }
 }
@@ -596,6 +610,13 @@ pub struct PairHeuristic {
     /// With a field: the field value below which [`PairBound`] is also
     /// consulted ([`FIELD_NEAR`] cells' time at the slower speed).
     pub field_near: f64,
+    /// With a field: the weight of the robots' distance error
+    /// `|D - D_goal| / (2 min(v_A, v_B))` added to the field.
+    pub stretch_weight: f64,
+    /// The robots' distance at the goal.
+    pub goal_distance: f64,
+    /// `2 min(v_A, v_B)`.
+    pub speed_sum: f64,
 }
 
 /// With a field, [`PairBound`] is consulted where the field is below this
@@ -658,6 +679,9 @@ impl PairHeuristic {
             lattice,
             field,
             field_near,
+            stretch_weight: params.stretch_weight,
+            goal_distance: goal.distance(),
+            speed_sum: 2.0 * vmin,
             tie_break: params.tie_break,
             rotation_gain: params.rotation_gain,
         }
@@ -671,7 +695,9 @@ impl planners::Heuristic<PairState> for PairHeuristic {
             // the admissible bound wherever interpolation is not what
             // decides: the bound (and its tie-break) is consulted only
             // within `FIELD_NEAR` cells' time of the goal.
-            let h = f.estimate(s);
+            let d = (s.pos[1] - s.pos[0]).norm();
+            let h = f.estimate(s)
+                + self.stretch_weight * (d - self.goal_distance).abs() / self.speed_sum;
             if h > self.field_near {
                 return h;
             }

@@ -12,6 +12,7 @@ pub mod heuristic;
 pub mod model;
 pub mod policy;
 pub mod scenarios;
+pub mod stall;
 
 pub use heuristic::{
     HeuristicKind, HeuristicParams, Lattice, LatticeParams, PairBound, PairHeuristic,

@@ -326,7 +326,20 @@ impl Domain for LadderModel {
                 Some(c) => {
                     next.offset(self.pair.ladder_length) <= limit
                         && (c.certifies(s, &next, self.pair.ladder_length)
-                            || self.world.check_step(&self.pair, s, &next).is_none())
+                            || self
+                                .clearance
+                                .as_ref()
+                                .and_then(|g| {
+                                    g.geometry().step_free(
+                                        &self.pair,
+                                        s,
+                                        &next,
+                                        self.world.check.substeps,
+                                    )
+                                })
+                                .unwrap_or_else(|| {
+                                    self.world.check_step(&self.pair, s, &next).is_none()
+                                }))
                 }
                 None => self.valid(s, &next),
             };

@@ -99,6 +99,10 @@ pub struct SearchConfig {
     /// Whether a distributed robot revises its belief of the partner's
     /// maximum speed from what it observes (default: `true`; see [`SearchPolicy`]).
     pub adapt_partner_speed: bool,
+    /// Stall detection and escape, for robots with a cost-to-go field
+    /// ([`super::stall`]).
+    #[serde(default)]
+    pub stall: super::stall::StallParams,
 }
 
 impl Default for SearchConfig {
@@ -110,6 +114,7 @@ impl Default for SearchConfig {
             model: ModelParams::default(),
             heuristic: HeuristicParams::default(),
             adapt_partner_speed: true,
+            stall: super::stall::StallParams::default(),
         }
     }
 }
@@ -215,6 +220,28 @@ fn plan(
     }
 }
 
+/// The escape step from a stall (see [`super::stall`]): towards the
+/// farthest configuration of the field's lattice path within the lookahead
+/// that the model accepts as a valid successor.
+fn escape_action(
+    mind: &Mind,
+    field: &super::ctg::CtgField,
+    s: &PairState,
+    params: &super::stall::StallParams,
+) -> Option<PairAction> {
+    let path = field.path_from(s, params.lookahead + 1);
+    let speeds = [
+        mind.model.pair.robots[0].max_speed,
+        mind.model.pair.robots[1].max_speed,
+    ];
+    path.iter().rev().find_map(|target| {
+        let a: PairAction =
+            [0, 1].map(|i| crate::policy::clamp_length(target.pos[i] - s.pos[i], speeds[i]));
+        let next = mind.model.apply(s, &a);
+        (next != *s && mind.model.valid(s, &next)).then_some(a)
+    })
+}
+
 /// The best successor (lowest `cost + h`) in which robot `me` moves.
 fn own_move(mind: &Mind, s: &PairState, me: usize) -> Option<PairAction> {
     use planners::{Domain, Heuristic};
@@ -283,13 +310,16 @@ pub struct SearchPolicy {
     preparation_ms: f64,
     /// The pair action this robot planned at its last step.
     last_plan: Option<PairAction>,
+    /// Stall detection on the field's values.
+    detector: super::stall::StallDetector,
+    /// Steps taken on an escape from a stall.
+    escape_steps: u32,
 }
 
 impl SearchPolicy {
     /// A search robot that believes its partner's maximum speed is `partner_speed`.
     pub fn new(config: SearchConfig, partner_speed: f64) -> SearchPolicy {
         SearchPolicy {
-            config,
             partner_speed,
             mind: None,
             stats: PlanningStats::default(),
@@ -300,7 +330,20 @@ impl SearchPolicy {
             stall_breaks: 0,
             preparation_ms: 0.0,
             last_plan: None,
+            detector: super::stall::StallDetector::new(config.stall),
+            escape_steps: 0,
+            config,
         }
+    }
+
+    /// How many stalls this robot detected (see [`super::stall`]).
+    pub fn stalls(&self) -> u32 {
+        self.detector.stalls()
+    }
+
+    /// How many steps this robot took on escapes from stalls.
+    pub fn escape_steps(&self) -> u32 {
+        self.escape_steps
     }
 
     /// Wall time this robot spent preparing (building its heuristic, the
@@ -356,6 +399,7 @@ impl SearchPolicy {
         if belief != self.partner_speed {
             self.partner_speed = belief;
             self.mind = None;
+            self.detector.forget();
             self.revisions += 1;
         }
     }
@@ -402,6 +446,18 @@ impl Policy for SearchPolicy {
             m
         });
         let mut action = plan(mind, config, &s, &mut self.stats);
+        if let Some(field) = &mind.heuristic.field {
+            self.detector.observe(field.estimate(&s));
+            let escape = self
+                .detector
+                .escaping()
+                .then(|| escape_action(mind, field, &s, &config.stall))
+                .flatten();
+            if let Some(a) = escape {
+                action = Some(a);
+                self.escape_steps += 1;
+            }
+        }
         self.last_plan = action;
         let me_i = obs.side.index();
         let stalled = self.last_state == Some(s);

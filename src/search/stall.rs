@@ -1,0 +1,139 @@
+//! Stalls of a search robot and the escape from them.
+//!
+//! **Stalled**, precisely: the robot keeps the values of the cost-to-go
+//! field ([`super::ctg::CtgField`]) at the states it observed; the pair is
+//! stalled at time `t` when the field fell by less than
+//! [`StallParams::progress`] units of time per step over the last
+//! [`StallParams::window`] steps (one unit per step is full progress). A
+//! window, not a single step: a fast robot that runs ahead and waits makes
+//! lumpy progress without losing time.
+//!
+//! **Escape**: a stalled robot follows the field's own lattice path for
+//! [`StallParams::escape_steps`] steps: from the lattice node near the
+//! observed state that is best by its value plus the time to reach it, the
+//! chain of best neighbours ([`super::ctg::CtgField::path_from`]), whose
+//! configurations are free and whose edges are free motions; each robot
+//! heads at full speed for its position in the farthest configuration of the
+//! chain it can reach in one step (within [`StallParams::lookahead`] nodes)
+//! that the robot's model accepts as a valid successor, else the nearest
+//! one. Both robots of a pair with identical observations and beliefs
+//! detect the same stall and compute the same escape, so the pair moves as
+//! one. If no configuration of the chain is a valid successor, the planner's
+//! action stands.
+
+use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
+
+/// Parameters of stall detection and escape.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StallParams {
+    /// Whether a stalled robot escapes along the lattice path (default: `true`).
+    pub escape: bool,
+    /// Steps over which progress is measured (default: `8`).
+    pub window: usize,
+    /// Least progress of the field per step, units of time, below which the
+    /// pair is stalled (default: `0.25`).
+    pub progress: f64,
+    /// Steps an escape lasts once started (default: `8`).
+    pub escape_steps: usize,
+    /// How many nodes of the lattice path an escape step may aim ahead
+    /// (default: `4`).
+    pub lookahead: usize,
+}
+
+impl Default for StallParams {
+    fn default() -> Self {
+        StallParams {
+            escape: true,
+            window: 8,
+            progress: 0.25,
+            escape_steps: 8,
+            lookahead: 4,
+        }
+    }
+}
+
+/// The field values of the last steps, and the escape in progress.
+///
+/// ```
+/// use ladder::search::stall::{StallDetector, StallParams};
+/// let mut d = StallDetector::new(StallParams::default());
+/// // Full progress: never stalled.
+/// for t in 0..20 {
+///     assert!(!d.observe(100.0 - t as f64));
+/// }
+/// // Then no progress: stalled once the window has seen it (8 steps with
+/// // less than 2 units of progress in all).
+/// let stalled: Vec<bool> = (0..10).map(|_| d.observe(80.0)).collect();
+/// assert_eq!(stalled.iter().position(|s| *s), Some(7));
+/// assert!(d.escaping() && d.stalls() == 1);
+/// ```
+#[derive(Debug, Clone)]
+pub struct StallDetector {
+    params: StallParams,
+    history: VecDeque<f64>,
+    escape_left: usize,
+    stalls: u32,
+}
+
+impl StallDetector {
+    /// A detector with no history.
+    pub fn new(params: StallParams) -> StallDetector {
+        StallDetector {
+            params,
+            history: VecDeque::with_capacity(params.window + 1),
+            escape_left: 0,
+            stalls: 0,
+        }
+    }
+
+    /// Records the field's value at the observed state; `true` if the pair
+    /// is stalled (and an escape, if enabled, starts or continues).
+    pub fn observe(&mut self, h: f64) -> bool {
+        let w = self.params.window.max(1);
+        self.history.push_back(h);
+        if self.history.len() > w + 1 {
+            self.history.pop_front();
+        }
+        let stalled = self.history.len() == w + 1
+            && self.history.front().copied().unwrap_or(f64::NAN) - h
+                < self.params.progress * w as f64;
+        if stalled && self.escape_left == 0 {
+            self.stalls += 1;
+            if self.params.escape {
+                self.escape_left = self.params.escape_steps;
+                // Measure the escape's own progress afresh.
+                self.history.clear();
+                self.history.push_back(h);
+            }
+        }
+        stalled
+    }
+
+    /// Whether an escape is under way; consumes one of its steps.
+    pub fn escaping(&mut self) -> bool {
+        if self.escape_left > 0 {
+            self.escape_left -= 1;
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Forgets the history and any escape under way (the field changed),
+    /// keeping the count of stalls.
+    pub fn forget(&mut self) {
+        self.history.clear();
+        self.escape_left = 0;
+    }
+
+    /// How many stalls were detected.
+    pub fn stalls(&self) -> u32 {
+        self.stalls
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &StallParams {
+        &self.params
+    }
+}
