@@ -18,6 +18,10 @@
 //!   `gain`, `stretch`, `tie`).
 //! - `--anatomy` prints, per run, where the steps above the field's start
 //!   value went (see `docs/search.md`).
+//! - `--repeat N` runs each job N times (the runs are deterministic) and
+//!   reports for each move the least of its N wall times, and the least
+//!   preparation: on a shared machine this removes the interruptions by
+//!   other processes from the quantiles (default: 1).
 //!
 //! Columns: finish time; `/bound`: over the admissible `PairBound` at the
 //! start; `/ctg`: over the cost-to-go field's value at the start (the
@@ -251,6 +255,7 @@ fn variant(spec: &str) -> SearchConfig {
             "dirs" => c.heuristic.field.directions = v.parse().expect("dirs"),
             "descent" => c.model.actions.descent = v.parse().expect("descent"),
             "fast" => c.model.fast_accept = v.parse().expect("fast"),
+            "pursuit" => c.model.actions.pursuit = v.parse().expect("pursuit"),
             "gain" => c.heuristic.rotation_gain = v.parse().expect("gain"),
             "stretch" => c.heuristic.stretch_weight = v.parse().expect("stretch"),
             "tie" => c.heuristic.tie_break = v.parse().expect("tie"),
@@ -335,6 +340,8 @@ struct Row {
     cpu_prep: f64,
     cpu_median: f64,
     cpu_p99: f64,
+    /// Wall time of every move, A's then B's.
+    millis: Vec<f64>,
     anatomy: String,
 }
 
@@ -537,6 +544,11 @@ fn run(scene: &Scene, vname: &str) -> Row {
         ctg0: hs[0],
         stalled: stalled as f64 / steps.max(1) as f64,
         prep_ms: a.inner.preparation_ms().max(b.inner.preparation_ms()),
+        millis: [a.planning_stats(), b.planning_stats()]
+            .into_iter()
+            .flatten()
+            .flat_map(|p| p.millis().iter().copied())
+            .collect(),
         median: summary.median_ms,
         p99: summary.p99_ms,
         exp: summary.mean_expansions,
@@ -553,6 +565,7 @@ fn main() {
     let mut variants = "default".to_string();
     let mut threads = 0usize;
     let mut anatomy = false;
+    let mut repeat = 1usize;
     let mut probe = false;
     let mut i = 0;
     while i < args.len() {
@@ -570,6 +583,10 @@ fn main() {
                 i += 1;
             }
             "--anatomy" => anatomy = true,
+            "--repeat" => {
+                repeat = args[i + 1].parse().expect("--repeat N");
+                i += 1;
+            }
             "--probe" => probe = true,
             other => panic!("unknown argument `{other}`"),
         }
@@ -615,7 +632,28 @@ fn main() {
     let jobs: Vec<(usize, &String)> = (0..scenes.len())
         .flat_map(|s| variants.iter().map(move |v| (s, v)))
         .collect();
-    let rows: Vec<Row> = jobs.par_iter().map(|(s, v)| run(&scenes[*s], v)).collect();
+    let rows: Vec<Row> = jobs
+        .par_iter()
+        .map(|(s, v)| {
+            let mut row = run(&scenes[*s], v);
+            // The runs are deterministic: the same moves each time. The
+            // least of each move's wall times over the repeats removes the
+            // interruptions by other processes.
+            for _ in 1..repeat {
+                let again = run(&scenes[*s], v);
+                assert_eq!(again.finish, row.finish, "runs are deterministic");
+                for (m, x) in row.millis.iter_mut().zip(&again.millis) {
+                    *m = m.min(*x);
+                }
+                row.prep_ms = row.prep_ms.min(again.prep_ms);
+            }
+            if repeat > 1 {
+                row.median = ladder::policy::quantile(&row.millis, 0.5);
+                row.p99 = ladder::policy::quantile(&row.millis, 0.99);
+            }
+            row
+        })
+        .collect();
     println!(
         "{:<16} {:<28} {:<10} {:>6} {:>8} {:>6} {:>8} {:>6} {:>7} {:>8} {:>8} {:>6} | {:>7} {:>7} {:>6} {:>5}",
         "scene",

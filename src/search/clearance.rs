@@ -429,7 +429,25 @@ impl Geometry {
     /// at least `cap`.
     fn segment_obstacles(&self, a: Point, b: Point, cap: f64) -> f64 {
         let (lo, hi) = (a.inf(&b), a.sup(&b));
-        self.segment_all(a, b, lo, hi, cap)
+        let Some(list) = self.near_box(lo, hi, cap) else {
+            return self.segment_all(a, b, lo, hi, cap);
+        };
+        let mut c = cap;
+        for &k in list {
+            let poly = &self.polys[k as usize];
+            if poly.box_gap(lo, hi) < c {
+                c = c.min(poly.segment_distance(a, b));
+            }
+        }
+        c
+    }
+
+    /// The obstacles that may come within `margin` of the box `[lo, hi]`,
+    /// if the index can say (the box is small enough).
+    #[inline]
+    fn near_box(&self, lo: Point, hi: Point, margin: f64) -> Option<&[u32]> {
+        let half = (hi - lo).norm() / 2.0;
+        self.near(nalgebra::center(&lo, &hi), half + margin)
     }
 
     /// Whether the convex hull of `quad` meets no obstacle: `Some(true)`
@@ -452,7 +470,16 @@ impl Geometry {
             }
         }
         let mut unsure = false;
-        for poly in &self.polys {
+        let all: Vec<u32>;
+        let list = match self.near_box(lo, hi, eps) {
+            Some(l) => l,
+            None => {
+                all = (0..self.polys.len() as u32).collect();
+                &all
+            }
+        };
+        for &pk in list {
+            let poly = &self.polys[pk as usize];
             if poly.box_gap(lo, hi) > eps {
                 continue;
             }

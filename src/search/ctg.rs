@@ -877,6 +877,43 @@ impl CtgField {
         out.push(restored);
         out.push([restored[0] * 0.5, restored[1] * 0.5]);
     }
+
+    /// The field's *pursuit* velocities at `s`: towards the configurations
+    /// two and three nodes down the lattice path from `s`
+    /// ([`CtgField::path_from`]), both robots scaled alike so that they
+    /// arrive together and neither exceeds its speed (a rigid motion along
+    /// the path, which goes round obstacles where the gradient of the
+    /// interpolated field wavers).
+    ///
+    /// ```
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// let inst = ladder::search::scenarios::fig8();
+    /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
+    /// let mut out = Vec::new();
+    /// f.pursuit_actions(&inst.start, [1.0, 1.0], &mut out);
+    /// assert_eq!(out.len(), 2);
+    /// assert!(out.iter().all(|a| a[0].norm() <= 1.0 + 1e-9 && a[0].x > 0.0));
+    /// ```
+    pub fn pursuit_actions(&self, s: &PairState, speeds: [f64; 2], out: &mut Vec<[Vector; 2]>) {
+        let path = self.path_from(s, 4);
+        for target in path.iter().skip(2) {
+            let d = [target.pos[0] - s.pos[0], target.pos[1] - s.pos[1]];
+            let k = (0..2)
+                .map(|i| {
+                    let n = d[i].norm();
+                    if n > 1e-12 {
+                        speeds[i] / n
+                    } else {
+                        f64::INFINITY
+                    }
+                })
+                .fold(f64::INFINITY, f64::min)
+                .min(1.0);
+            if k.is_finite() {
+                out.push([d[0] * k, d[1] * k]);
+            }
+        }
+    }
 }
 
 /// All lattice moves `(dx, dy, dangle)` over the midpoint moves `xy`: each

@@ -58,6 +58,11 @@ pub struct ActionParams {
     /// missing (default: `true`).
     #[serde(default = "yes")]
     pub descent: bool,
+    /// Also offer the field's pursuit velocities (see
+    /// [`super::ctg::CtgField::pursuit_actions`]) when the model has a
+    /// field (default: `false`).
+    #[serde(default)]
+    pub pursuit: bool,
 }
 
 fn yes() -> bool {
@@ -72,6 +77,7 @@ impl Default for ActionParams {
             turn_levels: vec![0.0, 1.0, -1.0, 0.5, -0.5],
             pivots: true,
             descent: true,
+            pursuit: false,
         }
     }
 }
@@ -263,6 +269,9 @@ impl LadderModel {
         }
         if let (true, Some(g)) = (p.descent, &self.guide) {
             g.descent_actions(s, speeds, l, out);
+        }
+        if let (true, Some(g)) = (p.pursuit, &self.guide) {
+            g.pursuit_actions(s, speeds, out);
         }
     }
 
