@@ -232,6 +232,38 @@ proptest! {
         }
     }
 
+    /// Next to a tilted edge at fractional coordinates, where the samples
+    /// nearest to the obstacle's nearest point do not lie on its edge, the
+    /// bound still holds: the allowance for the seeds' distance to the
+    /// obstacle (`h / sqrt 2`) is needed (the axis-aligned boxes above,
+    /// with edges on sample lines, do not need it).
+    #[test]
+    fn the_grid_bound_holds_next_to_a_tilted_edge(
+        t in 0.0f64..1.0, d in 0.0f64..4.0, angle in 0.0f64..1.5
+    ) {
+        let c = Point::new(300.37, 200.61);
+        let corners: Vec<Point> = (0..4)
+            .map(|k| {
+                let a = angle + k as f64 * std::f64::consts::FRAC_PI_2;
+                c + Vector::new(a.cos(), a.sin()) * 41.3
+            })
+            .collect();
+        let mut w = room();
+        w.obstacles.push(Obstacle::convex_hull(&corners).unwrap());
+        let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+        // A point at distance d outside the middle part of the first edge.
+        let (a, b) = (corners[0], corners[1]);
+        let e = b - a;
+        let n = Vector::new(e.y, -e.x) / e.norm();
+        let n = if n.dot(&(a - c)) > 0.0 { n } else { -n };
+        let p = a + e * (0.2 + 0.6 * t) + n * d;
+        let exact = Geometry::new(&w).point(p, 1e9);
+        prop_assert!((exact - d).abs() < 1e-6, "{exact} vs {d}");
+        let lower = g.lower(p);
+        prop_assert!(lower <= exact + 1e-9, "{lower} above {exact}");
+        prop_assert!(lower >= exact - 2.0 * 2f64.sqrt() - 1e-3, "{lower} far below {exact}");
+    }
+
     #[test]
     fn the_exact_segment_test_agrees_with_parry(
         x in 0.0f64..600.0, y in 0.0f64..400.0, a in 0.0f64..6.3, len in 1.0f64..200.0
