@@ -519,6 +519,14 @@ impl Geometry {
 }
 
 /// Parameters of the [`ClearanceGrid`].
+///
+/// ```
+/// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+/// let w = ladder::search::scenarios::fig8().world;
+/// let coarse = ClearanceParams { resolution: 4.0 };
+/// assert_eq!(ClearanceGrid::new(&w, &[], &coarse).resolution(), 4.0);
+/// assert_eq!(ClearanceParams::default().resolution, 1.0);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ClearanceParams {
     /// Sample spacing h in world units; the grid's lower bound is at most
@@ -636,11 +644,27 @@ impl ClearanceGrid {
     }
 
     /// The exact geometry.
+    ///
+    /// ```
+    /// use ladder::model::Point;
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+    /// let w = ladder::search::scenarios::fig8().world;
+    /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+    /// assert!((g.geometry().point(Point::new(200.0, 200.0), 1e9) - 50.0).abs() < 1e-9);
+    /// ```
     pub fn geometry(&self) -> &Geometry {
         &self.geometry
     }
 
     /// The sample spacing.
+    ///
+    /// ```
+    /// use ladder::model::Point;
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+    /// let w = ladder::search::scenarios::fig8().world;
+    /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+    /// assert_eq!(g.resolution(), 1.0);
+    /// ```
     pub fn resolution(&self) -> f64 {
         self.h
     }
@@ -702,6 +726,15 @@ impl ClearanceGrid {
     }
 
     /// The position of sample `i` (an index from [`ClearanceGrid::reachable`]).
+    ///
+    /// ```
+    /// use ladder::model::Point;
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+    /// let w = ladder::search::scenarios::fig8().world;
+    /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+    /// let i = g.reachable(Point::new(100.0, 100.0), 0.0)[0];
+    /// assert!((g.sample(i) - Point::new(100.0, 100.0)).norm() < 1.0);
+    /// ```
     pub fn sample(&self, i: u32) -> Point {
         let i = i as usize;
         Point::new(
@@ -711,6 +744,16 @@ impl ClearanceGrid {
     }
 
     /// The rectangle the grid covers (its first and last samples).
+    ///
+    /// ```
+    /// use ladder::model::Point;
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+    /// let w = ladder::search::scenarios::fig8().world;
+    /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+    /// let (lo, hi) = g.extent();
+    /// // The bounds (600 x 400) plus two samples on each side.
+    /// assert!(lo.x <= -2.0 && hi.x >= 602.0 && hi.y >= 402.0);
+    /// ```
     pub fn extent(&self) -> (Point, Point) {
         let span = Vector::new((self.nx - 1) as f64, (self.ny - 1) as f64) * self.h;
         (self.origin, self.origin + span)
@@ -746,6 +789,16 @@ impl ClearanceGrid {
 
     /// The clearance of `p`: from the grid when it proves at least `cap`,
     /// else exact (see [`Geometry::point`]).
+    ///
+    /// ```
+    /// use ladder::model::Point;
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+    /// let w = ladder::search::scenarios::fig8().world;
+    /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+    /// // 50 from the square: the grid proves 10, the exact test gives 50.
+    /// assert_eq!(g.exact(Point::new(200.0, 200.0), 10.0), 10.0);
+    /// assert!((g.exact(Point::new(200.0, 200.0), 1e9) - 50.0).abs() < 1e-9);
+    /// ```
     #[inline]
     pub fn exact(&self, p: Point, cap: f64) -> f64 {
         if self.lower(p) >= cap {
@@ -758,6 +811,17 @@ impl ClearanceGrid {
     /// The clearance of the segment `a`-`b` (its distance to anything),
     /// capped at `cap`: sphere tracing along it with the grid's bound while
     /// that proves `cap`, the exact [`Geometry::segment`] otherwise.
+    ///
+    /// ```
+    /// use ladder::model::Point;
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+    /// let w = ladder::search::scenarios::fig8().world;
+    /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+    /// // A vertical segment 50 left of the square, 150 above the floor: 50.
+    /// let (a, b) = (Point::new(200.0, 160.0), Point::new(200.0, 240.0));
+    /// assert!((g.segment(a, b, 1e9) - 50.0).abs() < 1e-9);
+    /// assert_eq!(g.segment(a, b, 20.0), 20.0); // proven by the grid alone
+    /// ```
     pub fn segment(&self, a: Point, b: Point, cap: f64) -> f64 {
         let d = b - a;
         let len = d.norm();
@@ -838,6 +902,15 @@ impl StepCertificate {
     /// The certificate of state `s` of `pair`; `cap` bounds the largest
     /// step it will be asked about (every point's displacement), so the
     /// ladder's trace stops once it proves that much.
+    ///
+    /// ```
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams, StepCertificate};
+    /// let inst = ladder::search::scenarios::fig8();
+    /// let g = ClearanceGrid::new(&inst.world, &[], &ClearanceParams::default());
+    /// let c = StepCertificate::new(&g, &inst.pair, &inst.start, 4.0);
+    /// // Nothing moves: certified (the start is 90 from everything).
+    /// assert!(c.certifies(&inst.start, &inst.start, 100.0));
+    /// ```
     pub fn new(
         grid: &ClearanceGrid,
         pair: &crate::model::Pair,

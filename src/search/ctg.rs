@@ -27,10 +27,10 @@
 //!   configuration is not free but some configuration in its cell may be
 //!   (its slack is above minus the largest body displacement within the
 //!   cell), a short local search for a configuration of larger slack in the
-//!   cell picks a *representative* (`CtgParams::representatives`). This is
-//!   what lets the lattice thread passages thinner than a cell (the
-//!   corridor's corner at l = 530 is a free region about 4 x 7 units wide
-//!   at 45 degrees).
+//!   cell picks a *representative* (`CtgParams::representatives`), so that
+//!   the lattice can thread passages thinner than a cell (the corridor's
+//!   corner at l = 530 is a free region about 4 x 7 units wide at 45
+//!   degrees; at the default cell rule it also connects without them).
 //! - **Edges**: 32 midpoint directions (the 8 neighbours, the 8 knight
 //!   moves, the moves by (3, 1) and (3, 2); `CtgParams::directions` = 16
 //!   keeps the first 16) each combined with an angle step of -1, 0 or +1,
@@ -73,6 +73,15 @@ use std::time::Instant;
 /// small or the ladder tightly constrained (the corridor's legs admit few
 /// directions: `f` is small) and coarse in large open rooms, at about the
 /// same preparation time.
+///
+/// ```
+/// use ladder::search::ctg::CtgParams;
+/// let p = CtgParams::default();
+/// assert_eq!((p.cell, p.directions, p.min_cell, p.max_cell), (None, 32, 2.0, 10.0));
+/// // The rule's cell for 250,000 nodes; a fixed cell bypasses the rule.
+/// let fixed = CtgParams { cell: Some(5.0), ..p };
+/// assert_eq!(fixed.target_nodes, 250_000.0);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CtgParams {
     /// The midpoint cell `c`; `None` picks it by the rule above (default: `None`).
@@ -124,6 +133,20 @@ impl Default for CtgParams {
 }
 
 /// What a build did, for reports.
+///
+/// ```
+/// use ladder::model::{Pair, PairState, Point};
+/// use ladder::search::ctg::{CtgField, CtgParams};
+/// use ladder::world::{Bounds, World};
+/// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+/// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+/// let params = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+/// let f = CtgField::new(&Pair::default(), &room, &at(300.0, 150.0), None, &params);
+/// let st = f.stats();
+/// assert_eq!(st.cell, 8.0);
+/// assert!(0 < st.reached && st.reached <= st.touched && st.touched <= st.allocated);
+/// assert!(st.clearance_ms <= st.build_ms);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct CtgStats {
     /// Wall time of the build (clearance grid included), milliseconds.
@@ -329,6 +352,15 @@ impl CtgField {
     /// build (each still reports the build's own time, [`CtgStats::build_ms`]).
     /// The cache holds weak references: a field lives as long as a robot
     /// uses it.
+    ///
+    /// ```
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// let inst = ladder::search::scenarios::fig8();
+    /// let p = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let a = CtgField::shared(&inst.pair, &inst.world, &inst.goal, None, &p);
+    /// let b = CtgField::shared(&inst.pair, &inst.world, &inst.goal, None, &p);
+    /// assert!(std::sync::Arc::ptr_eq(&a, &b));
+    /// ```
     pub fn shared(
         pair: &Pair,
         world: &World,
@@ -358,16 +390,49 @@ impl CtgField {
     }
 
     /// The clearance grid the field was built on (shared).
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+    /// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+    /// let params = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let f = CtgField::new(&Pair::default(), &room, &at(300.0, 150.0), None, &params);
+    /// assert_eq!(f.clearance().resolution(), 1.0);
+    /// ```
     pub fn clearance(&self) -> &std::sync::Arc<ClearanceGrid> {
         &self.grid
     }
 
     /// What the build did.
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+    /// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+    /// let params = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let f = CtgField::new(&Pair::default(), &room, &at(300.0, 150.0), None, &params);
+    /// assert!(f.stats().reached > 1000);
+    /// ```
     pub fn stats(&self) -> &CtgStats {
         &self.stats
     }
 
     /// The midpoint cell.
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+    /// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+    /// let params = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let f = CtgField::new(&Pair::default(), &room, &at(300.0, 150.0), None, &params);
+    /// assert_eq!(f.cell(), 8.0);
+    /// ```
     pub fn cell(&self) -> f64 {
         self.cell
     }
@@ -556,6 +621,20 @@ impl CtgField {
     }
 
     /// The field at midpoint `m` and direction `theta` (see the module docs).
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+    /// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+    /// let params = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let f = CtgField::new(&Pair::default(), &room, &at(300.0, 150.0), None, &params);
+    /// // At the goal 0; 200 to the left, same direction: a translation of 200.
+    /// assert!(f.value_at(Point::new(300.0, 150.0), 0.0).abs() < 1e-3);
+    /// let h = f.value_at(Point::new(100.0, 150.0), 0.0);
+    /// assert!((h - 200.0).abs() < 2.0, "{h}");
+    /// ```
     pub fn value_at(&self, m: Point, theta: f64) -> f64 {
         let fx = ((m.x - self.origin.x) / self.cell).clamp(0.0, (self.nx - 1) as f64);
         let fy = ((m.y - self.origin.y) / self.cell).clamp(0.0, (self.ny - 1) as f64);
@@ -623,6 +702,19 @@ impl CtgField {
     }
 
     /// The field at the midpoint and direction of `s` (its distance may differ from l).
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+    /// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+    /// let params = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let f = CtgField::new(&Pair::default(), &room, &at(300.0, 150.0), None, &params);
+    /// // The robots' distance (here 90) does not matter, only m and theta.
+    /// let s = PairState::new(Point::new(55.0, 150.0), Point::new(145.0, 150.0));
+    /// assert!((f.estimate(&s) - f.value_at(Point::new(100.0, 150.0), 0.0)).abs() < 1e-9);
+    /// ```
     pub fn estimate(&self, s: &PairState) -> f64 {
         let m = nalgebra::center(&s.pos[0], &s.pos[1]);
         let ab = s.pos[1] - s.pos[0];
@@ -632,6 +724,19 @@ impl CtgField {
     /// The gradient of [`value_at`](Self::value_at) in `(x, y, theta)` by
     /// central differences over a quarter cell and a quarter angle step;
     /// `None` where the field is infinite nearby.
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+    /// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+    /// let params = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let f = CtgField::new(&Pair::default(), &room, &at(300.0, 150.0), None, &params);
+    /// // Left of the goal the field falls towards +x at one unit of time per unit.
+    /// let (g, _) = f.gradient(Point::new(100.0, 150.0), 0.0).unwrap();
+    /// assert!((g.x + 1.0).abs() < 0.05 && g.y.abs() < 0.05, "{g:?}");
+    /// ```
     pub fn gradient(&self, m: Point, theta: f64) -> Option<(Vector, f64)> {
         let hx = self.cell / 4.0;
         let ha = self.dtheta / 4.0;
@@ -645,6 +750,19 @@ impl CtgField {
     /// The lattice value of the node nearest to `(m, theta)`, and the
     /// configuration of its best neighbour (the next node of its lattice
     /// path), as robot centres; `None` if that node is not reached.
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+    /// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+    /// let params = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let f = CtgField::new(&Pair::default(), &room, &at(300.0, 150.0), None, &params);
+    /// let (v, next) = f.next_on_path(Point::new(100.0, 150.0), 0.0).unwrap();
+    /// assert!(f.estimate(&next) < v);
+    /// assert!(next.pos[0].x > 50.0); // one node towards the goal
+    /// ```
     pub fn next_on_path(&self, m: Point, theta: f64) -> Option<(f64, PairState)> {
         let fx = ((m.x - self.origin.x) / self.cell).round();
         let fy = ((m.y - self.origin.y) / self.cell).round();
@@ -806,6 +924,17 @@ impl CtgField {
 
     /// Whether the rigid configuration with centres `a`, `b` (distance l) is
     /// free, by the field's own test (exact up to rounding).
+    ///
+    /// ```
+    /// use ladder::model::Point;
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// let inst = ladder::search::scenarios::fig8();
+    /// let p = CtgParams { cell: Some(8.0), ..CtgParams::default() };
+    /// let f = CtgField::shared(&inst.pair, &inst.world, &inst.goal, None, &p);
+    /// // The start (vertical ladder at x = 100) is free; across the square it is not.
+    /// assert!(f.is_free(Point::new(100.0, 200.0), std::f64::consts::FRAC_PI_2, 10.0));
+    /// assert!(!f.is_free(Point::new(300.0, 200.0), 0.0, 10.0));
+    /// ```
     pub fn is_free(&self, m: Point, theta: f64, radius: f64) -> bool {
         let u = unit(theta) * self.half;
         ladder_slack(&self.grid, m - u, m + u, radius, 1.0) > 0.0
@@ -829,14 +958,20 @@ impl CtgField {
     /// no finite gradient.
     ///
     /// ```
+    /// use ladder::model::{PairState, Point};
     /// use ladder::search::ctg::{CtgField, CtgParams};
     /// let inst = ladder::search::scenarios::fig8();
     /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
     /// let mut out = Vec::new();
     /// f.descent_actions(&inst.start, [1.0, 1.0], 100.0, &mut out);
     /// assert_eq!(out.len(), 3);
-    /// // Both robots head right (towards the goal) and up, round the square.
-    /// assert!(out[0].iter().all(|v| v.x > 0.3 && v.y > 0.0 && (v.norm() - 1.0).abs() < 1e-9));
+    /// // The start is symmetric about the square: straight on, at full speed.
+    /// assert!(out[0].iter().all(|v| (v.x - 1.0).abs() < 1e-6));
+    /// // In front of the square and above its centre: right and up, round it.
+    /// let s = PairState::new(Point::new(200.0, 170.0), Point::new(200.0, 270.0));
+    /// out.clear();
+    /// f.descent_actions(&s, [1.0, 1.0], 100.0, &mut out);
+    /// assert!(out[0].iter().all(|v| v.x > 0.0 && v.y > 0.3 && (v.norm() - 1.0).abs() < 1e-9));
     /// ```
     pub fn descent_actions(
         &self,

@@ -622,6 +622,10 @@ pub struct PairHeuristic {
 /// With a field, [`PairBound`] is consulted where the field is below this
 /// many cells' time at the slower speed: near the goal, where the
 /// interpolated field is least accurate and the bound nearly exact.
+///
+/// ```
+/// assert_eq!(ladder::search::heuristic::FIELD_NEAR, 4.0);
+/// ```
 pub const FIELD_NEAR: f64 = 4.0;
 
 impl PairHeuristic {

@@ -337,11 +337,34 @@ impl SearchPolicy {
     }
 
     /// How many stalls this robot detected (see [`super::stall`]).
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// // Free motion round the square: no stall in the first 20 steps.
+    /// assert_eq!(a.stalls() + b.stalls(), 0);
+    /// ```
     pub fn stalls(&self) -> u32 {
         self.detector.stalls()
     }
 
     /// How many steps this robot took on escapes from stalls.
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// assert_eq!(a.escape_steps(), 0);
+    /// ```
     pub fn escape_steps(&self) -> u32 {
         self.escape_steps
     }
@@ -351,17 +374,54 @@ impl SearchPolicy {
     /// revision), milliseconds. A field shared with an identical partner
     /// through the cache is charged its true build time. Not part of the
     /// per-move planning times.
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// // Both robots built (or shared) the field: both report its build time.
+    /// assert!(a.preparation_ms() > 0.0 && b.preparation_ms() > 0.0);
+    /// ```
     pub fn preparation_ms(&self) -> f64 {
         self.preparation_ms
     }
 
     /// The pair action (A's velocity first) this robot planned at its last
     /// step, `None` before the first step or when it planned nothing.
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// // Identical robots plan the same pair action.
+    /// assert!(a.last_plan().is_some());
+    /// assert_eq!(a.last_plan(), b.last_plan());
+    /// ```
     pub fn last_plan(&self) -> Option<PairAction> {
         self.last_plan
     }
 
     /// The cost-to-go field of this robot's current heuristic, if any.
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// // fig8 has an obstacle: the default heuristic uses the field, shared.
+    /// assert!(std::sync::Arc::ptr_eq(a.field().unwrap(), b.field().unwrap()));
+    /// ```
     pub fn field(&self) -> Option<&std::sync::Arc<super::ctg::CtgField>> {
         self.mind.as_ref().and_then(|m| m.heuristic.field.as_ref())
     }

@@ -25,6 +25,15 @@ use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
 /// Parameters of stall detection and escape.
+///
+/// ```
+/// use ladder::search::stall::{StallDetector, StallParams};
+/// let p = StallParams { escape: false, ..StallParams::default() };
+/// let mut d = StallDetector::new(p);
+/// // Without escape a stall is still detected, and stays detected.
+/// let s: Vec<bool> = (0..12).map(|_| d.observe(50.0)).collect();
+/// assert!(s[8] && s[11] && !d.escaping());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct StallParams {
     /// Whether a stalled robot escapes along the lattice path (default: `true`).
@@ -78,6 +87,12 @@ pub struct StallDetector {
 
 impl StallDetector {
     /// A detector with no history.
+    ///
+    /// ```
+    /// use ladder::search::stall::{StallDetector, StallParams};
+    /// let mut d = StallDetector::new(StallParams::default());
+    /// assert!(!d.observe(10.0) && d.stalls() == 0);
+    /// ```
     pub fn new(params: StallParams) -> StallDetector {
         StallDetector {
             params,
@@ -89,6 +104,15 @@ impl StallDetector {
 
     /// Records the field's value at the observed state; `true` if the pair
     /// is stalled (and an escape, if enabled, starts or continues).
+    ///
+    /// ```
+    /// use ladder::search::stall::{StallDetector, StallParams};
+    /// let mut d = StallDetector::new(StallParams::default());
+    /// // Half a unit of progress per step is not stalled (the threshold is 0.25).
+    /// assert!((0..30).all(|t| !d.observe(100.0 - 0.5 * t as f64)));
+    /// // A fifth of a unit is.
+    /// assert!((0..30).any(|t| d.observe(85.0 - 0.2 * t as f64)));
+    /// ```
     pub fn observe(&mut self, h: f64) -> bool {
         let w = self.params.window.max(1);
         self.history.push_back(h);
@@ -111,6 +135,14 @@ impl StallDetector {
     }
 
     /// Whether an escape is under way; consumes one of its steps.
+    ///
+    /// ```
+    /// use ladder::search::stall::{StallDetector, StallParams};
+    /// let mut d = StallDetector::new(StallParams::default());
+    /// (0..9).for_each(|_| { d.observe(5.0); });
+    /// // The escape lasts 8 steps.
+    /// assert_eq!((0..20).filter(|_| d.escaping()).count(), 8);
+    /// ```
     pub fn escaping(&mut self) -> bool {
         if self.escape_left > 0 {
             self.escape_left -= 1;
@@ -122,17 +154,39 @@ impl StallDetector {
 
     /// Forgets the history and any escape under way (the field changed),
     /// keeping the count of stalls.
+    ///
+    /// ```
+    /// use ladder::search::stall::{StallDetector, StallParams};
+    /// let mut d = StallDetector::new(StallParams::default());
+    /// (0..9).for_each(|_| { d.observe(5.0); });
+    /// d.forget();
+    /// assert!(!d.escaping() && d.stalls() == 1);
+    /// ```
     pub fn forget(&mut self) {
         self.history.clear();
         self.escape_left = 0;
     }
 
     /// How many stalls were detected.
+    ///
+    /// ```
+    /// use ladder::search::stall::{StallDetector, StallParams};
+    /// let mut d = StallDetector::new(StallParams::default());
+    /// assert_eq!(d.stalls(), 0);
+    /// (0..9).for_each(|_| { d.observe(5.0); });
+    /// assert_eq!(d.stalls(), 1);
+    /// ```
     pub fn stalls(&self) -> u32 {
         self.stalls
     }
 
     /// The parameters.
+    ///
+    /// ```
+    /// use ladder::search::stall::{StallDetector, StallParams};
+    /// let d = StallDetector::new(StallParams::default());
+    /// assert_eq!(d.params().window, 8);
+    /// ```
     pub fn params(&self) -> &StallParams {
         &self.params
     }
