@@ -2,7 +2,7 @@
 //! the corridor lengths and seeded calibration scenes, and prints one table.
 //!
 //! ```text
-//! cargo run --release --example ctg_study -- [--scenes LIST] [--variants LIST] [--threads N] [--anatomy]
+//! cargo run --release --example ctg_study -- [--scenes LIST] [--variants LIST] [--threads N] [--anatomy] [--repeat N]
 //! ```
 //!
 //! - `LIST` of scenes, comma-separated: a built-in name (`fig8`, ...), a
@@ -14,8 +14,12 @@
 //!   configuration before the cost-to-go: the coarse lattice, no descent
 //!   actions), or `default` with overrides joined by `+`, e.g.
 //!   `default+budget=32+cell=8` (keys: `budget`, `cell`, `nodes` (the field's
-//!   target nodes), `maxcell`, `reps`, `descent`, `fast`, `kind`, `planner`,
-//!   `gain`, `stretch`, `tie`).
+//!   target nodes), `maxcell`, `reps`, `dirs`, `descent`, `pursuit`, `fast`,
+//!   `escape`, `kind`, `planner`, `gain`, `stretch`, `tie`).
+//! - `--threads N`: runs in parallel (default: 0, rayon's choice); the
+//!   figures other than times do not depend on it.
+//! - Environment: `CTG_INSTRUMENT=variant` measures the `/ctg` and `stall%`
+//!   columns with the variant's own field instead of the default field.
 //! - `--anatomy` prints, per run, where the steps above the field's start
 //!   value went (see `docs/search.md`).
 //! - `--repeat N` runs each job N times (the runs are deterministic) and
