@@ -9,6 +9,8 @@
 //! * a [`ClassField`]: for a goal among convex polygons, the shortest path
 //!   of every homotopy class ([`Punctures`], [`Word`]) from any point, and
 //!   [`coupled_min_max`] for points whose paths are tied to one class;
+//! * the exact Euclidean [`distance_transform`] of a binary grid, linear in
+//!   its size (Felzenszwalb and Huttenlocher 2012), for clearance maps;
 //! * time lower bounds for a rigid pair of robots carrying a ladder:
 //!   [`translation_time_bound`], [`rotation_time_bound`] and their maximum
 //!   [`pair_time_lower_bound`].
@@ -41,6 +43,7 @@
 
 mod disk;
 mod distance;
+mod edt;
 mod field;
 mod grid;
 mod homotopy;
@@ -48,6 +51,7 @@ mod pair;
 
 pub use disk::DiskField;
 pub use distance::{OCTILE_STRETCH, euclidean, manhattan, octile};
+pub use edt::distance_transform;
 pub use field::DistanceField;
 pub use grid::{Connectivity, OccupancyGrid};
 pub use homotopy::{

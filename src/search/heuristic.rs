@@ -533,7 +533,11 @@ pub enum HeuristicKind {
     Admissible,
     /// The larger of [`PairBound`] and [`Lattice`] (inadmissible).
     Lattice,
-    /// `Admissible` in a world without obstacles, `Lattice` otherwise.
+    /// The larger of the configuration-space cost-to-go
+    /// ([`super::ctg::CtgField`]) and [`PairBound`] without the rotation
+    /// gain (the field models turning itself).
+    Field,
+    /// `Admissible` in a world without obstacles, `Field` otherwise.
     Auto,
 }
 
@@ -562,6 +566,22 @@ pub struct HeuristicParams {
     pub field_cell: f64,
     /// The lattice, when used.
     pub lattice: LatticeParams,
+    /// The configuration-space cost-to-go, when used.
+    #[serde(default)]
+    pub field: super::ctg::CtgParams,
+    /// With the field: the weight of the robots' distance error,
+    /// `|D - D_goal| / (2 min(v_A, v_B))`, added to the field, which sees
+    /// only the midpoint and the direction. A robot that runs ahead by `d`
+    /// moves the midpoint by `d / 2`, which the field credits; the slower
+    /// robot has to make it up, so the credit is withdrawn here. Without it
+    /// the descent velocities stretch the ladder to the offset limit and
+    /// the pair stalls when it must contract (default: `1`).
+    #[serde(default = "one")]
+    pub stretch_weight: f64,
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 impl Default for HeuristicParams {
@@ -572,6 +592,8 @@ impl Default for HeuristicParams {
             rotation_gain: 2.6,
             field_cell: 5.0,
             lattice: LatticeParams::default(),
+            field: super::ctg::CtgParams::default(),
+            stretch_weight: 1.0,
         }
     }
 }
@@ -583,11 +605,33 @@ pub struct PairHeuristic {
     pub bound: Arc<PairBound>,
     /// The lattice, if used.
     pub lattice: Option<Arc<Lattice>>,
+    /// The configuration-space cost-to-go, if used (shared between robots
+    /// with identical inputs, see [`super::ctg::CtgField::shared`]).
+    pub field: Option<Arc<super::ctg::CtgField>>,
     /// The tie-break weight.
     pub tie_break: f64,
     /// The factor on the rotation bound.
     pub rotation_gain: f64,
+    /// With a field: the field value below which [`PairBound`] is also
+    /// consulted ([`FIELD_NEAR`] cells' time at the slower speed).
+    pub field_near: f64,
+    /// With a field: the weight of the robots' distance error
+    /// `|D - D_goal| / (2 min(v_A, v_B))` added to the field.
+    pub stretch_weight: f64,
+    /// The robots' distance at the goal.
+    pub goal_distance: f64,
+    /// `2 min(v_A, v_B)`.
+    pub speed_sum: f64,
 }
+
+/// With a field, [`PairBound`] is consulted where the field is below this
+/// many cells' time at the slower speed: near the goal, where the
+/// interpolated field is least accurate and the bound nearly exact.
+///
+/// ```
+/// assert_eq!(ladder::search::heuristic::FIELD_NEAR, 4.0);
+/// ```
+pub const FIELD_NEAR: f64 = 4.0;
 
 impl PairHeuristic {
     /// Builds the heuristic for `pair` (with believed speeds).
@@ -607,10 +651,28 @@ impl PairHeuristic {
             params.field_cell,
             region,
         ));
-        let use_lattice = match params.kind {
-            HeuristicKind::Admissible => false,
-            HeuristicKind::Lattice => true,
+        let use_lattice = params.kind == HeuristicKind::Lattice;
+        let use_field = match params.kind {
+            HeuristicKind::Field => true,
             HeuristicKind::Auto => !world.obstacles.is_empty(),
+            _ => false,
+        };
+        let field = match (use_field, region) {
+            (true, [a, b, ..]) => Some(super::ctg::CtgField::shared(
+                pair,
+                world,
+                goal,
+                Some(&PairState::new(*a, *b)),
+                &params.field,
+            )),
+            (true, _) => Some(super::ctg::CtgField::shared(
+                pair,
+                world,
+                goal,
+                None,
+                &params.field,
+            )),
+            _ => None,
         };
         let lattice = use_lattice
             .then(|| Lattice::new(pair, world, goal, region, &params.lattice))
@@ -619,9 +681,16 @@ impl PairHeuristic {
                 _ => true,
             })
             .map(Arc::new);
+        let vmin = pair.robots[0].max_speed.min(pair.robots[1].max_speed);
+        let field_near = field.as_ref().map_or(0.0, |f| FIELD_NEAR * f.cell() / vmin);
         PairHeuristic {
             bound,
             lattice,
+            field,
+            field_near,
+            stretch_weight: params.stretch_weight,
+            goal_distance: goal.distance(),
+            speed_sum: 2.0 * vmin,
             tie_break: params.tie_break,
             rotation_gain: params.rotation_gain,
         }
@@ -630,6 +699,25 @@ impl PairHeuristic {
 
 impl planners::Heuristic<PairState> for PairHeuristic {
     fn estimate(&self, s: &PairState) -> f64 {
+        if let Some(f) = &self.field {
+            // The field is the time of a rigid motion on the lattice, above
+            // the admissible bound wherever interpolation is not what
+            // decides: the bound (and its tie-break) is consulted only
+            // within `FIELD_NEAR` cells' time of the goal.
+            let d = (s.pos[1] - s.pos[0]).norm();
+            let h = f.estimate(s)
+                + self.stretch_weight * (d - self.goal_distance).abs() / self.speed_sum;
+            if h > self.field_near {
+                return h;
+            }
+            let parts = self.bound.parts(s);
+            let h = h.max(parts.max());
+            return if self.tie_break > 0.0 && h.is_finite() {
+                h + self.tie_break * (parts.sum() - parts.max())
+            } else {
+                h
+            };
+        }
         let mut parts = self.bound.parts(s);
         parts.rotation *= self.rotation_gain;
         let mut h = parts.max();

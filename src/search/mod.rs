@@ -6,11 +6,14 @@
 //! [`planners::RealTimePlanner`] every step.
 
 pub mod bound;
+pub mod clearance;
 pub mod compare;
+pub mod ctg;
 pub mod heuristic;
 pub mod model;
 pub mod policy;
 pub mod scenarios;
+pub mod stall;
 
 pub use heuristic::{
     HeuristicKind, HeuristicParams, Lattice, LatticeParams, PairBound, PairHeuristic,

@@ -99,6 +99,10 @@ pub struct SearchConfig {
     /// Whether a distributed robot revises its belief of the partner's
     /// maximum speed from what it observes (default: `true`; see [`SearchPolicy`]).
     pub adapt_partner_speed: bool,
+    /// Stall detection and escape, for robots with a cost-to-go field
+    /// ([`super::stall`]).
+    #[serde(default)]
+    pub stall: super::stall::StallParams,
 }
 
 impl Default for SearchConfig {
@@ -110,6 +114,7 @@ impl Default for SearchConfig {
             model: ModelParams::default(),
             heuristic: HeuristicParams::default(),
             adapt_partner_speed: true,
+            stall: super::stall::StallParams::default(),
         }
     }
 }
@@ -128,16 +133,13 @@ struct Mind {
     planner: Box<dyn RealTimePlanner<LadderModel> + Send>,
     /// How often the planner forgot what it learned (see `plan`).
     resets: u32,
+    /// Wall time of building the heuristic and the model, milliseconds.
+    prepared_ms: f64,
 }
 
 fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: PairState) -> Mind {
     let goal = PairState { pos: obs.goals() };
-    let model = LadderModel {
-        pair,
-        world: obs.world.clone(),
-        goal,
-        params: config.model.clone(),
-    };
+    let t0 = Instant::now();
     let heuristic = PairHeuristic::new(
         &pair,
         obs.world,
@@ -146,11 +148,27 @@ fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: P
         &start.pos,
         &config.heuristic,
     );
+    let model = LadderModel {
+        pair,
+        world: obs.world.clone(),
+        goal,
+        params: config.model.clone(),
+        guide: heuristic.field.clone(),
+        clearance: heuristic
+            .field
+            .as_ref()
+            .filter(|_| config.model.fast_accept)
+            .map(|f| f.clearance().clone()),
+    };
+    // A field shared with the partner (a cache hit) is charged its true
+    // build time.
+    let field_ms = heuristic.field.as_ref().map_or(0.0, |f| f.stats().build_ms);
     Mind {
         model,
         heuristic,
         planner: config.planner.build(config.budget),
         resets: 0,
+        prepared_ms: (t0.elapsed().as_secs_f64() * 1e3).max(field_ms),
     }
 }
 
@@ -200,6 +218,28 @@ fn plan(
         Status::Reached | Status::Partial => outcome.actions.first().copied(),
         _ => None,
     }
+}
+
+/// The escape step from a stall (see [`super::stall`]): towards the
+/// farthest configuration of the field's lattice path within the lookahead
+/// that the model accepts as a valid successor.
+fn escape_action(
+    mind: &Mind,
+    field: &super::ctg::CtgField,
+    s: &PairState,
+    params: &super::stall::StallParams,
+) -> Option<PairAction> {
+    let path = field.path_from(s, params.lookahead + 1);
+    let speeds = [
+        mind.model.pair.robots[0].max_speed,
+        mind.model.pair.robots[1].max_speed,
+    ];
+    path.iter().rev().find_map(|target| {
+        let a: PairAction =
+            [0, 1].map(|i| crate::policy::clamp_length(target.pos[i] - s.pos[i], speeds[i]));
+        let next = mind.model.apply(s, &a);
+        (next != *s && mind.model.valid(s, &next)).then_some(a)
+    })
 }
 
 /// The best successor (lowest `cost + h`) in which robot `me` moves.
@@ -266,13 +306,20 @@ pub struct SearchPolicy {
     last_state: Option<PairState>,
     /// How many stalls were broken.
     stall_breaks: u32,
+    /// Preparation (heuristic and model builds), milliseconds, summed.
+    preparation_ms: f64,
+    /// The pair action this robot planned at its last step.
+    last_plan: Option<PairAction>,
+    /// Stall detection on the field's values.
+    detector: super::stall::StallDetector,
+    /// Steps taken on an escape from a stall.
+    escape_steps: u32,
 }
 
 impl SearchPolicy {
     /// A search robot that believes its partner's maximum speed is `partner_speed`.
     pub fn new(config: SearchConfig, partner_speed: f64) -> SearchPolicy {
         SearchPolicy {
-            config,
             partner_speed,
             mind: None,
             stats: PlanningStats::default(),
@@ -281,7 +328,102 @@ impl SearchPolicy {
             revisions: 0,
             last_state: None,
             stall_breaks: 0,
+            preparation_ms: 0.0,
+            last_plan: None,
+            detector: super::stall::StallDetector::new(config.stall),
+            escape_steps: 0,
+            config,
         }
+    }
+
+    /// How many stalls this robot detected (see [`super::stall`]).
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// // Free motion round the square: no stall in the first 20 steps.
+    /// assert_eq!(a.stalls() + b.stalls(), 0);
+    /// ```
+    pub fn stalls(&self) -> u32 {
+        self.detector.stalls()
+    }
+
+    /// How many steps this robot took on escapes from stalls.
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// assert_eq!(a.escape_steps(), 0);
+    /// ```
+    pub fn escape_steps(&self) -> u32 {
+        self.escape_steps
+    }
+
+    /// Wall time this robot spent preparing (building its heuristic, the
+    /// cost-to-go field included, and its model; again after each belief
+    /// revision), milliseconds. A field shared with an identical partner
+    /// through the cache is charged its true build time. Not part of the
+    /// per-move planning times.
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// // Both robots built (or shared) the field: both report its build time.
+    /// assert!(a.preparation_ms() > 0.0 && b.preparation_ms() > 0.0);
+    /// ```
+    pub fn preparation_ms(&self) -> f64 {
+        self.preparation_ms
+    }
+
+    /// The pair action (A's velocity first) this robot planned at its last
+    /// step, `None` before the first step or when it planned nothing.
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// // Identical robots plan the same pair action.
+    /// assert!(a.last_plan().is_some());
+    /// assert_eq!(a.last_plan(), b.last_plan());
+    /// ```
+    pub fn last_plan(&self) -> Option<PairAction> {
+        self.last_plan
+    }
+
+    /// The cost-to-go field of this robot's current heuristic, if any.
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::sim::{SimConfig, simulate};
+    /// let inst = scenarios::fig8();
+    /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
+    /// simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    /// // fig8 has an obstacle: the default heuristic uses the field, shared.
+    /// assert!(std::sync::Arc::ptr_eq(a.field().unwrap(), b.field().unwrap()));
+    /// ```
+    pub fn field(&self) -> Option<&std::sync::Arc<super::ctg::CtgField>> {
+        self.mind.as_ref().and_then(|m| m.heuristic.field.as_ref())
     }
 
     /// The current belief of the partner's maximum speed.
@@ -317,6 +459,7 @@ impl SearchPolicy {
         if belief != self.partner_speed {
             self.partner_speed = belief;
             self.mind = None;
+            self.detector.forget();
             self.revisions += 1;
         }
     }
@@ -347,9 +490,10 @@ impl Policy for SearchPolicy {
             max_speed: self.partner_speed,
         };
         let config = &self.config;
+        let prep = &mut self.preparation_ms;
         let mind = self.mind.get_or_insert_with(|| {
             let robots = obs.by_side(me, partner);
-            build_mind(
+            let m = build_mind(
                 config,
                 Pair {
                     robots,
@@ -357,9 +501,24 @@ impl Policy for SearchPolicy {
                 },
                 obs,
                 s,
-            )
+            );
+            *prep += m.prepared_ms;
+            m
         });
         let mut action = plan(mind, config, &s, &mut self.stats);
+        if let Some(field) = &mind.heuristic.field {
+            self.detector.observe(field.estimate(&s));
+            let escape = self
+                .detector
+                .escaping()
+                .then(|| escape_action(mind, field, &s, &config.stall))
+                .flatten();
+            if let Some(a) = escape {
+                action = Some(a);
+                self.escape_steps += 1;
+            }
+        }
+        self.last_plan = action;
         let me_i = obs.side.index();
         let stalled = self.last_state == Some(s);
         if stalled && action.is_none_or(|a| a[me_i].norm() < 1e-9) {
@@ -506,12 +665,6 @@ pub fn offline_plan(
     let goal = instance.goal;
     let mut params = config.model.clone();
     params.key = offline.key;
-    let model = LadderModel {
-        pair: instance.pair,
-        world: instance.world.clone(),
-        goal,
-        params,
-    };
     let max_expansions = offline.max_expansions;
     let t0 = Instant::now();
     let h = PairHeuristic::new(
@@ -522,6 +675,18 @@ pub fn offline_plan(
         &instance.start.pos,
         &config.heuristic,
     );
+    let model = LadderModel {
+        pair: instance.pair,
+        world: instance.world.clone(),
+        goal,
+        params,
+        guide: h.field.clone(),
+        clearance: h
+            .field
+            .as_ref()
+            .filter(|_| config.model.fast_accept)
+            .map(|f| f.clearance().clone()),
+    };
     let mut engine = planners::AStar::with_weight(offline.weight);
     // Keys merge continuous states: keep every node's first path, so the
     // plan is a valid action sequence from the start.

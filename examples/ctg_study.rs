@@ -1,0 +1,737 @@
+//! The cost-to-go study: runs search configurations on the shipped scenes,
+//! the corridor lengths and seeded calibration scenes, and prints one table.
+//!
+//! ```text
+//! cargo run --release --example ctg_study -- [--scenes LIST] [--variants LIST] [--threads N] [--anatomy] [--repeat N]
+//! ```
+//!
+//! - `LIST` of scenes, comma-separated: a built-in name (`fig8`, ...), a
+//!   scenario file, `corridor-L`, `cal-N` (calibration scene of seed N), or
+//!   the groups `shipped`, `corridors` (400..530 step 10), `cal` (seeds
+//!   1..=16), `tune` (the calibration set: fig8, fig8-rotate, both den312d
+//!   scenes, the corridors and `cal`) (default: `shipped,corridors`).
+//! - `LIST` of variants: `default` (the default configuration), `old` (the
+//!   configuration before the cost-to-go: the coarse lattice, no descent
+//!   actions), or `default` with overrides joined by `+`, e.g.
+//!   `default+budget=32+cell=8` (keys: `budget`, `cell`, `nodes` (the field's
+//!   target nodes), `maxcell`, `reps`, `dirs`, `descent`, `pursuit`, `fast`,
+//!   `escape`, `kind`, `planner`, `gain`, `stretch`, `tie`).
+//! - `--threads N`: runs in parallel (default: 0, rayon's choice); the
+//!   figures other than times do not depend on it.
+//! - Environment: `CTG_INSTRUMENT=variant` measures the `/ctg` and `stall%`
+//!   columns with the variant's own field instead of the default field.
+//! - `--anatomy` prints, per run, where the steps above the field's start
+//!   value went (see `docs/search.md`).
+//! - `--repeat N` runs each job N times (the runs are deterministic) and
+//!   reports for each move the least of its N wall times, and the least
+//!   preparation: on a shared machine this removes the interruptions by
+//!   other processes from the quantiles (default: 1).
+//!
+//! Columns: finish time; `/bound`: over the admissible `PairBound` at the
+//! start; `/ctg`: over the cost-to-go field's value at the start (the
+//! rigid ladder's optimum on the lattice, the best estimate of the optimum
+//! available); `stall%`: share of stalled steps, those around which the
+//! field progresses by less than a quarter of a unit of time per step over
+//! a window of 8 steps; `prep`: the larger robot's
+//! preparation (ms, wall); per-move planning time median and p99 over both
+//! robots (ms, wall); `cpuprep`: the preparation's CPU time (ms, the
+//! thread's CPU clock, Linux); `cpumean`: the mean CPU time of a move (ms);
+//! expansions per move.
+
+use ladder::model::{Pair, PairState, Point, Robot};
+use ladder::policy::{Observation, PlanningStats, Policy};
+use ladder::scenario_file;
+use ladder::search::ctg::{CtgField, CtgParams};
+use ladder::search::{
+    HeuristicKind, PairAction, PairBound, PlannerKind, SearchConfig, SearchPolicy,
+};
+use ladder::sim::{Instance, SimConfig, simulate};
+use ladder::world::{Bounds, Obstacle, World};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use std::sync::{Arc, Mutex};
+
+/// The threshold of a stalled step: progress of the field below this many
+/// units of time per step, averaged over a window of [`STALL_WINDOW`] steps
+/// around it (a per-step test would count the lumpy progress of non-rigid
+/// motions, a fast robot running ahead and waiting, as stalls).
+const STALL_PROGRESS: f64 = 0.25;
+/// The window of the stall test, steps (centred on the step, clipped at the
+/// ends of the run).
+const STALL_WINDOW: usize = 8;
+
+/// Which steps `t -> t + 1` of a run whose field values are `hs` are stalled.
+fn stalled_steps(hs: &[f64]) -> Vec<bool> {
+    let steps = hs.len().saturating_sub(1);
+    (0..steps)
+        .map(|t| {
+            let lo = t.saturating_sub(STALL_WINDOW / 2);
+            let hi = (lo + STALL_WINDOW).min(steps);
+            let lo = hi.saturating_sub(STALL_WINDOW);
+            (hs[lo] - hs[hi]) < STALL_PROGRESS * (hi - lo) as f64
+        })
+        .collect()
+}
+
+struct Scene {
+    name: String,
+    instance: Instance,
+    step_limit: u64,
+}
+
+fn shipped() -> Vec<String> {
+    [
+        "fig8",
+        "fig8-rotate",
+        "den312d-room",
+        "den312d-passage",
+        "corridor-460",
+        "fig3-L200",
+        "fig3-L400",
+        "fig4-L200",
+        "fig4-L400",
+        "fig6",
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+/// A seeded calibration scene: a room with random rectangles and circles, a
+/// ladder of length 40..200, speeds from (1,1), (1,2), (2,1), (1,0.5); start
+/// on the left, goal on the right, both free and connected.
+fn calibration(seed: u64) -> Scene {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let speeds = [(1.0, 1.0), (1.0, 2.0), (2.0, 1.0), (1.0, 0.5)][(seed % 4) as usize];
+    loop {
+        let l = [40.0, 60.0, 80.0, 100.0, 120.0, 150.0, 200.0][rng.random_range(0..7)];
+        let w = 600.0 + (l - 40.0) * 1.5;
+        let h = 400.0 + (l - 40.0);
+        let bounds = Bounds::new(Point::new(0.0, 0.0), Point::new(w, h)).expect("bounds");
+        let mut world = World::bounded(bounds);
+        let count = rng.random_range(4..12);
+        for _ in 0..count {
+            let c = Point::new(
+                rng.random_range(0.2 * w..0.8 * w),
+                rng.random_range(0.05 * h..0.95 * h),
+            );
+            if rng.random_bool(0.5) {
+                let sx = rng.random_range(10.0..70.0);
+                let sy = rng.random_range(10.0..70.0);
+                world.obstacles.push(
+                    Obstacle::rectangle(
+                        c - ladder::model::Vector::new(sx, sy) / 2.0,
+                        c + ladder::model::Vector::new(sx, sy) / 2.0,
+                    )
+                    .expect("rect"),
+                );
+            } else {
+                let r = rng.random_range(8.0..35.0);
+                let pts: Vec<Point> = (0..24)
+                    .map(|i| {
+                        let a = std::f64::consts::TAU * i as f64 / 24.0;
+                        Point::new(c.x + r * a.cos(), c.y + r * a.sin())
+                    })
+                    .collect();
+                world
+                    .obstacles
+                    .push(Obstacle::convex_hull(&pts).expect("circle"));
+            }
+        }
+        let pair = Pair {
+            robots: [
+                Robot {
+                    radius: 10.0,
+                    max_speed: speeds.0,
+                },
+                Robot {
+                    radius: 10.0,
+                    max_speed: speeds.1,
+                },
+            ],
+            ladder_length: l,
+        };
+        let mut pose = |x0: f64, x1: f64| -> Option<PairState> {
+            for _ in 0..200 {
+                let m = Point::new(
+                    rng.random_range(x0..x1),
+                    rng.random_range(0.15 * h..0.85 * h),
+                );
+                let a = rng.random_range(0.0..std::f64::consts::TAU);
+                let u = ladder::model::Vector::new(a.cos(), a.sin()) * (l / 2.0);
+                let s = PairState::new(m - u, m + u);
+                if world.check_state(&pair, &s).is_none() {
+                    return Some(s);
+                }
+            }
+            None
+        };
+        let (Some(start), Some(goal)) = (pose(0.02 * w, 0.2 * w), pose(0.8 * w, 0.98 * w)) else {
+            continue;
+        };
+        let instance = Instance {
+            pair,
+            world,
+            start,
+            goal,
+        };
+        if instance.validate().is_err() {
+            continue;
+        }
+        let f = CtgField::shared(
+            &pair,
+            &instance.world,
+            &goal,
+            Some(&start),
+            &CtgParams::default(),
+        );
+        if !f.estimate(&start).is_finite() {
+            continue;
+        }
+        return Scene {
+            name: format!("cal-{seed}"),
+            instance,
+            step_limit: 6000,
+        };
+    }
+}
+
+fn scene(name: &str) -> Vec<Scene> {
+    match name {
+        "shipped" => shipped().iter().flat_map(|n| scene(n)).collect(),
+        "corridors" => (400..=530)
+            .step_by(10)
+            .flat_map(|l| scene(&format!("corridor-{l}")))
+            .collect(),
+        "cal" => (1..=16).map(calibration).collect(),
+        "tune" => [
+            "fig8",
+            "fig8-rotate",
+            "den312d-room",
+            "den312d-passage",
+            "corridors",
+            "cal",
+        ]
+        .iter()
+        .flat_map(|n| scene(n))
+        .collect(),
+        _ if name.starts_with("cal-") => {
+            vec![calibration(name[4..].parse().expect("cal-N: N a seed"))]
+        }
+        _ => {
+            let s = scenario_file::resolve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let limit = if name.starts_with("corridor") {
+                6000
+            } else {
+                s.run.step_limit.unwrap_or(3000).max(3000)
+            };
+            vec![Scene {
+                name: s.name,
+                instance: s.instance,
+                step_limit: limit,
+            }]
+        }
+    }
+}
+
+fn variant(spec: &str) -> SearchConfig {
+    let mut parts = spec.split('+');
+    let base = parts.next().unwrap_or("default");
+    let mut c = SearchConfig::default();
+    match base {
+        "default" => {}
+        "old" => {
+            c.heuristic.kind = HeuristicKind::Lattice;
+            c.model.actions.descent = false;
+        }
+        _ => panic!("variant `{base}`: expected default or old"),
+    }
+    for kv in parts {
+        let (k, v) = kv
+            .split_once('=')
+            .unwrap_or_else(|| panic!("override `{kv}`: expected KEY=VALUE"));
+        match k {
+            "budget" => c.budget = v.parse().expect("budget"),
+            "cell" => c.heuristic.field.cell = Some(v.parse().expect("cell")),
+            "nodes" => c.heuristic.field.target_nodes = v.parse().expect("nodes"),
+            "maxcell" => c.heuristic.field.max_cell = v.parse().expect("maxcell"),
+            "reps" => c.heuristic.field.representatives = v.parse().expect("reps"),
+            "dirs" => c.heuristic.field.directions = v.parse().expect("dirs"),
+            "descent" => c.model.actions.descent = v.parse().expect("descent"),
+            "fast" => c.model.fast_accept = v.parse().expect("fast"),
+            "pursuit" => c.model.actions.pursuit = v.parse().expect("pursuit"),
+            "gain" => c.heuristic.rotation_gain = v.parse().expect("gain"),
+            "stretch" => c.heuristic.stretch_weight = v.parse().expect("stretch"),
+            "tie" => c.heuristic.tie_break = v.parse().expect("tie"),
+            "escape" => c.stall.escape = v.parse().expect("escape"),
+            "kind" => {
+                c.heuristic.kind = match v {
+                    "field" => HeuristicKind::Field,
+                    "lattice" => HeuristicKind::Lattice,
+                    "admissible" => HeuristicKind::Admissible,
+                    "auto" => HeuristicKind::Auto,
+                    _ => panic!("kind {v}"),
+                }
+            }
+            "planner" => c.planner = PlannerKind::parse(v).expect("planner"),
+            _ => panic!("override key `{k}`"),
+        }
+    }
+    c
+}
+
+/// This thread's CPU time in nanoseconds (Linux; `None` elsewhere): the
+/// planning times of a loaded machine are wall times inflated by other
+/// processes, the CPU time is not.
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+/// A search robot that also records the pair action it planned each step
+/// and the CPU time of each decision (preparation apart).
+struct Recorder {
+    inner: SearchPolicy,
+    plans: Arc<Mutex<Vec<Option<PairAction>>>>,
+    cpu_ms: Vec<f64>,
+    prep_cpu_ms: f64,
+}
+
+impl Policy for Recorder {
+    fn name(&self) -> String {
+        self.inner.name()
+    }
+    fn decide(&mut self, obs: &Observation<'_>) -> ladder::model::Vector {
+        let prep = self.inner.preparation_ms();
+        let t0 = thread_cpu_ns();
+        let v = self.inner.decide(obs);
+        if let (Some(t0), Some(t1)) = (t0, thread_cpu_ns()) {
+            let ms = (t1 - t0) as f64 / 1e6;
+            if self.inner.preparation_ms() != prep {
+                // This decision built the heuristic: charge it to preparation
+                // less the last move's planning time.
+                let plan = self
+                    .inner
+                    .planning_stats()
+                    .and_then(|p| p.last())
+                    .map_or(0.0, |l| l.1);
+                self.prep_cpu_ms += (ms - plan).max(0.0);
+                self.cpu_ms.push(plan.min(ms));
+            } else {
+                self.cpu_ms.push(ms);
+            }
+        }
+        self.plans.lock().unwrap().push(self.inner.last_plan());
+        v
+    }
+    fn planning_stats(&self) -> Option<&PlanningStats> {
+        self.inner.planning_stats()
+    }
+}
+
+struct Row {
+    scene: String,
+    variant: String,
+    outcome: String,
+    finish: Option<u64>,
+    bound: f64,
+    ctg0: f64,
+    stalled: f64,
+    prep_ms: f64,
+    median: f64,
+    p99: f64,
+    exp: f64,
+    cpu_prep: f64,
+    cpu_median: f64,
+    cpu_p99: f64,
+    /// Wall time of every move, A's then B's.
+    millis: Vec<f64>,
+    anatomy: String,
+}
+
+fn run(scene: &Scene, vname: &str) -> Row {
+    let inst = &scene.instance;
+    let config = variant(vname);
+    let speeds = [inst.pair.robots[0].max_speed, inst.pair.robots[1].max_speed];
+    let plans = [0, 1].map(|_| Arc::new(Mutex::new(Vec::new())));
+    let mut a = Recorder {
+        inner: SearchPolicy::new(config.clone(), speeds[1]),
+        plans: plans[0].clone(),
+        cpu_ms: Vec::new(),
+        prep_cpu_ms: 0.0,
+    };
+    let mut b = Recorder {
+        inner: SearchPolicy::new(config.clone(), speeds[0]),
+        plans: plans[1].clone(),
+        cpu_ms: Vec::new(),
+        prep_cpu_ms: 0.0,
+    };
+    let sim = SimConfig {
+        step_limit: scene.step_limit,
+        ..SimConfig::default()
+    };
+    let (sum, trace) = simulate(inst, &sim, [&mut a, &mut b]).expect("valid instance");
+    let bound = PairBound::new(
+        &inst.pair,
+        &inst.world,
+        &inst.goal,
+        sim.finish_tolerance,
+        5.0,
+        &inst.start.pos,
+    )
+    .estimate(&inst.start);
+    // The instrument: the default field (`CTG_INSTRUMENT=variant`: the
+    // variant's own field parameters, for diagnosis).
+    let iparams = if std::env::var("CTG_INSTRUMENT").is_ok_and(|v| v == "variant") {
+        config.heuristic.field
+    } else {
+        CtgParams::default()
+    };
+    let instrument = CtgField::shared(
+        &inst.pair,
+        &inst.world,
+        &inst.goal,
+        Some(&inst.start),
+        &iparams,
+    );
+    let states: Vec<PairState> = trace
+        .steps
+        .iter()
+        .map(|s| PairState { pos: s.pos })
+        .collect();
+    let hs: Vec<f64> = states.iter().map(|s| instrument.estimate(s)).collect();
+    let steps = states.len().saturating_sub(1);
+    let mut stalled = 0usize;
+    let (mut loss_stall, mut loss_move) = (0.0, 0.0);
+    if std::env::var("CTG_PROGRESS").is_ok() {
+        for t in 0..steps {
+            let p = hs[t] - hs[t + 1];
+            if !(0.9..=1.1).contains(&p) {
+                let s = &states[t];
+                let d = s.pos[1] - s.pos[0];
+                eprintln!(
+                    "{} t={t} progress {p:.3} h {:.1} m ({:.1},{:.1}) angle {:.1} D {:.2} vA ({:.2},{:.2}) vB ({:.2},{:.2})",
+                    scene.name,
+                    hs[t],
+                    (s.pos[0].x + s.pos[1].x) / 2.0,
+                    (s.pos[0].y + s.pos[1].y) / 2.0,
+                    d.y.atan2(d.x).to_degrees(),
+                    d.norm(),
+                    trace.steps[t].vel[0].x,
+                    trace.steps[t].vel[0].y,
+                    trace.steps[t].vel[1].x,
+                    trace.steps[t].vel[1].y
+                );
+            }
+        }
+    }
+    let verbose = std::env::var("CTG_STALLS").is_ok();
+    let stall_flags = stalled_steps(&hs);
+    for t in 0..steps {
+        let p = hs[t] - hs[t + 1];
+        if stall_flags[t] {
+            if verbose {
+                let s = &states[t];
+                let d = s.pos[1] - s.pos[0];
+                eprintln!(
+                    "{} stalled t={t} progress {p:.2} h {:.1} A ({:.1},{:.1}) B ({:.1},{:.1}) angle {:.1} D {:.2} vA ({:.2},{:.2}) vB ({:.2},{:.2})",
+                    scene.name,
+                    hs[t],
+                    s.pos[0].x,
+                    s.pos[0].y,
+                    s.pos[1].x,
+                    s.pos[1].y,
+                    d.y.atan2(d.x).to_degrees(),
+                    d.norm(),
+                    trace.steps[t].vel[0].x,
+                    trace.steps[t].vel[0].y,
+                    trace.steps[t].vel[1].x,
+                    trace.steps[t].vel[1].y
+                );
+            }
+            stalled += 1;
+            loss_stall += 1.0 - p;
+        } else {
+            loss_move += 1.0 - p;
+        }
+    }
+    let mut all = PlanningStats::default();
+    for p in [a.planning_stats(), b.planning_stats()]
+        .into_iter()
+        .flatten()
+    {
+        for (e, ms) in p.expansions().iter().zip(p.millis()) {
+            all.record(*e, *ms);
+        }
+    }
+    let summary = all.summary();
+    // The kernel's thread CPU clock ticks coarsely: report the mean CPU
+    // time per move (sum over the run over the moves), and the wall-time
+    // quantiles.
+    let cpu: Vec<f64> = a.cpu_ms.iter().chain(&b.cpu_ms).copied().collect();
+    let cpu_median = cpu.iter().sum::<f64>() / cpu.len().max(1) as f64;
+    let cpu_p99 = f64::NAN;
+    let pa = plans[0].lock().unwrap();
+    let pb = plans[1].lock().unwrap();
+    let disagree = pa.iter().zip(pb.iter()).filter(|(x, y)| x != y).count();
+    // Revisited keys: steps whose state shares the key of an earlier state.
+    let model_key = |s: &PairState| {
+        let k = &config.model.key;
+        let unit = speeds[0].min(speeds[1]);
+        let mid = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        (
+            (mid.x / (k.cell * unit)).round() as i64,
+            (mid.y / (k.cell * unit)).round() as i64,
+            (ab.y.atan2(ab.x).to_degrees() / k.angle_deg).round() as i64,
+            (ab.norm() / (k.stretch * unit)).round() as i64,
+        )
+    };
+    // The variant's own heuristic along the executed path against the field
+    // (the best estimate of the true cost-to-go), and against the time the
+    // run actually took from each state.
+    let used = ladder::search::PairHeuristic::new(
+        &inst.pair,
+        &inst.world,
+        &inst.goal,
+        config.model.finish_tolerance,
+        &inst.start.pos,
+        &config.heuristic,
+    );
+    let hu: Vec<f64> = states
+        .iter()
+        .map(|s| planners::Heuristic::estimate(&used, s))
+        .collect();
+    let under: f64 = hu.iter().zip(&hs).map(|(u, f)| f - u).sum::<f64>() / hu.len().max(1) as f64;
+    let rest: f64 = hs
+        .iter()
+        .enumerate()
+        .map(|(t, f)| (steps - t) as f64 - f)
+        .sum::<f64>()
+        / hs.len().max(1) as f64;
+    let mut seen = std::collections::HashSet::new();
+    let revisits = states.iter().filter(|s| !seen.insert(model_key(s))).count();
+    if std::env::var("CTG_SLOW").is_ok() {
+        let m = a.inner.planning_stats().expect("stats").millis();
+        let mut idx: Vec<usize> = (0..m.len()).collect();
+        idx.sort_by(|x, y| m[*y].total_cmp(&m[*x]));
+        let top: Vec<String> = idx
+            .iter()
+            .take(12)
+            .map(|i| format!("{i}:{:.1}", m[*i]))
+            .collect();
+        eprintln!("{} slowest A moves: {}", scene.name, top.join(" "));
+    }
+    let anatomy = format!(
+        "loss {:.1} = stalled {} steps ({:.1}) + moving ({:.1}); end h {:.1}; h below field {:.1} (start {:.1}); time left above field {:.1}; plans differ {}; key revisits {}; detected stalls {} / {}, escape steps {} / {}",
+        steps as f64 - hs[0],
+        stalled,
+        loss_stall,
+        loss_move,
+        hs.last().copied().unwrap_or(f64::NAN),
+        under,
+        hs[0] - hu[0],
+        rest,
+        disagree,
+        revisits,
+        a.inner.stalls(),
+        b.inner.stalls(),
+        a.inner.escape_steps(),
+        b.inner.escape_steps()
+    );
+    Row {
+        scene: scene.name.clone(),
+        variant: vname.to_string(),
+        outcome: sum.outcome.label().to_string(),
+        finish: sum.outcome.finish_time(),
+        bound,
+        ctg0: hs[0],
+        stalled: stalled as f64 / steps.max(1) as f64,
+        prep_ms: a.inner.preparation_ms().max(b.inner.preparation_ms()),
+        millis: [a.planning_stats(), b.planning_stats()]
+            .into_iter()
+            .flatten()
+            .flat_map(|p| p.millis().iter().copied())
+            .collect(),
+        median: summary.median_ms,
+        p99: summary.p99_ms,
+        exp: summary.mean_expansions,
+        cpu_prep: a.prep_cpu_ms.max(b.prep_cpu_ms),
+        cpu_median,
+        cpu_p99,
+        anatomy,
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut scenes = "shipped,corridors".to_string();
+    let mut variants = "default".to_string();
+    let mut threads = 0usize;
+    let mut anatomy = false;
+    let mut repeat = 1usize;
+    let mut probe = false;
+    let mut i = 0;
+    while i < args.len() {
+        match args[i].as_str() {
+            "--scenes" => {
+                scenes = args[i + 1].clone();
+                i += 1;
+            }
+            "--variants" => {
+                variants = args[i + 1].clone();
+                i += 1;
+            }
+            "--threads" => {
+                threads = args[i + 1].parse().expect("--threads N");
+                i += 1;
+            }
+            "--anatomy" => anatomy = true,
+            "--repeat" => {
+                repeat = args[i + 1].parse().expect("--repeat N");
+                i += 1;
+            }
+            "--probe" => probe = true,
+            other => panic!("unknown argument `{other}`"),
+        }
+        i += 1;
+    }
+    if threads > 0 {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build_global()
+            .expect("pool");
+    }
+    let scenes: Vec<Scene> = scenes.split(',').flat_map(scene).collect();
+    let scenes: Vec<Scene> = {
+        // Scenes named twice (groups overlap) run once.
+        let mut seen = std::collections::HashSet::new();
+        scenes
+            .into_iter()
+            .filter(|s| seen.insert(s.name.clone()))
+            .collect()
+    };
+    if probe {
+        for sc in &scenes {
+            let i = &sc.instance;
+            let f = CtgField::new(
+                &i.pair,
+                &i.world,
+                &i.goal,
+                Some(&i.start),
+                &variant(&variants).heuristic.field,
+            );
+            println!(
+                "{}: l {} obstacles {} h(start) {:.1} {:?}",
+                sc.name,
+                i.pair.ladder_length,
+                i.world.obstacles.len(),
+                f.estimate(&i.start),
+                f.stats()
+            );
+        }
+        return;
+    }
+    let variants: Vec<String> = variants.split(',').map(String::from).collect();
+    let jobs: Vec<(usize, &String)> = (0..scenes.len())
+        .flat_map(|s| variants.iter().map(move |v| (s, v)))
+        .collect();
+    let rows: Vec<Row> = jobs
+        .par_iter()
+        .map(|(s, v)| {
+            let mut row = run(&scenes[*s], v);
+            // The runs are deterministic: the same moves each time. The
+            // least of each move's wall times over the repeats removes the
+            // interruptions by other processes.
+            for _ in 1..repeat {
+                let again = run(&scenes[*s], v);
+                assert_eq!(again.finish, row.finish, "runs are deterministic");
+                for (m, x) in row.millis.iter_mut().zip(&again.millis) {
+                    *m = m.min(*x);
+                }
+                row.prep_ms = row.prep_ms.min(again.prep_ms);
+            }
+            if repeat > 1 {
+                row.median = ladder::policy::quantile(&row.millis, 0.5);
+                row.p99 = ladder::policy::quantile(&row.millis, 0.99);
+            }
+            row
+        })
+        .collect();
+    println!(
+        "{:<16} {:<28} {:<10} {:>6} {:>8} {:>6} {:>8} {:>6} {:>7} {:>8} {:>8} {:>6} | {:>7} {:>7} {:>6} {:>5}",
+        "scene",
+        "variant",
+        "outcome",
+        "finish",
+        "bound",
+        "/bound",
+        "ctg",
+        "/ctg",
+        "stall%",
+        "prep",
+        "median",
+        "p99",
+        "cpuprep",
+        "cpumean",
+        "",
+        "exp"
+    );
+    for r in &rows {
+        let f = r.finish.map_or("-".into(), |t| t.to_string());
+        let ratio = |x: f64| {
+            r.finish
+                .map_or("-".into(), |t| format!("{:.3}", t as f64 / x))
+        };
+        println!(
+            "{:<16} {:<28} {:<10} {:>6} {:>8.1} {:>6} {:>8.1} {:>6} {:>6.1}% {:>8.0} {:>8.3} {:>6.2} | {:>7.0} {:>7.3} {:>6.0} {:>5.1}",
+            r.scene,
+            r.variant,
+            r.outcome,
+            f,
+            r.bound,
+            ratio(r.bound),
+            r.ctg0,
+            ratio(r.ctg0),
+            100.0 * r.stalled,
+            r.prep_ms,
+            r.median,
+            r.p99,
+            r.cpu_prep,
+            r.cpu_median,
+            r.cpu_p99,
+            r.exp
+        );
+        if anatomy {
+            println!("    {}", r.anatomy);
+        }
+    }
+    if variants.len() > 1 || scenes.len() > 1 {
+        println!(
+            "\nsummary over {} scenes (ratios to the field's start value; stall% over all steps):",
+            scenes.len()
+        );
+        for v in &variants {
+            let rs: Vec<&Row> = rows.iter().filter(|r| &r.variant == v).collect();
+            let ratios: Vec<f64> = rs
+                .iter()
+                .filter_map(|r| r.finish.map(|t| t as f64 / r.ctg0))
+                .collect();
+            let gmean =
+                (ratios.iter().map(|x| x.ln()).sum::<f64>() / ratios.len().max(1) as f64).exp();
+            let worst = ratios.iter().copied().fold(f64::NAN, f64::max);
+            let stall = rs.iter().map(|r| r.stalled).fold(0.0, f64::max);
+            let cpu = rs.iter().map(|r| r.cpu_median).sum::<f64>() / rs.len().max(1) as f64;
+            println!(
+                "  {:<36} reached {:>3}/{:<3} gmean {:.4} worst {:.3} max stall {:>5.1}% mean cpu/move {:.3} ms",
+                v,
+                ratios.len(),
+                rs.len(),
+                gmean,
+                worst,
+                100.0 * stall,
+                cpu
+            );
+        }
+    }
+}
