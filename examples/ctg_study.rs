@@ -52,28 +52,6 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
 
-/// The threshold of a stalled step: progress of the field below this many
-/// units of time per step, averaged over a window of [`STALL_WINDOW`] steps
-/// around it (a per-step test would count the lumpy progress of non-rigid
-/// motions, a fast robot running ahead and waiting, as stalls).
-const STALL_PROGRESS: f64 = 0.25;
-/// The window of the stall test, steps (centred on the step, clipped at the
-/// ends of the run).
-const STALL_WINDOW: usize = 8;
-
-/// Which steps `t -> t + 1` of a run whose field values are `hs` are stalled.
-fn stalled_steps(hs: &[f64]) -> Vec<bool> {
-    let steps = hs.len().saturating_sub(1);
-    (0..steps)
-        .map(|t| {
-            let lo = t.saturating_sub(STALL_WINDOW / 2);
-            let hi = (lo + STALL_WINDOW).min(steps);
-            let lo = hi.saturating_sub(STALL_WINDOW);
-            (hs[lo] - hs[hi]) < STALL_PROGRESS * (hi - lo) as f64
-        })
-        .collect()
-}
-
 struct Scene {
     name: String,
     instance: Instance,
@@ -426,7 +404,8 @@ fn run(scene: &Scene, vname: &str) -> Row {
         }
     }
     let verbose = std::env::var("CTG_STALLS").is_ok();
-    let stall_flags = stalled_steps(&hs);
+    let stall_flags =
+        ladder::search::stall::stalled_steps(&hs, &ladder::search::stall::StallParams::default());
     for t in 0..steps {
         let p = hs[t] - hs[t + 1];
         if stall_flags[t] {

@@ -376,18 +376,18 @@ impl Report {
             );
             let _ = writeln!(
                 s,
-                "\nSearch against the vector algorithms (planning time per move over both robots, ms; expansions per move; /offline: over the offline reference, {}):",
-                crate::search::compare::OFFLINE_REFERENCE
+                "\nSearch against the vector algorithms (planning time per move over both robots, ms; expansions per move; /bound: over the admissible lower bound PairLowerBound, docs/lower-bound.md; /old: over the older, decoupled PairBound; stall: share of stalled steps):"
             );
             let _ = writeln!(
                 s,
-                "  {:<13} {:<26} {:<11} {:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}",
+                "  {:<15} {:<26} {:<11} {:>6} {:>7} {:>7} {:>6} {:>8} {:>8} {:>8} {:>8}",
                 "scenario",
                 "driver",
                 "outcome",
                 "finish",
                 "/bound",
-                "/offline",
+                "/old",
+                "stall",
                 "median",
                 "p99",
                 "max",
@@ -398,13 +398,15 @@ impl Report {
                 let opt = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.3}"));
                 let _ = writeln!(
                     s,
-                    "  {:<13} {:<26} {:<11} {:>6} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8}",
+                    "  {:<15} {:<26} {:<11} {:>6} {:>7} {:>7} {:>6} {:>8} {:>8} {:>8} {:>8}",
                     r.scenario,
                     r.driver,
                     r.outcome,
                     r.finish_time.map_or("-".to_string(), |t| t.to_string()),
                     opt(r.ratio_to_bound),
-                    opt(r.ratio_to_offline),
+                    opt(r.finish_time.map(|t| t as f64 / r.pair_bound)),
+                    r.stalled
+                        .map_or("-".to_string(), |x| format!("{:.1}%", 100.0 * x)),
                     if r.planning.is_some() {
                         format!("{:.3}", p.median_ms)
                     } else {
@@ -439,6 +441,7 @@ impl Report {
         c.obstacle_runs
             .iter()
             .chain(&c.corridor_runs)
+            .chain(&c.map_runs)
             .chain(&c.fig6_runs)
             .map(|r| &r.record)
             .collect()

@@ -1,18 +1,26 @@
 //! The `search-vs-vector` comparison (issue: "search against ALG1-ALG3"):
 //! the paper's vector algorithms and real-time search on the same
-//! scenarios, with finish times against the lower bound and against an
-//! offline plan of the same model (weighted A*, w = 1.5, over the
-//! inadmissible default heuristic: no bound, see [`offline_params`]), and
+//! scenarios, with finish times against the admissible lower bound
+//! [`PairLowerBound`] (and the older [`PairBound`] as a column), and
 //! planning time per move.
+//!
+//! The offline reference is not run here: plain A* on the search's own
+//! discretization with an admissible heuristic does not finish within a
+//! minute on these scenes, and the bounded-suboptimal plans with their
+//! proven gaps `C / LB` come from `examples/offline_reference.rs`
+//! (`docs/lower-bound.md`), too slow for `reproduce`. The lower bound is
+//! the reference of every ratio: a ratio of 1.02 says the run is within 2 %
+//! of every possible motion of the pair.
 //!
 //! All planners run with expansion budgets, so every outcome is
 //! deterministic; the planning *times* are measured and vary from run to run.
 
+use super::bound::{BoundParams, PairLowerBound};
+use super::ctg::{CtgField, CtgParams};
 use super::heuristic::PairBound;
-use super::policy::{
-    OfflineParams, OpenLoop, PlannerKind, SearchConfig, SearchPolicy, central_pair, offline_plan,
-};
+use super::policy::{OfflineParams, PlannerKind, SearchConfig, SearchPolicy, central_pair};
 use super::scenarios;
+use super::stall::{StallParams, stalled_share};
 use crate::experiments::{Bar, Claim, alg1_pair, fig5_instances};
 use crate::model::Side;
 use crate::policy::{Alg1, Alg1Params, PlanningStats, PlanningSummary, Policy};
@@ -20,7 +28,6 @@ use crate::scenario::Fig2;
 use crate::sim::{Instance, RunSummary, SimConfig, SimError, Trace, simulate};
 use rayon::prelude::*;
 use serde::Serialize;
-use std::sync::Arc;
 
 /// Who drives the pair in one run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -49,10 +56,12 @@ pub enum Driver {
         /// Its budget.
         budget: u64,
     },
-    /// The offline plan of the model ([`offline_params`]: weighted A*, w =
-    /// 1.5, over the inadmissible default heuristic, so no bound), executed
-    /// open loop.
-    Offline,
+    /// A default search robot on `search_side` and ALG1 (known speeds) on
+    /// the other side.
+    Mixed {
+        /// The search robot's side.
+        search_side: Side,
+    },
 }
 
 impl Driver {
@@ -71,7 +80,12 @@ impl Driver {
                 planner, budget, ..
             } => format!("{}({budget})", short(*planner)),
             Driver::Central { planner, budget } => format!("central {}({budget})", short(*planner)),
-            Driver::Offline => "offline wA*(1.5), no bound".into(),
+            Driver::Mixed {
+                search_side: Side::A,
+            } => "LSS-LRTA*(16) + ALG1".into(),
+            Driver::Mixed {
+                search_side: Side::B,
+            } => "ALG1 + LSS-LRTA*(16)".into(),
         }
     }
 }
@@ -87,6 +101,9 @@ pub struct Case {
     pub sim: SimConfig,
     /// The true speeds (A's, B's), for drivers that know them.
     pub speeds: [f64; 2],
+    /// The default cost-to-go field of the instance (true speeds), built on
+    /// first use: the instrument of the `stalled` column.
+    field: std::sync::OnceLock<std::sync::Arc<CtgField>>,
 }
 
 impl Case {
@@ -103,11 +120,45 @@ impl Case {
                 ..SimConfig::default()
             },
             speeds,
+            field: std::sync::OnceLock::new(),
         }
     }
 
-    /// The admissible lower bound on the finish time from the start.
+    /// The field the stalled share of a run is measured with: the default
+    /// [`CtgField`] of the instance with the true speeds; `None` in a world
+    /// without obstacles (the default search does not use the field there).
+    pub fn stall_field(&self) -> Option<&CtgField> {
+        let i = &self.instance;
+        if i.world.obstacles.is_empty() {
+            return None;
+        }
+        Some(self.field.get_or_init(|| {
+            CtgField::shared(
+                &i.pair,
+                &i.world,
+                &i.goal,
+                Some(&i.start),
+                &CtgParams::default(),
+            )
+        }))
+    }
+
+    /// The admissible lower bound on the finish time from the start that
+    /// every ratio uses: [`PairLowerBound`] (both robots and the midpoint
+    /// tied to one homotopy class, the midpoint sharing its speed budget
+    /// with the turn; `docs/lower-bound.md`).
     pub fn lower_bound(&self) -> f64 {
+        PairLowerBound::new(
+            &self.instance,
+            self.sim.finish_tolerance,
+            &BoundParams::default(),
+        )
+        .estimate(&self.instance.start)
+    }
+
+    /// The older, decoupled bound [`PairBound`] (each robot alone on a
+    /// rasterized field, the midpoint and the rotation), kept as a column.
+    pub fn pair_bound(&self) -> f64 {
         let i = &self.instance;
         PairBound::new(
             &i.pair,
@@ -136,16 +187,18 @@ pub struct Record {
     pub detail: String,
     /// The finish time, if reached.
     pub finish_time: Option<u64>,
-    /// The admissible lower bound from the start.
+    /// The admissible lower bound from the start ([`Case::lower_bound`]).
     pub lower_bound: f64,
     /// finish_time / lower_bound.
     pub ratio_to_bound: Option<f64>,
-    /// finish_time / the offline reference plan's length, where both exist
-    /// (the reference is weighted A* over an inadmissible heuristic: no
-    /// bound, so this can be below 1).
-    pub ratio_to_offline: Option<f64>,
+    /// The older, decoupled bound from the start ([`Case::pair_bound`]).
+    pub pair_bound: f64,
     /// The largest offset.
     pub max_offset: f64,
+    /// The share of stalled steps ([`stalled_share`], measured with
+    /// [`Case::stall_field`]), for runs with a search robot in a world with
+    /// obstacles.
+    pub stalled: Option<f64>,
     /// Planning statistics over the moves of both robots (search drivers).
     pub planning: Option<PlanningSummary>,
 }
@@ -171,21 +224,27 @@ fn merged(a: Option<&PlanningStats>, b: Option<&PlanningStats>) -> Option<Planni
     any.then(|| all.summary())
 }
 
-/// What the offline reference is, in the words every table and document uses.
-pub const OFFLINE_REFERENCE: &str =
-    "weighted A* (w = 1.5) over the inadmissible default heuristic (no bound)";
-
 /// How the corridor of the search comparison ([`scenarios::corridor`])
 /// differs from the Sec. 4 study's ([`crate::study`]), in the words the claim
 /// and the documents use.
 pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 1 (ALG3: 2 or 1), each knowing its partner's speed (ALG3: nothing of it), start and goal on the middle path (ALG3: each on its own path), a right leg of l + 150 (ALG3: 900), success = both at their goals (ALG3: both past the corner)";
 
+/// Why the Fig. 5 claims miss the figures issue 11 measured "today": those
+/// (1.0126, 182 of 190) came from `rotation_gain` 2.5, chosen on the Fig. 5
+/// grid itself; recalibrated on a grid apart from it (2.6, issue 9) the
+/// grid gives 1.0147 and 180, before and after the cost-to-go (which the
+/// default search uses only with obstacles). Tuning on the measuring grid
+/// again would make the bar, and is what the calibration rule forbids.
+const FIG5_DEVIATION: &str = "the bar is the figure of rotation_gain 2.5, tuned on this grid; calibrated apart (2.6) the free-space search gives 1.0147 / 180, unchanged by the cost-to-go";
+
 fn finish_or_nan(t: Option<u64>) -> f64 {
     t.map_or(f64::NAN, |t| t as f64)
 }
 
-/// The offline plan used as the reference: weighted A* (w = 1.5) on the
-/// default model, over the default heuristic ([`super::PairHeuristic`]),
+/// The offline plan that was the comparison's reference until the
+/// admissible bound replaced it (kept for `examples/offline_reference.rs`,
+/// which prints it beside the admissible searches): weighted A* (w = 1.5)
+/// on the default model, over the default heuristic ([`super::PairHeuristic`]),
 /// which is inadmissible (its rotation part is multiplied by
 /// `rotation_gain`, and the lattice and tie-break terms can overestimate).
 /// So the weight bounds nothing: the reference is neither the optimum of
@@ -200,8 +259,8 @@ pub fn offline_params() -> OfflineParams {
     }
 }
 
-/// Runs `driver` on `case`; `offline` is the length of the offline plan, if known.
-pub fn run_case(case: &Case, driver: &Driver, offline: Option<u64>) -> Result<Run, SimError> {
+/// Runs `driver` on `case`.
+pub fn run_case(case: &Case, driver: &Driver) -> Result<Run, SimError> {
     let inst = &case.instance;
     let config = |planner: PlannerKind, budget: u64| SearchConfig {
         planner,
@@ -236,6 +295,18 @@ pub fn run_case(case: &Case, driver: &Driver, offline: Option<u64>) -> Result<Ru
             let p = merged(a.planning_stats(), b.planning_stats());
             (s, t, p)
         }
+        Driver::Mixed { search_side } => {
+            let side = search_side.index();
+            let mut search = SearchPolicy::new(SearchConfig::default(), case.speeds[1 - side]);
+            let mut alg1 = Alg1::new(Alg1Params::default(), case.speeds[side]);
+            let (s, t) = if side == 0 {
+                simulate(inst, &case.sim, [&mut search, &mut alg1])?
+            } else {
+                simulate(inst, &case.sim, [&mut alg1, &mut search])?
+            };
+            let p = merged(search.planning_stats(), None);
+            (s, t, p)
+        }
         Driver::Central { planner, budget } => {
             let (mut a, mut b) = central_pair(config(*planner, *budget), case.speeds);
             let (s, t) = simulate(inst, &case.sim, [&mut a, &mut b])?;
@@ -243,40 +314,15 @@ pub fn run_case(case: &Case, driver: &Driver, offline: Option<u64>) -> Result<Ru
             let p = a.planning_stats().map(|s| s.summary());
             (s, t, p)
         }
-        Driver::Offline => {
-            let plan = offline_plan(inst, &SearchConfig::default(), &offline_params());
-            match plan.actions {
-                Some(actions) => {
-                    let actions = Arc::new(actions);
-                    let mut a = OpenLoop {
-                        actions: actions.clone(),
-                        side: Side::A,
-                    };
-                    let mut b = OpenLoop {
-                        actions,
-                        side: Side::B,
-                    };
-                    let (s, t) = simulate(inst, &case.sim, [&mut a, &mut b])?;
-                    let mut stats = PlanningStats::default();
-                    stats.record(plan.expanded, plan.millis);
-                    (s, t, Some(stats.summary()))
-                }
-                None => {
-                    let mut stats = PlanningStats::default();
-                    stats.record(plan.expanded, plan.millis);
-                    let summary = RunSummary {
-                        outcome: crate::sim::Outcome::StepLimit { t: 0 },
-                        steps: 0,
-                        max_offset: inst.start.offset(inst.pair.ladder_length),
-                        clamps: [0, 0],
-                    };
-                    (summary, Trace::default(), Some(stats.summary()))
-                }
-            }
-        }
     };
     let lb = case.lower_bound();
     let ft = summary.outcome.finish_time();
+    let stalled = match driver {
+        Driver::Search { .. } | Driver::Central { .. } | Driver::Mixed { .. } => case
+            .stall_field()
+            .map(|f| stalled_share(f, &trace, &StallParams::default())),
+        _ => None,
+    };
     let budget = match driver {
         Driver::Search { budget, .. } | Driver::Central { budget, .. } => Some(*budget),
         _ => None,
@@ -291,8 +337,9 @@ pub fn run_case(case: &Case, driver: &Driver, offline: Option<u64>) -> Result<Ru
             finish_time: ft,
             lower_bound: lb,
             ratio_to_bound: ft.map(|t| t as f64 / lb),
-            ratio_to_offline: ft.zip(offline).map(|(t, o)| t as f64 / o as f64),
+            pair_bound: case.pair_bound(),
             max_offset: summary.max_offset,
+            stalled,
             planning,
         },
         trace,
@@ -317,9 +364,10 @@ pub fn obstacle_cases() -> Vec<Case> {
     ]
 }
 
-/// The corridor with ladder lengths 400, 410, ..., 520.
+/// The corridor with ladder lengths 400, 410, ..., 530 (the corner's
+/// geometric limit is 537.4).
 pub fn corridor_cases() -> Result<Vec<Case>, SimError> {
-    (0..=12)
+    (0..=13)
         .map(|i| {
             let l = 400.0 + 10.0 * f64::from(i);
             Ok(Case::new(
@@ -327,6 +375,21 @@ pub fn corridor_cases() -> Result<Vec<Case>, SimError> {
                 scenarios::corridor(l)?,
                 6_000,
             ))
+        })
+        .collect()
+}
+
+/// The shipped Moving AI scenes `den312d-room` and `den312d-passage`
+/// (`scenarios/`, the map vendored in `data/movingai/`), with their step
+/// limits.
+pub fn map_cases() -> Vec<Case> {
+    ["den312d-room", "den312d-passage"]
+        .iter()
+        .map(|name| {
+            let s = crate::scenario_file::builtin(name)
+                .expect("a shipped scenario")
+                .expect("the shipped scenarios load (tests/self_contained.rs)");
+            Case::new(*name, s.instance, s.run.step_limit.unwrap_or(3_000))
         })
         .collect()
 }
@@ -347,6 +410,8 @@ pub struct Comparison {
     pub obstacle_runs: Vec<Run>,
     /// Default search on the corridor lengths (with traces).
     pub corridor_runs: Vec<Run>,
+    /// ALG1 and the default search on the den312d scenes ([`map_cases`]).
+    pub map_runs: Vec<Run>,
     /// The Fig. 6 runs with an unknown partner speed (ALG2 and search).
     pub fig6_runs: Vec<Run>,
     /// The Fig. 5 grid: ALG1 and default search on every instance.
@@ -375,7 +440,8 @@ pub struct Fig5Pair {
 }
 
 /// The drivers of the obstacle scenarios: ALG1, the three planners at budgets 4, 16, 64,
-/// centralized LSS-LRTA*(16), and the offline plan.
+/// centralized LSS-LRTA*(16), and the default search paired with ALG1 in
+/// both orders.
 pub fn obstacle_drivers(case: &Case) -> Vec<Driver> {
     let mut v = vec![Driver::Alg1];
     for planner in [PlannerKind::LssLrta, PlannerKind::Rtaa, PlannerKind::Lrta] {
@@ -391,7 +457,12 @@ pub fn obstacle_drivers(case: &Case) -> Vec<Driver> {
         planner: PlannerKind::LssLrta,
         budget: 16,
     });
-    v.push(Driver::Offline);
+    v.push(Driver::Mixed {
+        search_side: Side::A,
+    });
+    v.push(Driver::Mixed {
+        search_side: Side::B,
+    });
     v
 }
 
@@ -543,14 +614,15 @@ pub fn compare() -> Result<Comparison, SimError> {
     let jobs: Vec<(usize, Driver)> = cases
         .iter()
         .enumerate()
-        .flat_map(|(i, c)| {
-            obstacle_drivers(c)
-                .into_iter()
-                .filter(|d| *d != Driver::Offline)
-                .map(move |d| (i, d))
-        })
+        .flat_map(|(i, c)| obstacle_drivers(c).into_iter().map(move |d| (i, d)))
         .collect();
     let corridors = corridor_cases()?;
+    let maps = map_cases();
+    let map_jobs: Vec<(usize, Driver)> = maps
+        .iter()
+        .enumerate()
+        .flat_map(|(i, c)| [(i, Driver::Alg1), (i, default_search(c))])
+        .collect();
     let f6 = fig6_case()?;
     let fig6_drivers = [
         Driver::Alg1,
@@ -564,21 +636,21 @@ pub fn compare() -> Result<Comparison, SimError> {
         },
     ];
     // The parts are independent: run them side by side, so that no core
-    // idles at the tail of one part (the long offline search, the longest
-    // corridor run) while the next waits.
+    // idles at the tail of one part (the longest corridor run) while the
+    // next waits.
     type Runs = Result<Vec<Run>, SimError>;
-    let ((offline, obstacle), (corridor, (fig6, fig5))) = rayon::join(
+    let ((obstacle, map), (corridor, (fig6, fig5))) = rayon::join(
         || {
             rayon::join(
                 || {
-                    cases
-                        .par_iter()
-                        .map(|c| run_case(c, &Driver::Offline, None))
+                    jobs.par_iter()
+                        .map(|(i, d)| run_case(&cases[*i], d))
                         .collect::<Runs>()
                 },
                 || {
-                    jobs.par_iter()
-                        .map(|(i, d)| run_case(&cases[*i], d, None))
+                    map_jobs
+                        .par_iter()
+                        .map(|(i, d)| run_case(&maps[*i], d))
                         .collect::<Runs>()
                 },
             )
@@ -588,7 +660,7 @@ pub fn compare() -> Result<Comparison, SimError> {
                 || {
                     corridors
                         .par_iter()
-                        .map(|c| run_case(c, &default_search(c), None))
+                        .map(|c| run_case(c, &default_search(c)))
                         .collect::<Runs>()
                 },
                 || {
@@ -596,7 +668,7 @@ pub fn compare() -> Result<Comparison, SimError> {
                         || {
                             fig6_drivers
                                 .par_iter()
-                                .map(|d| run_case(&f6, d, None))
+                                .map(|d| run_case(&f6, d))
                                 .collect::<Runs>()
                         },
                         fig5_pairs,
@@ -605,27 +677,14 @@ pub fn compare() -> Result<Comparison, SimError> {
             )
         },
     );
-    let offline = offline?;
-    let mut obstacle_runs = obstacle?;
-    // The offline plans' lengths enter the other records.
-    for (r, (i, _)) in obstacle_runs.iter_mut().zip(&jobs) {
-        let reference = offline[*i].record.finish_time;
-        r.record.ratio_to_offline = r
-            .record
-            .finish_time
-            .zip(reference)
-            .map(|(t, o)| t as f64 / o as f64);
-    }
-    for mut o in offline {
-        o.record.ratio_to_offline = o.record.finish_time.map(|_| 1.0);
-        obstacle_runs.push(o);
-    }
+    let obstacle_runs = obstacle?;
     let corridor_runs = corridor?;
+    let map_runs = map?;
     let fig6_runs = fig6?;
     let fig5 = fig5?;
 
     let mut claims = Vec::new();
-    for name in ["fig8", "fig8-rotate"] {
+    for (name, bar) in [("fig8", 490.0), ("fig8-rotate", 480.0)] {
         let find = |label: &str| {
             obstacle_runs
                 .iter()
@@ -634,14 +693,16 @@ pub fn compare() -> Result<Comparison, SimError> {
         let search = find("LSS-LRTA*(16)").expect("default search ran");
         let alg1 = find("ALG1").expect("ALG1 ran");
         claims.push(Claim::new(
-            &format!("search.{name}.success"),
+            &format!("search.{name}.finish"),
             &format!(
-                "finish time of the default distributed LSS-LRTA*(16) on {name} ({}) over the offline reference's ({OFFLINE_REFERENCE}; not reached: -)",
+                "finish time of the default distributed search (LSS-LRTA*(16) over the cost-to-go) on {name} ({}; {:.3} x the lower bound {:.1})",
                 search.record.detail,
+                search.record.ratio_to_bound.unwrap_or(f64::NAN),
+                search.record.lower_bound,
             ),
             None,
-            search.record.ratio_to_offline.unwrap_or(f64::NAN),
-            Bar::AtMost(1.15),
+            finish_or_nan(search.record.finish_time),
+            Bar::AtMost(bar),
         ));
         claims.push(Claim::new(
             &format!("search.{name}.alg1_fails"),
@@ -654,6 +715,37 @@ pub fn compare() -> Result<Comparison, SimError> {
             Bar::NotReached,
         ));
     }
+    let mixed: Vec<&Run> = obstacle_runs
+        .iter()
+        .filter(|r| r.record.scenario == "fig8-rotate" && r.record.driver.contains('+'))
+        .collect();
+    let pair = obstacle_runs
+        .iter()
+        .find(|r| r.record.scenario == "fig8-rotate" && r.record.driver == "LSS-LRTA*(16)")
+        .and_then(|r| r.record.finish_time);
+    let worst_mixed = mixed
+        .iter()
+        .map(|r| {
+            r.record
+                .finish_time
+                .zip(pair)
+                .map_or(f64::INFINITY, |(t, p)| t as f64 / p as f64)
+        })
+        .fold(f64::NAN, f64::max);
+    claims.push(Claim::new(
+        "search.fig8-rotate.mixed_alg1",
+        &format!(
+            "a default search robot paired with ALG1 on fig8-rotate, the worse of the two orders, over the search pair's finish time ({})",
+            mixed
+                .iter()
+                .map(|r| format!("{}: {}", r.record.driver, r.record.detail))
+                .collect::<Vec<_>>()
+                .join("; ")
+        ),
+        None,
+        worst_mixed,
+        Bar::AtMost(1.2),
+    ));
     let max_ladder = corridor_runs
         .iter()
         .zip(&corridors)
@@ -662,32 +754,81 @@ pub fn compare() -> Result<Comparison, SimError> {
         .fold(f64::NAN, f64::max);
     claims.push(Claim::new(
         "search.corridor.max_ladder",
-        &format!("largest ladder (400..520 step 10) the default search carries around the corner of its corridor ({SEARCH_CORRIDOR})"),
+        &format!("largest ladder (400..530 step 10) the default search carries around the corner of its corridor ({SEARCH_CORRIDOR})"),
         None,
         max_ladder,
-        Bar::AtLeast(500.0),
+        Bar::AtLeast(530.0),
+    ));
+    let worst = corridor_runs
+        .iter()
+        .map(|r| r.record.ratio_to_bound.unwrap_or(f64::INFINITY))
+        .fold(f64::NAN, f64::max);
+    let worst_at = corridor_runs
+        .iter()
+        .max_by(|a, b| {
+            let k = |r: &Run| r.record.ratio_to_bound.unwrap_or(f64::INFINITY);
+            k(a).total_cmp(&k(b))
+        })
+        .map_or(String::new(), |r| r.record.scenario.clone());
+    claims.push(Claim::new(
+        "search.corridor.worst_ratio",
+        &format!(
+            "largest finish time over the lower bound of the default search on the corridor lengths 400..530 (at {worst_at}; a length not reached counts as infinite)"
+        ),
+        None,
+        worst,
+        Bar::AtMost(1.25),
+    ));
+    let default_label = default_search(&cases[0]).label();
+    let stalled: Vec<(&Run, f64)> = obstacle_runs
+        .iter()
+        .chain(&corridor_runs)
+        .chain(&map_runs)
+        .filter(|r| r.record.driver == default_label || r.record.driver.contains('+'))
+        .filter(|r| !(r.record.scenario == "fig8" && r.record.driver.contains('+')))
+        .filter_map(|r| r.record.stalled.map(|s| (r, s)))
+        .collect();
+    let (worst_stall_at, worst_stall) = stalled
+        .iter()
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map_or((String::new(), f64::NAN), |(r, s)| {
+            (format!("{} {}", r.record.scenario, r.record.driver), *s)
+        });
+    claims.push(Claim::new(
+        "search.stalled.max_share",
+        &format!(
+            "largest share of stalled steps (the cost-to-go fell by less than 0.25 per step over a centred window of 8) over {} runs of the default search: fig8, fig8-rotate, the corridors, the den312d scenes, and paired with ALG1 on fig8-rotate (at {worst_stall_at})",
+            stalled.len()
+        ),
+        None,
+        worst_stall,
+        Bar::AtMost(0.05),
     ));
     let score = GridScore::of(&fig5);
     claims.push(Claim::new(
         "search.fig5.mean_ratio",
-        "mean finish time over the lower bound of the default search on the Fig. 5 grid (rotation_gain calibrated on another grid, docs/search.md)",
+        &format!(
+            "mean finish time over the lower bound max(L_A / v_A, L_B / v_B) of the default search on the Fig. 5 grid (ALG1: {:.4}; rotation_gain calibrated on another grid, docs/search.md)",
+            score.alg1_mean_ratio
+        ),
         None,
         score.mean_ratio,
-        Bar::Below {
-            value: score.alg1_mean_ratio,
-            what: "ALG1's".into(),
-        },
-    ));
+        // The figure issue 11 names as "today" (no worse than it); ALG1's
+        // mean is in the detail.
+        Bar::AtMost(1.0126),
+    )
+    .known_deviation(FIG5_DEVIATION));
     claims.push(Claim::new(
         "search.fig5.at_most_alg1",
         &format!(
-            "share of Fig. 5 instances where the default search finishes no later than ALG1 ({} of {})",
-            score.at_most_alg1, score.instances
+            "Fig. 5 instances (of {}) where the default search finishes no later than ALG1 (182 before the cost-to-go)",
+            score.instances
         ),
         None,
-        score.at_most_alg1 as f64 / score.instances as f64,
-        Bar::AtLeast(0.9),
-    ));
+        score.at_most_alg1 as f64,
+        Bar::AtLeast(182.0),
+    )
+    .known_deviation(FIG5_DEVIATION));
     let fig6_search = fig6_runs
         .iter()
         .find(|r| r.record.driver.starts_with("LSS"))
@@ -705,6 +846,7 @@ pub fn compare() -> Result<Comparison, SimError> {
     Ok(Comparison {
         obstacle_runs,
         corridor_runs,
+        map_runs,
         fig6_runs,
         fig5,
         claims,

@@ -191,3 +191,68 @@ impl StallDetector {
         &self.params
     }
 }
+
+/// Which steps `t -> t + 1` of a run are stalled, from the cost-to-go
+/// values `hs` at its instants: the field fell by less than
+/// `params.progress` units of time per step over a window of
+/// `params.window` steps centred on the step (clipped at the ends of the
+/// run). This is the measurement of a finished run (`ctg_study`, the
+/// search comparison's `stalled` column); [`StallDetector`] is the robot's
+/// own causal test, over the window that ends at the current step.
+///
+/// ```
+/// use ladder::search::stall::{StallParams, stalled_steps};
+/// // Full progress for 20 steps, then none for 20.
+/// let hs: Vec<f64> = (0..=40).map(|t| 100.0 - f64::from(t.min(20))).collect();
+/// let s = stalled_steps(&hs, &StallParams::default());
+/// assert_eq!(s.len(), 40);
+/// assert!(!s[10] && s[30]);
+/// assert_eq!(s.iter().filter(|x| **x).count(), 18);
+/// ```
+pub fn stalled_steps(hs: &[f64], params: &StallParams) -> Vec<bool> {
+    let w = params.window.max(1);
+    let steps = hs.len().saturating_sub(1);
+    (0..steps)
+        .map(|t| {
+            let lo = t.saturating_sub(w / 2);
+            let hi = (lo + w).min(steps);
+            let lo = hi.saturating_sub(w);
+            (hs[lo] - hs[hi]) < params.progress * (hi - lo) as f64
+        })
+        .collect()
+}
+
+/// The share of stalled steps ([`stalled_steps`]) of a run, measured with
+/// `field` (the default field of the instance, true speeds): 0 for a run
+/// without steps.
+///
+/// ```
+/// use ladder::search::ctg::{CtgField, CtgParams};
+/// use ladder::search::stall::{StallParams, stalled_share};
+/// use ladder::search::{SearchConfig, SearchPolicy};
+/// use ladder::sim::{SimConfig, simulate};
+/// let inst = ladder::search::scenarios::fig8();
+/// let field = CtgField::new(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &CtgParams::default());
+/// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+/// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+/// let sim = SimConfig { step_limit: 3_000, ..SimConfig::default() };
+/// let (_, trace) = simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+/// assert!(stalled_share(&field, &trace, &StallParams::default()) < 0.05);
+/// ```
+pub fn stalled_share(
+    field: &super::ctg::CtgField,
+    trace: &crate::sim::Trace,
+    params: &StallParams,
+) -> f64 {
+    let hs: Vec<f64> = trace
+        .steps
+        .iter()
+        .map(|s| field.estimate(&crate::model::PairState { pos: s.pos }))
+        .collect();
+    let s = stalled_steps(&hs, params);
+    if s.is_empty() {
+        0.0
+    } else {
+        s.iter().filter(|x| **x).count() as f64 / s.len() as f64
+    }
+}
