@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | `alg1` | `c1`, `c2`, `s` | the true maximum speed (paper Sec. 3.1) |
 //! | `alg2` | `c1`, `c2`, `s`, `estimate` (k* = v_B / v_A, default: the true ratio), `partner_speed` | an estimate (paper Sec. 3.1, Fig. 6) |
-//! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms` | the true speed as its first belief, or `partner_speed` |
+//! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms`, `partner` (`plan` (default), `observed`, `detect`, `alg1`: [`crate::search::PartnerModel`]) | the true speed as its first belief, or `partner_speed` |
 //! | `lrta`, `rta` | `depth` (alias `budget`, default 16), as above | as above |
 //! | `alg3:TYPE` | the robot type `path-speed-adherence-reaction`, e.g. `alg3:out-high-low-nonlinear` | nothing (paper Sec. 4) |
 //! | `greedy` | none | nothing: straight to its goal at full speed, ignoring the ladder (a baseline) |
@@ -253,8 +253,16 @@ impl PolicySpec {
                 }
                 config.deadline_ms = params.number("deadline_ms", 0.0, true)?;
                 let partner_speed = params.number("partner_speed", 0.0, true)?;
+                if let Some(m) = params.take("partner") {
+                    config.partner = crate::search::PartnerModel::parse(m).ok_or_else(|| {
+                        params.err(format!(
+                            "partner: expected one of {}, got `{m}`",
+                            crate::search::PartnerModel::NAMES.join(", ")
+                        ))
+                    })?;
+                }
                 let mut known = keys.to_vec();
-                known.extend(["partner_speed", "adapt", "deadline_ms"]);
+                known.extend(["partner_speed", "adapt", "deadline_ms", "partner"]);
                 params.done(&known)?;
                 Kind::Search {
                     config: Box::new(config),

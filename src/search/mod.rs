@@ -10,6 +10,7 @@ pub mod compare;
 pub mod ctg;
 pub mod heuristic;
 pub mod model;
+pub mod partner;
 pub mod policy;
 pub mod scenarios;
 pub mod stall;
@@ -19,6 +20,7 @@ pub use heuristic::{
     WorkspaceField,
 };
 pub use model::{ActionParams, KeyParams, LadderModel, ModelParams, PairAction};
+pub use partner::{KnownPolicy, PartnerModel};
 pub use policy::{
     CentralHandle, OfflineParams, OfflinePlan, OpenLoop, PlannerKind, SearchConfig, SearchPolicy,
     central_pair, offline_plan,

@@ -103,6 +103,11 @@ pub struct SearchConfig {
     /// ([`super::stall`]).
     #[serde(default)]
     pub stall: super::stall::StallParams,
+    /// What a distributed robot assumes its partner does
+    /// ([`super::partner`]; default: `Plan`, the partner executes its half
+    /// of this robot's plan).
+    #[serde(default)]
+    pub partner: super::partner::PartnerModel,
 }
 
 impl Default for SearchConfig {
@@ -115,6 +120,7 @@ impl Default for SearchConfig {
             heuristic: HeuristicParams::default(),
             adapt_partner_speed: true,
             stall: super::stall::StallParams::default(),
+            partner: super::partner::PartnerModel::default(),
         }
     }
 }
@@ -314,6 +320,8 @@ pub struct SearchPolicy {
     detector: super::stall::StallDetector,
     /// Steps taken on an escape from a stall.
     escape_steps: u32,
+    /// The partner model's state ([`super::partner`]).
+    partner: super::partner::PartnerTracker,
 }
 
 impl SearchPolicy {
@@ -332,6 +340,7 @@ impl SearchPolicy {
             last_plan: None,
             detector: super::stall::StallDetector::new(config.stall),
             escape_steps: 0,
+            partner: super::partner::PartnerTracker::new(config.partner),
             config,
         }
     }
@@ -369,6 +378,33 @@ impl SearchPolicy {
     /// The current belief of the partner's maximum speed.
     pub fn partner_speed_belief(&self) -> f64 {
         self.partner_speed
+    }
+
+    /// The time at which this robot stopped assuming that its partner
+    /// follows its plans (under [`super::partner::PartnerModel::Detect`];
+    /// `None` while it still does, and under the other models).
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy};
+    /// assert_eq!(SearchPolicy::new(SearchConfig::default(), 1.0).partner_switched_at(), None);
+    /// ```
+    pub fn partner_switched_at(&self) -> Option<u64> {
+        self.partner.switched_at
+    }
+
+    /// The largest windowed mean error of the plans' partner steps seen so
+    /// far, as a fraction of the partner's believed speed (under
+    /// [`super::partner::PartnerModel::Detect`], until the switch; else 0).
+    ///
+    /// ```
+    /// use ladder::search::{SearchConfig, SearchPolicy};
+    /// assert_eq!(SearchPolicy::new(SearchConfig::default(), 1.0).partner_plan_error(), 0.0);
+    /// ```
+    pub fn partner_plan_error(&self) -> f64 {
+        self.partner
+            .detector
+            .as_ref()
+            .map_or(0.0, |d| d.largest_mean())
     }
 
     /// How many times the belief was revised.
@@ -415,6 +451,11 @@ impl Policy for SearchPolicy {
     }
 
     fn decide(&mut self, obs: &Observation<'_>) -> Vector {
+        if let Some((prev, planned)) = self.last {
+            let observed = obs.partner_position - prev;
+            self.partner
+                .observe(obs.t, planned, observed, self.partner_speed);
+        }
         if self.config.adapt_partner_speed {
             self.revise_belief(obs);
         }
@@ -431,6 +472,10 @@ impl Policy for SearchPolicy {
         };
         let config = &self.config;
         let prep = &mut self.preparation_ms;
+        if self.mind.is_none() {
+            // A rebuilt model (new beliefs) needs a new own-velocity planner.
+            self.partner.own = None;
+        }
         let mind = self.mind.get_or_insert_with(|| {
             let robots = obs.by_side(me, partner);
             let m = build_mind(
@@ -445,6 +490,25 @@ impl Policy for SearchPolicy {
             *prep += m.prepared_ms;
             m
         });
+        let me_i = obs.side.index();
+        if let Some(prediction) = self.partner.prediction() {
+            // The partner does not follow the plans: plan the own velocity
+            // against its predicted motion ([`super::partner`]).
+            let a = super::partner::plan_own(
+                &mut self.partner,
+                &mind.model,
+                &mind.heuristic,
+                config,
+                &s,
+                me_i,
+                prediction,
+                &mut self.stats,
+            );
+            self.last_plan = Some(a);
+            self.last_state = Some(s);
+            self.last = Some((obs.partner_position, a[1 - me_i]));
+            return a[me_i];
+        }
         let mut action = plan(mind, config, &s, &mut self.stats);
         if let Some(field) = &mind.heuristic.field {
             self.detector.observe(field.estimate(&s));
@@ -459,7 +523,6 @@ impl Policy for SearchPolicy {
             }
         }
         self.last_plan = action;
-        let me_i = obs.side.index();
         let stalled = self.last_state == Some(s);
         if stalled && action.is_none_or(|a| a[me_i].norm() < 1e-9) {
             action = own_move(mind, &s, me_i).or(action);

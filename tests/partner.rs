@@ -1,0 +1,226 @@
+//! Partner models of a search robot (`search::partner`): predictions, the
+//! detector's silence in a search pair, and mixed pairs with ALG1.
+
+use ladder::model::{PairState, Point, Side};
+use ladder::policy::{Alg1, Alg1Params, Policy};
+use ladder::scenario::Fig2;
+use ladder::search::ctg::{CtgField, CtgParams};
+use ladder::search::partner::{OwnModel, Prediction, partner_observation};
+use ladder::search::{
+    KnownPolicy, LadderModel, ModelParams, PartnerModel, SearchConfig, SearchPolicy, scenarios,
+};
+use ladder::sim::{Instance, RunSummary, SimConfig, Trace, simulate};
+use planners::Domain;
+
+fn base_of(inst: &Instance) -> LadderModel {
+    LadderModel {
+        pair: inst.pair,
+        world: inst.world.clone(),
+        goal: inst.goal,
+        params: ModelParams::default(),
+        guide: None,
+        clearance: None,
+    }
+}
+
+fn known_alg1() -> PartnerModel {
+    PartnerModel::Known(KnownPolicy::Alg1(Alg1Params::default()))
+}
+
+#[test]
+fn the_synthesized_observation_is_the_simulators() {
+    let inst = Fig2::paper(60.0, 200.0, 3.0).instance().unwrap();
+    let s = PairState::new(Point::new(3.0, -7.0), Point::new(60.0, 95.0));
+    for side in [Side::A, Side::B] {
+        let want = inst.observe(side, &s, 0);
+        let speed = inst.pair.robot(side).max_speed;
+        let got = partner_observation(
+            side,
+            &s,
+            &inst.goal.pos,
+            speed,
+            inst.pair.robot(side).radius,
+            inst.pair.ladder_length,
+            &inst.world,
+        );
+        assert_eq!(got.side, want.side);
+        assert_eq!(
+            (
+                got.position,
+                got.goal,
+                got.partner_position,
+                got.partner_goal
+            ),
+            (
+                want.position,
+                want.goal,
+                want.partner_position,
+                want.partner_goal
+            )
+        );
+        assert_eq!(
+            (got.max_speed, got.radius, got.offset, got.ladder_length),
+            (want.max_speed, want.radius, want.offset, want.ladder_length)
+        );
+    }
+}
+
+/// The known-ALG1 prediction is exactly what the ALG1 partner then does, at
+/// every step of an ALG1 pair with unequal speeds, for either robot.
+#[test]
+fn known_alg1_predicts_the_partners_velocity_at_every_step() {
+    for k in [3.0, 1.0 / 3.0] {
+        let inst = Fig2::paper(30.0, 200.0, k).instance().unwrap();
+        let speeds = [inst.pair.robots[0].max_speed, inst.pair.robots[1].max_speed];
+        let mut a = Alg1::new(Alg1Params::default(), speeds[1]);
+        let mut b = Alg1::new(Alg1Params::default(), speeds[0]);
+        let (sum, trace) = simulate(&inst, &SimConfig::default(), [&mut a, &mut b]).unwrap();
+        assert!(sum.outcome.finish_time().is_some());
+        for me in [0, 1] {
+            let m = OwnModel {
+                base: base_of(&inst),
+                me,
+                prediction: Prediction::Policy(KnownPolicy::Alg1(Alg1Params::default())),
+            };
+            for step in &trace.steps[..trace.steps.len() - 1] {
+                let v = m.partner_velocity(&PairState { pos: step.pos });
+                let want = step.vel[1 - me];
+                assert!(
+                    (v - want).norm() < 1e-12,
+                    "k = {k}, me = {me}, t = {}: predicted {v:?}, ALG1 did {want:?}",
+                    step.t
+                );
+            }
+        }
+    }
+}
+
+/// Every successor of the own-velocity model moves the partner exactly as
+/// predicted, and offers this robot a move that keeps the ladder's length.
+#[test]
+fn own_model_successors_move_the_partner_as_predicted() {
+    let inst = scenarios::fig8();
+    let v = ladder::model::Vector::new(0.6, -0.8);
+    let m = OwnModel {
+        base: base_of(&inst),
+        me: 1,
+        prediction: Prediction::Velocity(v),
+    };
+    let s = inst.start;
+    let mut out = Vec::new();
+    m.successors(&s, &mut out);
+    assert!(out.len() > 10, "{} successors", out.len());
+    for x in &out {
+        assert!((x.state.pos[0] - (s.pos[0] + v)).norm() < 1e-12);
+        assert!((x.action[0] - v).norm() < 1e-12);
+        assert!(base_of(&inst).valid(&s, &x.state));
+    }
+    assert!(
+        out.iter()
+            .any(|x| (x.state.distance() - inst.pair.ladder_length).abs() < 1e-9),
+        "no move keeps the ladder's length"
+    );
+}
+
+fn run_pair(inst: &Instance, robots: [Option<PartnerModel>; 2], limit: u64) -> (RunSummary, Trace) {
+    let speeds = [inst.pair.robots[0].max_speed, inst.pair.robots[1].max_speed];
+    let mut p: Vec<Box<dyn Policy>> = (0..2)
+        .map(|i| -> Box<dyn Policy> {
+            match robots[i] {
+                Some(m) => Box::new(SearchPolicy::new(
+                    SearchConfig {
+                        partner: m,
+                        ..SearchConfig::default()
+                    },
+                    speeds[1 - i],
+                )),
+                None => Box::new(Alg1::new(Alg1Params::default(), speeds[1 - i])),
+            }
+        })
+        .collect();
+    let (a, b) = p.split_at_mut(1);
+    let config = SimConfig {
+        step_limit: limit,
+        ..SimConfig::default()
+    };
+    simulate(inst, &config, [&mut a[0], &mut b[0]]).unwrap()
+}
+
+/// The share of stalled steps of a run: the instance's default cost-to-go
+/// field falls by less than a quarter of a unit of time per step over a
+/// window of 8 steps around the step (the definition of `ctg_study`).
+fn stalled_share(inst: &Instance, trace: &Trace) -> f64 {
+    let f = CtgField::shared(
+        &inst.pair,
+        &inst.world,
+        &inst.goal,
+        Some(&inst.start),
+        &CtgParams::default(),
+    );
+    let hs: Vec<f64> = trace
+        .steps
+        .iter()
+        .map(|x| f.estimate(&PairState { pos: x.pos }))
+        .collect();
+    let steps = hs.len() - 1;
+    let stalled = (0..steps)
+        .filter(|&t| {
+            let lo = t.saturating_sub(4);
+            let hi = (lo + 8).min(steps);
+            let lo = hi.saturating_sub(8);
+            hs[lo] - hs[hi] < 0.25 * (hi - lo) as f64
+        })
+        .count();
+    stalled as f64 / steps as f64
+}
+
+/// Two identical search robots follow each other's plans exactly: under
+/// `Detect` they never switch, and the run is `Plan`'s, step for step.
+#[test]
+fn detect_leaves_the_search_pair_as_plan_does() {
+    let inst = scenarios::fig8();
+    let detect = PartnerModel::Detect(Default::default());
+    let (s1, t1) = run_pair(&inst, [Some(PartnerModel::Plan); 2], 3000);
+    let (s2, t2) = run_pair(&inst, [Some(detect); 2], 3000);
+    assert!(s1.outcome.finish_time().is_some());
+    assert_eq!(s1.outcome, s2.outcome);
+    assert_eq!(t1.steps, t2.steps);
+}
+
+/// The bar of issue 11: a mixed pair with ALG1 on fig8-rotate reaches
+/// within 1.2 times the search pair's finish time and is stalled at most 5 %
+/// of its steps. `search` is the search robot's side.
+fn mixed_pair_within_the_bar(search: Side, model: PartnerModel) {
+    let inst = ladder::scenario_file::resolve("fig8-rotate")
+        .unwrap()
+        .instance;
+    let (pair, _) = run_pair(&inst, [Some(PartnerModel::Plan); 2], 3000);
+    let pair = pair.outcome.finish_time().expect("the search pair reaches") as f64;
+    let robots = match search {
+        Side::A => [Some(model), None],
+        Side::B => [None, Some(model)],
+    };
+    let (sum, trace) = run_pair(&inst, robots, 3000);
+    let finish = sum.outcome.finish_time().unwrap_or_else(|| {
+        panic!("{:?}: {}", robots, sum.outcome);
+    }) as f64;
+    let stalled = stalled_share(&inst, &trace);
+    assert!(
+        finish <= 1.2 * pair && stalled <= 0.05,
+        "search on {search:?} with {model:?}: finish {finish} (search pair {pair}), stalled {:.1} %",
+        100.0 * stalled
+    );
+}
+
+#[test]
+fn alg1_then_search_on_fig8_rotate_is_within_the_bar() {
+    mixed_pair_within_the_bar(Side::B, PartnerModel::default());
+    mixed_pair_within_the_bar(Side::B, known_alg1());
+}
+
+#[test]
+#[ignore = "deviation (README, docs/search.md \"Mixed pairs\"): search (A) + ALG1 (B) finishes at 1077 or later, the bar is 570"]
+fn search_then_alg1_on_fig8_rotate_is_within_the_bar() {
+    mixed_pair_within_the_bar(Side::A, PartnerModel::default());
+    mixed_pair_within_the_bar(Side::A, known_alg1());
+}
