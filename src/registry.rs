@@ -454,6 +454,23 @@ mod tests {
     }
 
     #[test]
+    fn search_takes_a_partner_model() {
+        let Kind::Search { config, .. } = PolicySpec::parse("rtaa:partner=alg1").unwrap().kind
+        else {
+            panic!()
+        };
+        assert_eq!(
+            config.partner,
+            crate::search::PartnerModel::parse("alg1").unwrap()
+        );
+        let e = PolicySpec::parse("lss-lrta:partner=psychic").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "lss-lrta:partner=psychic: partner: expected one of plan, observed, detect, alg1, got `psychic`"
+        );
+    }
+
+    #[test]
     fn alg3_finds_the_corridor_of_any_right_leg() {
         let long = crate::corridor::Corridor::default();
         assert_eq!(corridor_of(&long.world()), Some(long));

@@ -114,8 +114,9 @@ pub struct DetectParams {
     /// Mean distance between the partner's planned and observed step over
     /// the window, as a fraction of the partner's believed speed, above
     /// which the partner is taken not to follow the plans (default:
-    /// `0.25`: two identical search robots show none at all on the shipped
-    /// scenes, ALG1 reaches it within the first window on fig8-rotate).
+    /// `0.25`: two identical search robots show no error at all on
+    /// fig8-rotate, corridor-460 and den312d-room, ALG1 passes it within the
+    /// first window on fig8-rotate).
     pub threshold: f64,
     /// The blend of [`PartnerModel::Observed`] used after the switch
     /// (default: `1`).
