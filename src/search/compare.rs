@@ -237,6 +237,14 @@ pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 
 /// again would make the bar, and is what the calibration rule forbids.
 const FIG5_DEVIATION: &str = "the bar is the figure of rotation_gain 2.5, tuned on this grid; calibrated apart (2.6) the free-space search gives 1.0147 / 180, unchanged by the cost-to-go";
 
+/// Why the mixed pair misses its bar (docs/search.md, "Mixed pairs"): in
+/// the order search (A) + ALG1 (B), ALG1 slows B and turns the ladder the
+/// short way over the square; the pair jams at its corner, where the search
+/// robot can steer ALG1 only through the offset. No partner model
+/// (`search::partner`: Plan, Observed, Known(ALG1), Detect) gets out of it;
+/// the other order meets the bar.
+const MIXED_DEVIATION: &str = "search (A) + ALG1 (B) jams at the square's corner under every partner model (ALG1 turns the ladder into it; the search can steer ALG1 only through the offset); ALG1 (A) + search (B) meets the bar";
+
 fn finish_or_nan(t: Option<u64>) -> f64 {
     t.map_or(f64::NAN, |t| t as f64)
 }
@@ -738,14 +746,20 @@ pub fn compare() -> Result<Comparison, SimError> {
             "a default search robot paired with ALG1 on fig8-rotate, the worse of the two orders, over the search pair's finish time ({})",
             mixed
                 .iter()
-                .map(|r| format!("{}: {}", r.record.driver, r.record.detail))
+                .map(|r| format!(
+                    "{}: {}, {:.1} % of the steps stalled",
+                    r.record.driver,
+                    r.record.detail,
+                    100.0 * r.record.stalled.unwrap_or(f64::NAN)
+                ))
                 .collect::<Vec<_>>()
                 .join("; ")
         ),
         None,
         worst_mixed,
         Bar::AtMost(1.2),
-    ));
+    )
+    .known_deviation(MIXED_DEVIATION));
     let max_ladder = corridor_runs
         .iter()
         .zip(&corridors)
@@ -784,8 +798,7 @@ pub fn compare() -> Result<Comparison, SimError> {
         .iter()
         .chain(&corridor_runs)
         .chain(&map_runs)
-        .filter(|r| r.record.driver == default_label || r.record.driver.contains('+'))
-        .filter(|r| !(r.record.scenario == "fig8" && r.record.driver.contains('+')))
+        .filter(|r| r.record.driver == default_label)
         .filter_map(|r| r.record.stalled.map(|s| (r, s)))
         .collect();
     let (worst_stall_at, worst_stall) = stalled
@@ -797,7 +810,7 @@ pub fn compare() -> Result<Comparison, SimError> {
     claims.push(Claim::new(
         "search.stalled.max_share",
         &format!(
-            "largest share of stalled steps (the cost-to-go fell by less than 0.25 per step over a centred window of 8) over {} runs of the default search: fig8, fig8-rotate, the corridors, the den312d scenes, and paired with ALG1 on fig8-rotate (at {worst_stall_at})",
+            "largest share of stalled steps (the cost-to-go fell by less than 0.25 per step over a centred window of 8) over {} runs of the default search pair: fig8, fig8-rotate, the corridors 400..530, the den312d scenes (at {worst_stall_at}; paired with ALG1: search.fig8-rotate.mixed_alg1)",
             stalled.len()
         ),
         None,
