@@ -26,10 +26,10 @@ use std::time::{Duration, Instant};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use heuristics::{Connectivity, OccupancyGrid};
-use ladder::grid::{Cell, GridDomain, PlannerKind, matches_optimal};
+use ladder::grid::{Cell, GridDomain, matches_optimal};
 use ladder::movingai::{ScenarioRow, benchmark_pairs, data_dir, load_map, load_scen};
 use ordered_float::OrderedFloat;
-use planners::{AStar, Status, Unlimited};
+use planners::{AStar, PLANNERS, PlannerConfig, Status, Unlimited};
 
 struct Problems {
     maps: Vec<(OccupancyGrid, Vec<ScenarioRow>)>,
@@ -192,10 +192,15 @@ fn bench_first_move(c: &mut Criterion) {
     let mut domain = GridDomain::new(grid, (0, 0));
     let mut group = c.benchmark_group("first_move");
     group.throughput(Throughput::Elements(rows.len() as u64));
-    for kind in [PlannerKind::Lrta, PlannerKind::LssLrta, PlannerKind::Rtaa] {
+    // Every real-time planner of the registry.
+    for entry in PLANNERS.iter().filter(|e| e.capabilities.real_time) {
         for lookahead in [1, 16, 256] {
-            let mut planner = kind.real_time(lookahead).expect("a real-time planner");
-            let id = format!("{:?}/{lookahead}", kind).to_lowercase();
+            let config = PlannerConfig {
+                lookahead,
+                ..PlannerConfig::default()
+            };
+            let mut planner = entry.id.build::<GridDomain>(&config);
+            let id = format!("{}/{lookahead}", entry.cli_name);
             group.bench_function(id, |b| {
                 b.iter(|| {
                     for row in &rows {

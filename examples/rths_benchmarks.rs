@@ -7,8 +7,9 @@
 //! The data comes from `LADDER_MOVINGAI_DIR` or `data/movingai` in
 //! the repository.
 
-use ladder::grid::{GridArgs, GridSummary, PlannerKind, run_grid};
+use ladder::grid::{GridArgs, GridSummary, run_grid};
 use ladder::movingai::{benchmark_pairs, data_dir};
+use planners::PlannerId as PlannerKind;
 
 const LOOKAHEADS: [u64; 5] = [1, 4, 16, 64, 256];
 const PLANNERS: [PlannerKind; 3] = [PlannerKind::Lrta, PlannerKind::LssLrta, PlannerKind::Rtaa];

@@ -11,13 +11,14 @@
 //! planners (A*, weighted A*) a problem is one move.
 
 use std::fmt;
+
+use clap::builder::TypedValueParser as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use heuristics::{Connectivity, OccupancyGrid, octile};
 use planners::{
-    AStar, AgentStatus, Domain, Lrta, LssLrta, RealTimePlanner, Rta, Rtaa, Status, Successor,
-    Unlimited, run_agent,
+    AgentStatus, Domain, PlannerConfig, PlannerId, Status, Successor, Unlimited, run_agent,
 };
 
 use crate::movingai::{self, MovingAiError, ScenarioRow};
@@ -95,60 +96,11 @@ impl Domain for GridDomain {
     }
 }
 
-/// The planners `ladder grid` can run.
-///
-/// # Example
-///
-/// ```
-/// use ladder::grid::PlannerKind;
-/// assert!(PlannerKind::LssLrta.is_real_time() && !PlannerKind::Astar.is_real_time());
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
-pub enum PlannerKind {
-    /// A* (optimal).
-    Astar,
-    /// Weighted A* with `--weight`.
-    Wastar,
-    /// LRTA* with lookahead depth `--lookahead`.
-    Lrta,
-    /// RTA* with lookahead depth `--lookahead`.
-    Rta,
-    /// LSS-LRTA* expanding at most `--lookahead` states per move.
-    LssLrta,
-    /// RTAA* expanding at most `--lookahead` states per move.
-    Rtaa,
-}
-
-impl PlannerKind {
-    /// Whether this is a real-time planner (moves an agent move by move).
-    ///
-    /// # Example
-    ///
-    /// See [`PlannerKind`].
-    pub fn is_real_time(self) -> bool {
-        !matches!(self, PlannerKind::Astar | PlannerKind::Wastar)
-    }
-
-    /// A fresh real-time planner of this kind (`None` for A* and weighted
-    /// A*).
-    ///
-    /// # Example
-    ///
-    /// ```
-    /// use ladder::grid::PlannerKind;
-    /// let p = PlannerKind::Rtaa.real_time(16).unwrap();
-    /// assert_eq!(p.name(), "RTAA*(lookahead=16)");
-    /// ```
-    pub fn real_time(self, lookahead: u64) -> Option<Box<dyn RealTimePlanner<GridDomain>>> {
-        let depth = u32::try_from(lookahead).unwrap_or(u32::MAX);
-        Some(match self {
-            PlannerKind::Astar | PlannerKind::Wastar => return None,
-            PlannerKind::Lrta => Box::new(Lrta::new(depth)),
-            PlannerKind::Rta => Box::new(Rta::new(depth)),
-            PlannerKind::LssLrta => Box::new(LssLrta::new(lookahead)),
-            PlannerKind::Rtaa => Box::new(Rtaa::new(lookahead)),
-        })
-    }
+/// Parses `--planner`: a command-line name of the planner registry
+/// ([`planners::PLANNERS`]).
+fn planner_arg() -> impl clap::builder::TypedValueParser<Value = PlannerId> {
+    clap::builder::PossibleValuesParser::new(planners::PLANNERS.iter().map(|e| e.cli_name))
+        .map(|s: String| PlannerId::parse(&s).expect("a possible value"))
 }
 
 /// The arguments of `ladder grid`.
@@ -157,14 +109,15 @@ impl PlannerKind {
 ///
 /// ```
 /// use clap::Parser;
-/// use ladder::grid::{GridArgs, PlannerKind};
+/// use ladder::grid::GridArgs;
+/// use planners::PlannerId;
 /// #[derive(Parser)]
 /// struct Cli {
 ///     #[command(flatten)]
 ///     grid: GridArgs,
 /// }
 /// let cli = Cli::parse_from(["x", "a.map", "a.scen", "--planner", "lss-lrta", "--lookahead", "8"]);
-/// assert_eq!((cli.grid.planner, cli.grid.lookahead), (PlannerKind::LssLrta, 8));
+/// assert_eq!((cli.grid.planner, cli.grid.lookahead), (PlannerId::LssLrta, 8));
 /// ```
 #[derive(Clone, Debug, clap::Args)]
 pub struct GridArgs {
@@ -172,9 +125,9 @@ pub struct GridArgs {
     pub map: PathBuf,
     /// The Moving AI scenario file (`.scen`); its rows must name MAP (by basename).
     pub scen: PathBuf,
-    /// The planner.
-    #[arg(long, value_enum)]
-    pub planner: PlannerKind,
+    /// The planner (a command-line name of the planner registry).
+    #[arg(long, value_parser = planner_arg())]
+    pub planner: PlannerId,
     /// Per-move expansion budget (LSS-LRTA*, RTAA*) or lookahead depth (LRTA*, RTA*).
     #[arg(long, default_value_t = 32)]
     pub lookahead: u64,
@@ -195,11 +148,11 @@ impl GridArgs {
     /// # Example
     ///
     /// ```
-    /// use ladder::grid::{GridArgs, PlannerKind};
-    /// let a = GridArgs::new("a.map".into(), "a.scen".into(), PlannerKind::Astar);
+    /// use ladder::grid::GridArgs;
+    /// let a = GridArgs::new("a.map".into(), "a.scen".into(), planners::PlannerId::AStar);
     /// assert_eq!((a.lookahead, a.weight, a.json), (32, 1.5, false));
     /// ```
-    pub fn new(map: PathBuf, scen: PathBuf, planner: PlannerKind) -> Self {
+    pub fn new(map: PathBuf, scen: PathBuf, planner: PlannerId) -> Self {
         GridArgs {
             map,
             scen,
@@ -217,8 +170,8 @@ impl GridArgs {
 /// # Example
 ///
 /// ```
-/// use ladder::grid::{run_grid, GridArgs, GridError, PlannerKind};
-/// let mut a = GridArgs::new("a.map".into(), "a.scen".into(), PlannerKind::Rtaa);
+/// use ladder::grid::{run_grid, GridArgs, GridError};
+/// let mut a = GridArgs::new("a.map".into(), "a.scen".into(), planners::PlannerId::Rtaa);
 /// a.lookahead = 0;
 /// assert!(matches!(run_grid(&a), Err(GridError::InvalidArgument(_))));
 /// ```
@@ -247,9 +200,9 @@ pub enum GridError {
 /// # Example
 ///
 /// ```
-/// use ladder::grid::{run_grid, GridArgs, PlannerKind};
+/// use ladder::grid::{run_grid, GridArgs};
 /// let dir = ladder::movingai::data_dir();
-/// let args = GridArgs::new(dir.join("maps/maze-32-32-2.map"), dir.join("scen/maze-32-32-2-even-1.scen"), PlannerKind::Astar);
+/// let args = GridArgs::new(dir.join("maps/maze-32-32-2.map"), dir.join("scen/maze-32-32-2-even-1.scen"), planners::PlannerId::AStar);
 /// let s = run_grid(&args).unwrap();
 /// assert_eq!((s.problems, s.solved, s.optimal_matches), (230, 230, 230));
 /// assert!(s.to_string().contains("optimal: 230 of 230"));
@@ -291,9 +244,9 @@ impl GridSummary {
     /// # Example
     ///
     /// ```
-    /// use ladder::grid::{run_grid, GridArgs, PlannerKind};
+    /// use ladder::grid::{run_grid, GridArgs};
     /// let dir = ladder::movingai::data_dir();
-    /// let mut args = GridArgs::new(dir.join("maps/empty-32-32.map"), dir.join("scen/empty-32-32-even-1.scen"), PlannerKind::Lrta);
+    /// let mut args = GridArgs::new(dir.join("maps/empty-32-32.map"), dir.join("scen/empty-32-32-even-1.scen"), planners::PlannerId::Lrta);
     /// args.lookahead = 1;
     /// let json = run_grid(&args).unwrap().to_json();
     /// assert!(json.starts_with('{') && json.contains("\"solved\":512"));
@@ -394,7 +347,8 @@ fn check_row(
 ///
 /// See [`GridSummary`].
 pub fn run_grid(args: &GridArgs) -> Result<GridSummary, GridError> {
-    if args.planner.is_real_time() && args.lookahead == 0 {
+    let real_time = args.planner.entry().capabilities.real_time;
+    if real_time && args.lookahead == 0 {
         return Err(GridError::InvalidArgument(
             "--lookahead must be at least 1".into(),
         ));
@@ -416,26 +370,21 @@ pub fn run_grid(args: &GridArgs) -> Result<GridSummary, GridError> {
         check_row(row, &grid, &args.map, &args.scen)?;
     }
     let mut domain = GridDomain::new(grid, (0, 0));
-    let mut planner = args.planner.real_time(args.lookahead);
-    let name = match &planner {
-        Some(p) => p.name(),
-        None if args.planner == PlannerKind::Astar => "A*".to_string(),
-        None => format!("wA*(weight={})", args.weight),
-    };
-    let weight = if args.planner == PlannerKind::Wastar {
-        args.weight
-    } else {
-        1.0
-    };
-    let mut engine = AStar::with_weight(weight);
+    let mut planner = args.planner.build::<GridDomain>(&PlannerConfig {
+        lookahead: args.lookahead,
+        weight: args.weight,
+        keep_first_path: false,
+    });
+    let name = planner.name();
     let mut tally = Tally::default();
     let t0 = Instant::now();
     for row in &rows {
         domain.goal = row.goal;
         let h = |c: &Cell| domain.octile(c);
-        match planner.as_mut() {
-            None => {
-                let out = engine.solve(&domain, row.start, &h, &mut Unlimited);
+        match real_time {
+            false => {
+                // An offline planner plans to the goal in one call.
+                let out = planner.next_action(&domain, &row.start, &h, &mut Unlimited);
                 let solved = out.status == Status::Reached;
                 tally.problem(
                     solved,
@@ -445,11 +394,11 @@ pub fn run_grid(args: &GridArgs) -> Result<GridSummary, GridError> {
                     out.actions.len(),
                 );
             }
-            Some(p) => {
-                p.reset();
+            true => {
+                planner.reset();
                 let run = run_agent(
                     &domain,
-                    p.as_mut(),
+                    planner.as_mut(),
                     row.start,
                     &h,
                     || Unlimited,

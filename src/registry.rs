@@ -233,9 +233,9 @@ impl PolicySpec {
                     partner_speed,
                 }
             }
-            "lss-lrta" | "rtaa" | "lrta" | "rta" => {
-                let planner = PlannerKind::parse(name).expect("listed planner");
-                let depth_like = matches!(planner, PlannerKind::Lrta | PlannerKind::Rta);
+            name if PlannerKind::parse(name).is_some() => {
+                let planner = PlannerKind::parse(name).expect("a planner of the registry");
+                let depth_like = planner.has_depth();
                 let keys: &[&str] = if depth_like {
                     &["depth", "budget"]
                 } else {
@@ -246,7 +246,7 @@ impl PolicySpec {
                     ..SearchConfig::default()
                 };
                 if let Some(b) = params.count(keys)? {
-                    config.budget = b;
+                    config.set_budget(b);
                 }
                 if let Some(a) = params.flag("adapt")? {
                     config.adapt_partner_speed = a;
@@ -286,7 +286,7 @@ impl PolicySpec {
     /// The search budget, if the policy has one.
     pub fn budget(&self) -> Option<u64> {
         match &self.kind {
-            Kind::Search { config, .. } => Some(config.budget),
+            Kind::Search { config, .. } => Some(config.budget()),
             _ => None,
         }
     }
@@ -307,9 +307,10 @@ impl PolicySpec {
         else {
             return self.clone();
         };
-        let key = match config.planner {
-            PlannerKind::Lrta | PlannerKind::Rta => "depth",
-            _ => "budget",
+        let key = if config.planner.has_depth() {
+            "depth"
+        } else {
+            "budget"
         };
         let mut parts: Vec<String> = self
             .text
@@ -318,13 +319,12 @@ impl PolicySpec {
             .map(str::to_string)
             .collect();
         parts.insert(1, format!("{key}={budget}"));
+        let mut config = config.clone();
+        config.set_budget(budget);
         PolicySpec {
             text: parts.join(":"),
             kind: Kind::Search {
-                config: SearchConfig {
-                    budget,
-                    ..config.clone()
-                },
+                config,
                 partner_speed: *partner_speed,
             },
         }

@@ -5,8 +5,9 @@
 //! The data is read from `LADDER_MOVINGAI_DIR` or from `shared/movingai`
 //! beside the repository; these tests fail (they do not skip) without it.
 
-use ladder::grid::{GridArgs, PlannerKind, run_grid};
+use ladder::grid::{GridArgs, run_grid};
 use ladder::movingai::{benchmark_pairs, data_dir, load_scen};
+use planners::PlannerId as PlannerKind;
 
 fn pairs() -> Vec<(std::path::PathBuf, std::path::PathBuf)> {
     let dir = data_dir();
@@ -24,7 +25,7 @@ fn pairs() -> Vec<(std::path::PathBuf, std::path::PathBuf)> {
 fn astar_reproduces_every_optimal_length() {
     let mut rows = 0;
     for (map, scen) in pairs() {
-        let s = run_grid(&GridArgs::new(map, scen.clone(), PlannerKind::Astar)).unwrap();
+        let s = run_grid(&GridArgs::new(map, scen.clone(), PlannerKind::AStar)).unwrap();
         assert_eq!(s.problems, load_scen(&scen).unwrap().len());
         assert_eq!(s.solved, s.problems, "{}", scen.display());
         assert_eq!(s.optimal_matches, s.problems, "{}", scen.display());
@@ -37,7 +38,7 @@ fn astar_reproduces_every_optimal_length() {
 #[test]
 fn weighted_astar_stays_within_its_weight() {
     for (map, scen) in pairs() {
-        let mut args = GridArgs::new(map, scen, PlannerKind::Wastar);
+        let mut args = GridArgs::new(map, scen, PlannerKind::WeightedAStar);
         args.weight = 2.0;
         let s = run_grid(&args).unwrap();
         assert_eq!(s.solved, s.problems);

@@ -2,12 +2,14 @@
 //!
 //! The tie-break and pathmax rules are documented on [`AStar`].
 
-use std::cmp::Ordering;
+use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::collections::hash_map::Entry as MapEntry;
 
+use ordered_float::OrderedFloat;
+
 use crate::hash::FastMap;
-use crate::{Budget, Domain, Heuristic, Outcome, SearchStats, Status, Successor};
+use crate::{Budget, Domain, Heuristic, Plan, SearchStats, Status, Successor};
 
 /// The index of a node in an [`AStar`] engine (valid until the next `init`;
 /// the root is node 0).
@@ -75,36 +77,20 @@ pub struct Node<S, A> {
     edges: (u32, u32),
 }
 
-/// An open-list entry; stale entries (closed node, or `g` improved since)
-/// are skipped when popped.
-#[derive(Clone, Copy, Debug)]
-struct OpenEntry {
-    f: f64,
-    g: f64,
-    id: NodeId,
-}
+/// An open-list entry, ordered so that the greatest is popped first: the
+/// smallest `f`, then the largest `g`, then the smallest node id (the
+/// tie-break documented on [`AStar`]). Stale entries (closed node, or `g`
+/// improved since) are skipped when popped.
+type OpenEntry = (
+    Reverse<OrderedFloat<f64>>,
+    OrderedFloat<f64>,
+    Reverse<NodeId>,
+);
 
-impl PartialEq for OpenEntry {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for OpenEntry {}
-impl PartialOrd for OpenEntry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for OpenEntry {
-    /// The greatest entry is popped first: smallest f, then largest g, then
-    /// smallest id.
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| self.g.total_cmp(&other.g))
-            .then_with(|| other.id.cmp(&self.id))
-    }
+/// The open-list entry of node `id` with cost `g` and `f = g + w h`.
+#[inline]
+fn open_entry(f: f64, g: f64, id: NodeId) -> OpenEntry {
+    (Reverse(OrderedFloat(f)), OrderedFloat(g), Reverse(id))
 }
 
 /// What one [`AStar::step`] did.
@@ -198,7 +184,7 @@ impl<D: Domain, H: Heuristic<D::State> + ?Sized> Eval<D> for Plain<'_, H> {
 /// what they learn and how far they move.
 ///
 /// **Tie-break** (one, documented): the open list pops the smallest
-/// `f = g + w * h` (compared with [`f64::total_cmp`]); among equal `f`, the
+/// `f = g + w * h` (compared as [`ordered_float::OrderedFloat`]); among equal `f`, the
 /// larger `g` first (the node closer to the goal by its estimate); among
 /// equal `f` and `g`, the node generated first.
 ///
@@ -396,9 +382,31 @@ impl<D: Domain> AStar<D> {
         self.keep_first = on;
     }
 
-    /// Records the successors of every expansion, so that learning can
-    /// walk the local search space backwards (used by LSS-LRTA*).
-    pub(crate) fn set_record_edges(&mut self, on: bool) {
+    /// Records the successors of every expansion ([`AStar::edges`]), so
+    /// that learning can walk the local search space backwards (LSS-LRTA*
+    /// does; default: off).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.set_record_edges(true);
+    /// e.init(&Line, 0, &Zero);
+    /// e.step(&Line, &Zero);
+    /// assert_eq!(e.edges(0), &[(1, 1.0), (2, 1.0)]);
+    /// ```
+    pub fn set_record_edges(&mut self, on: bool) {
         self.record_edges = on;
     }
 
@@ -446,11 +454,7 @@ impl<D: Domain> AStar<D> {
             edges: (0, 0),
         });
         if h < f64::INFINITY {
-            self.heap.push(OpenEntry {
-                f: self.weight * h,
-                g: 0.0,
-                id: 0,
-            });
+            self.heap.push(open_entry(self.weight * h, 0.0, 0));
         }
     }
 
@@ -476,12 +480,12 @@ impl<D: Domain> AStar<D> {
     /// assert_eq!(engine.best_open(), Some(1));
     /// ```
     pub fn best_open(&mut self) -> Option<NodeId> {
-        while let Some(top) = self.heap.peek() {
-            let node = &self.nodes[top.id];
-            if node.closed || node.g.to_bits() != top.g.to_bits() {
+        while let Some(&(_, OrderedFloat(g), Reverse(id))) = self.heap.peek() {
+            let node = &self.nodes[id];
+            if node.closed || node.g.to_bits() != g.to_bits() {
                 self.heap.pop();
             } else {
-                return Some(top.id);
+                return Some(id);
             }
         }
         None
@@ -593,15 +597,61 @@ impl<D: Domain> AStar<D> {
     }
 
     /// Removes the best open node from the open list without expanding it
-    /// (it stays marked open: a frontier node).
-    pub(crate) fn discard_best(&mut self) {
+    /// (it stays marked open: a frontier node, as in Korf's minimin).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &Zero);
+    /// e.discard_best();
+    /// assert_eq!((e.best_open(), e.open().count()), (None, 1));
+    /// ```
+    pub fn discard_best(&mut self) {
         if self.best_open().is_some() {
             self.heap.pop();
         }
     }
 
-    /// Expands the best open node regardless of goal or depth.
-    pub(crate) fn expand_best<E: Eval<D>>(&mut self, d: &D, eval: &E) {
+    /// Expands the best open node regardless of goal or depth limit, with
+    /// `h` for the new nodes.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Zero};
+    /// let mut e = AStar::new();
+    /// e.set_depth_limit(Some(0));
+    /// e.init(&Line, 0, &Zero);
+    /// e.expand_best(&Line, &Zero);
+    /// assert_eq!(e.closed().count(), 1);
+    /// ```
+    pub fn expand_best<H: Heuristic<D::State> + ?Sized>(&mut self, d: &D, h: &H) {
+        self.expand_best_eval(d, &Plain(h));
+    }
+
+    pub(crate) fn expand_best_eval<E: Eval<D>>(&mut self, d: &D, eval: &E) {
         if let Some(id) = self.best_open() {
             self.heap.pop();
             self.expand(d, id, eval);
@@ -636,11 +686,7 @@ impl<D: Domain> AStar<D> {
                         n.depth = depth;
                         n.closed = false;
                         if n.h < f64::INFINITY {
-                            self.heap.push(OpenEntry {
-                                f: g + self.weight * n.h,
-                                g,
-                                id: j,
-                            });
+                            self.heap.push(open_entry(g + self.weight * n.h, g, j));
                         }
                     }
                 }
@@ -664,11 +710,7 @@ impl<D: Domain> AStar<D> {
                         edges: (0, 0),
                     });
                     if h < f64::INFINITY {
-                        self.heap.push(OpenEntry {
-                            f: g + self.weight * h,
-                            g,
-                            id: j,
-                        });
+                        self.heap.push(open_entry(g + self.weight * h, g, j));
                     }
                 }
             }
@@ -822,8 +864,13 @@ impl<D: Domain> AStar<D> {
         (0..self.nodes.len()).filter(|&i| self.nodes[i].closed)
     }
 
-    /// The successors recorded at the last expansion of `id` (node, cost).
-    pub(crate) fn edges(&self, id: NodeId) -> &[(NodeId, f64)] {
+    /// The successors recorded at the last expansion of `id` (node, cost);
+    /// empty unless [`AStar::set_record_edges`] is on.
+    ///
+    /// # Example
+    ///
+    /// See [`AStar::set_record_edges`].
+    pub fn edges(&self, id: NodeId) -> &[(NodeId, f64)] {
         let (a, b) = self.nodes[id].edges;
         &self.edges[a as usize..b as usize]
     }
@@ -908,8 +955,30 @@ impl<D: Domain> AStar<D> {
         actions
     }
 
-    /// The node on the path to `id` that is `depth` actions from the root.
-    pub(crate) fn ancestor(&self, id: NodeId, depth: u32) -> NodeId {
+    /// The node on the best known path to `id` that is `depth` actions
+    /// from the root (`id` itself if it is not deeper).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// # use planners::{Domain, Successor};
+    /// # struct Line;
+    /// # impl Domain for Line {
+    /// #     type State = i64; type Key = i64; type Action = i64;
+    /// #     fn key(&self, s: &i64) -> i64 { *s }
+    /// #     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    /// #         for a in [-1, 1] { out.push(Successor { state: s + a, action: a, cost: 1.0 }); }
+    /// #     }
+    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+    /// # }
+    /// use planners::{AStar, Stop, Unlimited};
+    /// let h = |s: &i64| (3 - s).abs() as f64;
+    /// let mut e = AStar::new();
+    /// e.init(&Line, 0, &h);
+    /// let Stop::Goal(id) = e.run(&Line, &h, &mut Unlimited) else { panic!() };
+    /// assert_eq!(e.node(e.ancestor(id, 1)).state, 1);
+    /// ```
+    pub fn ancestor(&self, id: NodeId, depth: u32) -> NodeId {
         let mut at = id;
         while self.nodes[at].depth > depth {
             at = self.nodes[at].parent.unwrap_or(0);
@@ -943,19 +1012,17 @@ impl<D: Domain> AStar<D> {
         start: D::State,
         h: &H,
         budget: &mut dyn Budget,
-    ) -> Outcome<D::Action> {
+    ) -> Plan<D::Action> {
         self.init(d, start, h);
         match self.run(d, h, budget) {
-            Stop::Goal(id) => Outcome {
+            Stop::Goal(id) => Plan {
                 status: Status::Reached,
                 actions: self.path(id),
                 cost: self.nodes[id].g,
                 stats: self.stats,
             },
-            Stop::Budget | Stop::DepthLimit(_) => {
-                Outcome::empty(Status::BudgetExhausted, self.stats)
-            }
-            Stop::Empty => Outcome::empty(Status::Unreachable, self.stats),
+            Stop::Budget | Stop::DepthLimit(_) => Plan::empty(Status::BudgetExhausted, self.stats),
+            Stop::Empty => Plan::empty(Status::Unreachable, self.stats),
         }
     }
 }
@@ -990,7 +1057,7 @@ pub fn astar<D: Domain, H: Heuristic<D::State> + ?Sized>(
     d: &D,
     start: D::State,
     h: &H,
-) -> Outcome<D::Action> {
+) -> Plan<D::Action> {
     AStar::new().solve(d, start, h, &mut crate::Unlimited)
 }
 
@@ -1018,6 +1085,6 @@ pub fn weighted_astar<D: Domain, H: Heuristic<D::State> + ?Sized>(
     start: D::State,
     h: &H,
     weight: f64,
-) -> Outcome<D::Action> {
+) -> Plan<D::Action> {
     AStar::with_weight(weight).solve(d, start, h, &mut crate::Unlimited)
 }

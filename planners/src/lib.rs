@@ -5,7 +5,7 @@
 //! predicate). A [`Heuristic`] estimates the cost to the goal (closures
 //! work). A [`Budget`] says when a search must stop (expansions, a
 //! deadline, or either); running out of it is a [`Status`] of the
-//! [`Outcome`], never an error.
+//! [`Plan`] a call returns, never an error.
 //!
 //! The offline search is one stepping engine, [`AStar`] (init, step, read
 //! the open and closed lists), with the one-call functions [`astar`] and
@@ -20,10 +20,17 @@
 //! | [`LssLrta`] | every closed state, Dijkstra from the open list | to the best open state | Koenig & Sun 2009 |
 //! | [`Rtaa`] | every closed state, `f(best open) - g(s)` | to the best open state | Koenig & Likhachev 2006 |
 //!
-//! Adding a real-time planner: implement [`RealTimePlanner`] (usually by
-//! driving [`AStar`]); then it is one line each in the `conformance!` table
-//! of `tests/conformance.rs`, in `PlannerKind` of the `ladder grid` command
-//! and in the planner list of the root package's `grid_search` bench.
+//! Every planner is a row of the registry ([`PLANNERS`], [`PlannerId`]):
+//! its names, what its lookahead counts, its [`Capabilities`] and a `build`
+//! for any domain. The command lines, the benches and the conformance suite
+//! read the table.
+//!
+//! Adding a planner is one file and one row: implement [`RealTimePlanner`]
+//! (usually on a [`Learner`], the learned values with the engine, or as a
+//! [`LocalSearch`] with a new [`LearningRule`]) and add its row to the
+//! registry (`src/registry.rs`). Everything the planners of the crate are
+//! made of is public, so a planner can also be written outside the crate:
+//! `examples/path_learning.rs` does.
 //!
 //! # Example: a custom domain with LSS-LRTA*
 //!
@@ -88,11 +95,14 @@ mod budget;
 mod domain;
 mod hash;
 mod heuristic;
+mod learner;
 mod local;
 mod lrta;
 mod lss;
-mod outcome;
+mod offline;
+mod plan;
 mod realtime;
+mod registry;
 mod rtaa;
 
 pub use agent::{AgentRun, AgentStatus, MoveRecord, run_agent};
@@ -100,11 +110,15 @@ pub use astar::{AStar, Node, NodeId, Step, Stop, astar, weighted_astar};
 pub use budget::{Budget, Deadline, Either, Expansions, SearchStats, Unlimited};
 pub use domain::{Domain, Successor};
 pub use heuristic::{Heuristic, Max, Weighted, Zero};
+pub use learner::{Frontier, LearnedValues, Learner, Minimin};
+pub use local::{LearningRule, LocalSearch};
 pub use lrta::{Lrta, Rta};
-pub use lss::LssLrta;
-pub use outcome::{Outcome, Status};
+pub use lss::{DijkstraLearning, LssLrta};
+pub use offline::Offline;
+pub use plan::{Plan, Status};
 pub use realtime::RealTimePlanner;
-pub use rtaa::Rtaa;
+pub use registry::{Capabilities, Lookahead, PLANNERS, PlannerConfig, PlannerEntry, PlannerId};
+pub use rtaa::{Rtaa, RtaaLearning};
 
 /// Everything a user of the crate needs, in one `use`.
 ///
@@ -117,7 +131,8 @@ pub use rtaa::Rtaa;
 pub mod prelude {
     pub use crate::{
         AStar, AgentRun, AgentStatus, Budget, Deadline, Domain, Either, Expansions, Heuristic,
-        Lrta, LssLrta, Max, Outcome, RealTimePlanner, Rta, Rtaa, SearchStats, Status, Successor,
-        Unlimited, Weighted, Zero, astar, run_agent, weighted_astar,
+        Learner, LearningRule, LocalSearch, Lrta, LssLrta, Max, Offline, Plan, PlannerConfig,
+        PlannerId, RealTimePlanner, Rta, Rtaa, SearchStats, Status, Successor, Unlimited, Weighted,
+        Zero, astar, run_agent, weighted_astar,
     };
 }

@@ -1,83 +1,10 @@
 //! LRTA* with a lookahead depth and RTA* (Korf 1990).
 
-use crate::astar::{AStar, NodeId};
-use crate::realtime::{Learned, WithLearned};
-use crate::{Budget, Domain, Heuristic, Outcome, RealTimePlanner, SearchStats, Status, Successor};
-
-/// The minimin lookahead of LRTA* and RTA*: the smallest `g + h` over the
-/// frontier of the states within `depth` actions of `root` (nodes at depth
-/// `depth`, and goals), with `g` the cheapest cost inside that space.
-///
-/// The engine runs with weight 0 (uniform-cost order): every state is
-/// expanded at most once and only at depth below `depth`, so a call expands
-/// at most the states within `depth - 1` actions; it stops as soon as the
-/// cheapest open `g` reaches the best frontier value (nothing cheaper can
-/// follow, since `h >= 0`). If the budget stops it first, the value is the
-/// smallest `g + h` over all open nodes, still a lower bound.
-///
-/// Returns the best frontier node and its value, `None` if the root was not
-/// expanded (budget), or `Some((None, INFINITY))` if no goal is reachable.
-#[expect(
-    clippy::too_many_arguments,
-    reason = "internal helper shared by LRTA* and RTA*"
-)]
-fn minimin<D: Domain>(
-    engine: &mut AStar<D>,
-    table: &Learned<D::Key>,
-    d: &D,
-    root: &D::State,
-    h: &dyn Heuristic<D::State>,
-    depth: u32,
-    budget: &mut dyn Budget,
-    prior: &SearchStats,
-) -> Option<(Option<NodeId>, f64)> {
-    let eval = WithLearned { base: h, table };
-    engine.init_eval(d, root.clone(), &eval);
-    let mut best: Option<(NodeId, f64)> = None;
-    let mut stopped = false;
-    while let Some(id) = engine.best_open() {
-        let node = engine.node(id);
-        let (g, value) = (node.g, node.g + node.h);
-        if best.is_some_and(|(_, b)| g >= b) {
-            break;
-        }
-        if node.goal || node.depth >= depth {
-            if best.is_none_or(|(_, b)| value < b) {
-                best = Some((id, value));
-            }
-            engine.discard_best();
-            continue;
-        }
-        let mut seen = *prior;
-        seen.add(engine.stats());
-        if budget.exhausted(&seen) {
-            stopped = true;
-            break;
-        }
-        engine.expand_best(d, &eval);
-    }
-    if engine.stats().expanded == 0 {
-        return if stopped {
-            None
-        } else {
-            Some((None, f64::INFINITY))
-        };
-    }
-    if stopped {
-        // Out of budget: the best of the frontier and of every open node.
-        for id in engine.open() {
-            let n = engine.node(id);
-            let v = n.g + n.h;
-            if best.is_none_or(|(_, b)| v < b) {
-                best = Some((id, v));
-            }
-        }
-    }
-    Some(match best {
-        Some((id, v)) if v < f64::INFINITY => (Some(id), v),
-        _ => (None, f64::INFINITY),
-    })
-}
+use crate::astar::AStar;
+use crate::{
+    Budget, Domain, Heuristic, Learner, Minimin, Plan, RealTimePlanner, SearchStats, Status,
+    Successor,
+};
 
 /// LRTA* with lookahead depth `d` (Korf 1990, "Real-time heuristic
 /// search", Artificial Intelligence 42).
@@ -119,8 +46,7 @@ fn minimin<D: Domain>(
 /// ```
 pub struct Lrta<D: Domain> {
     depth: u32,
-    engine: AStar<D>,
-    table: Learned<D::Key>,
+    learner: Learner<D>,
 }
 
 impl<D: Domain> Lrta<D> {
@@ -145,8 +71,7 @@ impl<D: Domain> Lrta<D> {
     pub fn new(depth: u32) -> Self {
         Lrta {
             depth: depth.max(1),
-            engine: AStar::with_weight(0.0),
-            table: Learned::new(),
+            learner: Learner::new(AStar::with_weight(0.0)),
         }
     }
 }
@@ -162,39 +87,35 @@ impl<D: Domain> RealTimePlanner<D> for Lrta<D> {
         at: &D::State,
         h: &dyn Heuristic<D::State>,
         budget: &mut dyn Budget,
-    ) -> Outcome<D::Action> {
+    ) -> Plan<D::Action> {
         if d.is_goal(at) {
-            return Outcome::empty(Status::Reached, SearchStats::default());
+            return Plan::empty(Status::Reached, SearchStats::default());
         }
-        let found = minimin(
-            &mut self.engine,
-            &self.table,
-            d,
-            at,
-            h,
-            self.depth,
-            budget,
-            &SearchStats::default(),
-        );
-        let mut stats = *self.engine.stats();
+        let found = self
+            .learner
+            .minimin(d, at, h, self.depth, budget, &SearchStats::default());
+        let mut stats = *self.learner.engine().stats();
         let key = d.key(at);
         let base = h.estimate(at);
         match found {
-            None => Outcome::empty(Status::BudgetExhausted, stats),
-            Some((None, _)) => {
-                self.table.raise(&key, base, f64::INFINITY, &mut stats);
-                Outcome::empty(Status::Unreachable, stats)
+            Minimin::NoExpansion => Plan::empty(Status::BudgetExhausted, stats),
+            Minimin::Unreachable => {
+                self.learner.raise(&key, base, f64::INFINITY, &mut stats);
+                Plan::empty(Status::Unreachable, stats)
             }
-            Some((Some(target), value)) => {
-                self.table.raise(&key, base, value, &mut stats);
-                let first = self.engine.ancestor(target, 1);
-                let node = self.engine.node(first);
+            Minimin::Best {
+                node: target,
+                value,
+            } => {
+                self.learner.raise(&key, base, value, &mut stats);
+                let engine = self.learner.engine();
+                let node = engine.node(engine.ancestor(target, 1));
                 let status = if node.goal {
                     Status::Reached
                 } else {
                     Status::Partial
                 };
-                Outcome {
+                Plan {
                     status,
                     actions: node.action.clone().into_iter().collect(),
                     cost: node.g,
@@ -205,7 +126,7 @@ impl<D: Domain> RealTimePlanner<D> for Lrta<D> {
     }
 
     fn reset(&mut self) {
-        self.table.clear();
+        self.learner.forget();
     }
 }
 
@@ -238,8 +159,7 @@ impl<D: Domain> RealTimePlanner<D> for Lrta<D> {
 /// ```
 pub struct Rta<D: Domain> {
     depth: u32,
-    engine: AStar<D>,
-    table: Learned<D::Key>,
+    learner: Learner<D>,
     succ: Vec<Successor<D::State, D::Action>>,
 }
 
@@ -265,8 +185,7 @@ impl<D: Domain> Rta<D> {
     pub fn new(depth: u32) -> Self {
         Rta {
             depth: depth.max(1),
-            engine: AStar::with_weight(0.0),
-            table: Learned::new(),
+            learner: Learner::new(AStar::with_weight(0.0)),
             succ: Vec::new(),
         }
     }
@@ -283,13 +202,13 @@ impl<D: Domain> RealTimePlanner<D> for Rta<D> {
         at: &D::State,
         h: &dyn Heuristic<D::State>,
         budget: &mut dyn Budget,
-    ) -> Outcome<D::Action> {
+    ) -> Plan<D::Action> {
         let mut stats = SearchStats::default();
         if d.is_goal(at) {
-            return Outcome::empty(Status::Reached, stats);
+            return Plan::empty(Status::Reached, stats);
         }
         if budget.exhausted(&stats) {
-            return Outcome::empty(Status::BudgetExhausted, stats);
+            return Plan::empty(Status::BudgetExhausted, stats);
         }
         // Expand the current state ourselves: RTA* needs every successor's
         // value, not only the best one.
@@ -303,23 +222,16 @@ impl<D: Domain> RealTimePlanner<D> for Rta<D> {
             let value = if d.is_goal(&s.state) {
                 s.cost
             } else if self.depth == 1 {
-                s.cost + self.table.value(&d.key(&s.state), h.estimate(&s.state))
+                s.cost + self.learner.value(&d.key(&s.state), h.estimate(&s.state))
             } else {
-                let found = minimin(
-                    &mut self.engine,
-                    &self.table,
-                    d,
-                    &s.state,
-                    h,
-                    self.depth - 1,
-                    budget,
-                    &stats,
-                );
-                stats.add(self.engine.stats());
-                match found {
-                    Some((_, value)) => s.cost + value,
+                let found = self
+                    .learner
+                    .minimin(d, &s.state, h, self.depth - 1, budget, &stats);
+                stats.add(self.learner.engine().stats());
+                match found.value() {
+                    Some(value) => s.cost + value,
                     // Out of budget before expanding s': its own estimate.
-                    None => s.cost + self.table.value(&d.key(&s.state), h.estimate(&s.state)),
+                    None => s.cost + self.learner.value(&d.key(&s.state), h.estimate(&s.state)),
                 }
             };
             match best {
@@ -334,19 +246,19 @@ impl<D: Domain> RealTimePlanner<D> for Rta<D> {
         let key = d.key(at);
         let base = h.estimate(at);
         let Some((i, value)) = best.filter(|&(_, v)| v < f64::INFINITY) else {
-            self.table.raise(&key, base, f64::INFINITY, &mut stats);
-            return Outcome::empty(Status::Unreachable, stats);
+            self.learner.raise(&key, base, f64::INFINITY, &mut stats);
+            return Plan::empty(Status::Unreachable, stats);
         };
         // With a single successor there is no alternative: learn its value.
         let learn = if self.succ.len() == 1 { value } else { second };
-        self.table.raise(&key, base, learn, &mut stats);
+        self.learner.raise(&key, base, learn, &mut stats);
         let s = &self.succ[i];
         let status = if d.is_goal(&s.state) {
             Status::Reached
         } else {
             Status::Partial
         };
-        Outcome {
+        Plan {
             status,
             actions: vec![s.action.clone()],
             cost: s.cost,
@@ -355,6 +267,6 @@ impl<D: Domain> RealTimePlanner<D> for Rta<D> {
     }
 
     fn reset(&mut self) {
-        self.table.clear();
+        self.learner.forget();
     }
 }

@@ -1,12 +1,13 @@
-//! LSS-LRTA* (Koenig & Sun 2009).
+//! LSS-LRTA* (Koenig & Sun 2009): the local search of [`LocalSearch`] with
+//! the Dijkstra-style learning rule [`DijkstraLearning`].
 
-use std::cmp::Ordering;
+use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use crate::astar::{AStar, NodeId};
-use crate::local::{Frontier, search, show};
-use crate::realtime::Learned;
-use crate::{Budget, Domain, Heuristic, Outcome, RealTimePlanner, SearchStats, Status};
+use ordered_float::OrderedFloat;
+
+use crate::astar::NodeId;
+use crate::{Domain, Heuristic, Learner, LearningRule, LocalSearch, SearchStats};
 
 /// LSS-LRTA* (Koenig & Sun 2009, "Comparing real-time and incremental
 /// heuristic search for real-time situated agents", JAAMAS 18): A* from the
@@ -39,78 +40,60 @@ use crate::{Budget, Domain, Heuristic, Outcome, RealTimePlanner, SearchStats, St
 /// assert_eq!((out.status, out.actions), (Status::Partial, vec![1, 1, 1]));
 /// assert_eq!(out.stats.expanded, 3);
 /// ```
-pub struct LssLrta<D: Domain> {
-    lookahead: u64,
-    engine: AStar<D>,
-    table: Learned<D::Key>,
+pub type LssLrta<D> = LocalSearch<D, DijkstraLearning>;
+
+/// The learning rule of LSS-LRTA*: every closed state of the local search
+/// space learns, by a Dijkstra-style sweep from the open list backwards over
+/// the recorded edges, `h(s) := min over successors (c(s, s') + h(s'))`.
+///
+/// The sweep is written here rather than with `heuristics::dijkstra`: the
+/// `planners` crate depends on no other crate of the workspace, and the sweep
+/// runs over the engine's recorded edges (reversed in place, no allocation
+/// per call) rather than over an implicit graph.
+///
+/// # Example
+///
+/// ```
+/// use planners::{DijkstraLearning, LearningRule};
+/// # use planners::{Domain, Successor};
+/// # struct Line;
+/// # impl Domain for Line {
+/// #     type State = i64; type Key = i64; type Action = i64;
+/// #     fn key(&self, s: &i64) -> i64 { *s }
+/// #     fn successors(&self, _: &i64, _: &mut Vec<Successor<i64, i64>>) {}
+/// #     fn is_goal(&self, s: &i64) -> bool { *s == 3 }
+/// # }
+/// let rule = DijkstraLearning::default();
+/// assert!(LearningRule::<Line>::records_edges(&rule));
+/// ```
+#[derive(Clone, Debug, Default)]
+pub struct DijkstraLearning {
     value: Vec<f64>,
     preds: Vec<(NodeId, f64)>,
     pred_start: Vec<usize>,
-    heap: BinaryHeap<Pending>,
+    /// Smallest value first, then the smallest node id.
+    heap: BinaryHeap<Reverse<(OrderedFloat<f64>, NodeId)>>,
 }
 
-/// A Dijkstra queue entry: the smallest value first.
-#[derive(Clone, Copy, Debug)]
-struct Pending {
-    value: f64,
-    id: NodeId,
-}
+impl<D: Domain> LearningRule<D> for DijkstraLearning {
+    fn name(&self) -> &str {
+        "LSS-LRTA*"
+    }
 
-impl PartialEq for Pending {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Pending {}
-impl PartialOrd for Pending {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Pending {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .value
-            .total_cmp(&self.value)
-            .then_with(|| other.id.cmp(&self.id))
-    }
-}
-
-impl<D: Domain> LssLrta<D> {
-    /// LSS-LRTA* expanding at most `lookahead` states per call
-    /// (`u64::MAX`: unbounded, the budget alone decides).
-    ///
-    /// # Example
-    ///
-    /// ```
-    /// # use planners::{Domain, LssLrta, RealTimePlanner, Successor};
-    /// # struct Line;
-    /// # impl Domain for Line {
-    /// #     type State = i64; type Key = i64; type Action = i64;
-    /// #     fn key(&self, s: &i64) -> i64 { *s }
-    /// #     fn successors(&self, _: &i64, _: &mut Vec<Successor<i64, i64>>) {}
-    /// #     fn is_goal(&self, s: &i64) -> bool { *s == 4 }
-    /// # }
-    /// let p = LssLrta::new(u64::MAX);
-    /// assert_eq!(RealTimePlanner::<Line>::name(&p), "LSS-LRTA*(lookahead=unbounded)");
-    /// ```
-    pub fn new(lookahead: u64) -> Self {
-        let mut engine = AStar::new();
-        engine.set_record_edges(true);
-        LssLrta {
-            lookahead,
-            engine,
-            table: Learned::new(),
-            value: Vec::new(),
-            preds: Vec::new(),
-            pred_start: Vec::new(),
-            heap: BinaryHeap::new(),
-        }
+    fn records_edges(&self) -> bool {
+        true
     }
 
     /// Dijkstra from the open list backwards into the closed list.
-    fn learn(&mut self, d: &D, h: &dyn Heuristic<D::State>, stats: &mut SearchStats) {
-        let engine = &self.engine;
+    fn learn(
+        &mut self,
+        learner: &mut Learner<D>,
+        d: &D,
+        h: &dyn Heuristic<D::State>,
+        _target: Option<NodeId>,
+        stats: &mut SearchStats,
+    ) {
+        let (engine, values) = learner.split_mut();
         let n = engine.len();
         self.value.clear();
         self.heap.clear();
@@ -121,7 +104,7 @@ impl<D: Domain> LssLrta<D> {
             } else {
                 self.value.push(node.h);
                 if node.h < f64::INFINITY {
-                    self.heap.push(Pending { value: node.h, id });
+                    self.heap.push(Reverse((OrderedFloat(node.h), id)));
                 }
             }
         }
@@ -145,7 +128,7 @@ impl<D: Domain> LssLrta<D> {
                 fill[v] += 1;
             }
         }
-        while let Some(Pending { value, id }) = self.heap.pop() {
+        while let Some(Reverse((OrderedFloat(value), id))) = self.heap.pop() {
             if value > self.value[id] {
                 continue;
             }
@@ -153,72 +136,13 @@ impl<D: Domain> LssLrta<D> {
                 let candidate = c + value;
                 if candidate < self.value[u] {
                     self.value[u] = candidate;
-                    self.heap.push(Pending {
-                        value: candidate,
-                        id: u,
-                    });
+                    self.heap.push(Reverse((OrderedFloat(candidate), u)));
                 }
             }
         }
         for u in engine.closed() {
             let s = &engine.node(u).state;
-            self.table
-                .raise(&d.key(s), h.estimate(s), self.value[u], stats);
+            values.raise(&d.key(s), h.estimate(s), self.value[u], stats);
         }
-    }
-}
-
-impl<D: Domain> RealTimePlanner<D> for LssLrta<D> {
-    fn name(&self) -> String {
-        format!("LSS-LRTA*(lookahead={})", show(self.lookahead))
-    }
-
-    fn next_action(
-        &mut self,
-        d: &D,
-        at: &D::State,
-        h: &dyn Heuristic<D::State>,
-        budget: &mut dyn Budget,
-    ) -> Outcome<D::Action> {
-        if d.is_goal(at) {
-            return Outcome::empty(Status::Reached, SearchStats::default());
-        }
-        self.engine.set_depth_limit(None);
-        let found = search(
-            &mut self.engine,
-            &self.table,
-            d,
-            at,
-            h,
-            budget,
-            self.lookahead,
-            &SearchStats::default(),
-        );
-        let mut stats = *self.engine.stats();
-        match found {
-            Frontier::NoExpansion => Outcome::empty(Status::BudgetExhausted, stats),
-            Frontier::Unreachable => {
-                self.learn(d, h, &mut stats);
-                Outcome::empty(Status::Unreachable, stats)
-            }
-            Frontier::Target(target) => {
-                self.learn(d, h, &mut stats);
-                let node = self.engine.node(target);
-                Outcome {
-                    status: if node.goal {
-                        Status::Reached
-                    } else {
-                        Status::Partial
-                    },
-                    actions: self.engine.path(target),
-                    cost: node.g,
-                    stats,
-                }
-            }
-        }
-    }
-
-    fn reset(&mut self) {
-        self.table.clear();
     }
 }

@@ -1,8 +1,6 @@
-//! The real-time planner interface and the learned-value table they share.
+//! The real-time planner interface.
 
-use crate::astar::Eval;
-use crate::hash::FastMap;
-use crate::{Budget, Domain, Heuristic, Outcome, SearchStats};
+use crate::{Budget, Domain, Heuristic, Plan};
 
 /// A real-time heuristic search planner: plans within a budget from the
 /// agent's current state, returns the next action (or a short prefix of
@@ -95,7 +93,7 @@ pub trait RealTimePlanner<D: Domain> {
         at: &D::State,
         h: &dyn Heuristic<D::State>,
         budget: &mut dyn Budget,
-    ) -> Outcome<D::Action>;
+    ) -> Plan<D::Action>;
 
     /// Forgets everything learned.
     ///
@@ -124,63 +122,4 @@ pub trait RealTimePlanner<D: Domain> {
     /// assert_eq!(step(&mut p, 1), vec![-1]); // misled again
     /// ```
     fn reset(&mut self);
-}
-
-/// Learned heuristic values, one per key, stored as the difference from the
-/// base heuristic (HOG2's habit): the value of a state is
-/// `base(s) + delta(key(s))`, with `delta = 0` for states never updated. The
-/// difference keeps the table small (only updated states) and lets the base
-/// heuristic be passed at every call. Values only ever rise.
-#[derive(Clone, Debug)]
-pub(crate) struct Learned<K> {
-    delta: FastMap<K, f64>,
-}
-
-impl<K: Eq + std::hash::Hash + Clone> Learned<K> {
-    pub(crate) fn new() -> Self {
-        Learned {
-            delta: FastMap::default(),
-        }
-    }
-
-    pub(crate) fn clear(&mut self) {
-        self.delta.clear();
-    }
-
-    /// The learned value of a state whose base estimate is `base`.
-    #[inline]
-    pub(crate) fn value(&self, key: &K, base: f64) -> f64 {
-        match self.delta.get(key) {
-            Some(d) => base + d,
-            None => base,
-        }
-    }
-
-    /// Raises the value of `key` to `new` if that is higher; counts it.
-    pub(crate) fn raise(&mut self, key: &K, base: f64, new: f64, stats: &mut SearchStats) {
-        if base == f64::INFINITY {
-            return;
-        }
-        let old = self.value(key, base);
-        if new > old {
-            self.delta.insert(key.clone(), new - base);
-            stats.heuristic_updates += 1;
-            if new < f64::INFINITY {
-                stats.learned += new - old;
-            }
-        }
-    }
-}
-
-/// The base heuristic plus the learned values, as the engine's evaluator.
-pub(crate) struct WithLearned<'a, D: Domain> {
-    pub(crate) base: &'a dyn Heuristic<D::State>,
-    pub(crate) table: &'a Learned<D::Key>,
-}
-
-impl<D: Domain> Eval<D> for WithLearned<'_, D> {
-    #[inline]
-    fn eval(&self, s: &D::State, k: &D::Key) -> f64 {
-        self.table.value(k, self.base.estimate(s))
-    }
 }

@@ -1,7 +1,9 @@
 //! One conformance suite that every planner passes (in the style of OMPL's
-//! `PlannerTest`), instantiated per planner by a macro: the offline searches
-//! (A*, weighted A*) in the `offline!` table, the real-time planners in the
-//! `conformance!` table at the bottom. Adding a planner is one line there.
+//! `PlannerTest`): each test loops over the rows of the registry
+//! ([`planners::PLANNERS`]) and runs its check on every row whose
+//! [`Capabilities`] promise it, at the lookaheads [`variants`] picks for the
+//! row's [`Lookahead`]. A planner added to the registry is tested here
+//! without a change to this file.
 //!
 //! Every cost is checked against the optimum of an independent Dijkstra
 //! (`common::dijkstra_cost`, not the crate's engine): A* reaches it,
@@ -12,11 +14,49 @@ mod common;
 
 use common::{DEAD_END, DIRS, Grid, MAZE, OPEN, SCATTERED, dijkstra_cost, free_cells};
 use planners::{
-    AStar, AgentStatus, Deadline, Either, Expansions, Lrta, LssLrta, RealTimePlanner, Rta, Rtaa,
-    Status, Unlimited, run_agent,
+    AgentStatus, Capabilities, Deadline, Either, Expansions, Lookahead, PLANNERS, PlannerConfig,
+    PlannerEntry, RealTimePlanner, Status, Unlimited, run_agent,
 };
 
-type Make = fn() -> Box<dyn RealTimePlanner<Grid>>;
+/// Builds a fresh planner of one configuration.
+type Make<'a> = &'a dyn Fn() -> Box<dyn RealTimePlanner<Grid> + Send>;
+
+/// The configurations of every registry row whose capabilities satisfy
+/// `pick`: depths 1 and 4 for a depth lookahead, 32 and unbounded
+/// expansions for an expansion lookahead, and weights 1.5, 2 and 3 for an
+/// offline planner that is not optimal (weighted A*).
+fn variants(pick: impl Fn(&Capabilities) -> bool) -> Vec<(&'static PlannerEntry, PlannerConfig)> {
+    let mut out = Vec::new();
+    for e in PLANNERS.iter().filter(|e| pick(&e.capabilities)) {
+        let base = PlannerConfig::default();
+        let configs: Vec<PlannerConfig> = match e.lookahead {
+            Lookahead::Depth => [1, 4]
+                .map(|lookahead| PlannerConfig { lookahead, ..base })
+                .to_vec(),
+            Lookahead::Expansions => [32, u64::MAX]
+                .map(|lookahead| PlannerConfig { lookahead, ..base })
+                .to_vec(),
+            Lookahead::None if e.capabilities.optimal_when_unbounded => vec![base],
+            Lookahead::None => [1.5, 2.0, 3.0]
+                .map(|weight| PlannerConfig { weight, ..base })
+                .to_vec(),
+        };
+        out.extend(configs.into_iter().map(|c| (e, c)));
+    }
+    assert!(!out.is_empty(), "no registry row has these capabilities");
+    out
+}
+
+/// Runs `check` on every configuration of the rows `pick` selects.
+fn for_each(
+    pick: impl Fn(&Capabilities) -> bool,
+    check: impl Fn(Make<'_>, &PlannerEntry, &PlannerConfig),
+) {
+    for (entry, config) in variants(pick) {
+        let make = || entry.id.build::<Grid>(&config);
+        check(&make, entry, &config);
+    }
+}
 
 const MOVE_LIMIT: usize = 5_000;
 
@@ -50,14 +90,14 @@ fn replay(g: &Grid, start: (i32, i32), actions: &[u8]) -> Option<((i32, i32), f6
 /// is a path of the grid to the goal, and its cost is the optimum for
 /// A* and within `w` times the optimum for weighted A* (Pohl 1970, with the
 /// admissible octile heuristic; `AStar::with_weight` documents the bound).
-fn offline_cost_is_bounded(w: f64) {
+fn offline_cost_is_bounded(make: Make<'_>, w: f64) {
     for rows in GRIDS {
         let (g, _) = Grid::parse(rows);
         let h = |s: &(i32, i32)| g.octile(s);
-        let mut engine = AStar::with_weight(w);
+        let mut engine = make();
         let mut above = 0;
         for start in free_cells(&g) {
-            let out = engine.solve(&g, start, &h, &mut Unlimited);
+            let out = engine.next_action(&g, &start, &h, &mut Unlimited);
             let Some(opt) = dijkstra_cost(&g, start) else {
                 assert_eq!(out.status, Status::Unreachable, "from {start:?}");
                 continue;
@@ -86,23 +126,22 @@ fn offline_cost_is_bounded(w: f64) {
     }
 }
 
-macro_rules! offline {
-    ($($module:ident => $weight:expr;)*) => {$(
-        mod $module {
-            #[test]
-            fn cost_is_optimal_or_within_the_weight() { super::offline_cost_is_bounded($weight) }
-        }
-    )*};
+#[test]
+fn offline_cost_is_optimal_or_within_the_weight() {
+    for_each(
+        |c| !c.real_time,
+        |make, e, c| {
+            let w = if e.capabilities.optimal_when_unbounded {
+                1.0
+            } else {
+                c.weight
+            };
+            offline_cost_is_bounded(make, w)
+        },
+    );
 }
 
-offline! {
-    astar => 1.0;
-    weighted_astar_1_5 => 1.5;
-    weighted_astar_2 => 2.0;
-    weighted_astar_3 => 3.0;
-}
-
-fn reaches(make: Make, rows: &[&str], budget: u64) -> f64 {
+fn reaches(make: Make<'_>, rows: &[&str], budget: u64) -> f64 {
     let (g, start) = Grid::parse(rows);
     let mut p = make();
     let h = |s: &(i32, i32)| g.octile(s);
@@ -113,7 +152,7 @@ fn reaches(make: Make, rows: &[&str], budget: u64) -> f64 {
     run.cost
 }
 
-fn reaches_goal_on_open_grid(make: Make) {
+fn reaches_goal_on_open_grid(make: Make<'_>) {
     let optimal = optimal(OPEN);
     for budget in [1, 4, 64] {
         let cost = reaches(make, OPEN, budget);
@@ -121,7 +160,7 @@ fn reaches_goal_on_open_grid(make: Make) {
     }
 }
 
-fn escapes_dead_end(make: Make) {
+fn escapes_dead_end(make: Make<'_>, learns: bool) {
     for budget in [1, 3, 16] {
         reaches(make, DEAD_END, budget);
     }
@@ -140,10 +179,10 @@ fn escapes_dead_end(make: Make) {
         first.cost,
         second.cost
     );
-    assert!(first.total().heuristic_updates > 0);
+    assert_eq!(first.total().heuristic_updates > 0, learns, "{}", p.name());
 }
 
-fn respects_budget(make: Make) {
+fn respects_budget(make: Make<'_>) {
     let (g, start) = Grid::parse(MAZE);
     let h = |s: &(i32, i32)| g.octile(s);
     for budget in [1, 2, 5, 13, 40] {
@@ -167,7 +206,7 @@ fn respects_budget(make: Make) {
     }
 }
 
-fn zero_budget_returns_status(make: Make) {
+fn zero_budget_returns_status(make: Make<'_>) {
     let (g, start) = Grid::parse(OPEN);
     let h = |s: &(i32, i32)| g.octile(s);
     let mut p = make();
@@ -189,7 +228,7 @@ fn zero_budget_returns_status(make: Make) {
     assert_eq!(run.status, AgentStatus::Stuck(Status::BudgetExhausted));
 }
 
-fn reaches_goal_with_a_deadline(make: Make) {
+fn reaches_goal_with_a_deadline(make: Make<'_>) {
     // A generous wall-clock budget combined with an expansion cap: the cap
     // decides (deterministic), the deadline is checked at every expansion.
     let (g, start) = Grid::parse(MAZE);
@@ -206,23 +245,25 @@ fn reaches_goal_with_a_deadline(make: Make) {
     assert!(run.max_expanded() <= 8);
 }
 
-fn reset_forgets(make: Make) {
+fn reset_forgets(make: Make<'_>, learns: bool) {
     let (g, start) = Grid::parse(DEAD_END);
     let h = |s: &(i32, i32)| g.octile(s);
     let mut fresh = make();
     let first = fresh.next_action(&g, &start, &h, &mut Expansions(3));
     let mut p = make();
     let run = run_agent(&g, p.as_mut(), start, &h, || Expansions(3), MOVE_LIMIT);
-    assert!(run.total().heuristic_updates > 0);
+    assert_eq!(run.total().heuristic_updates > 0, learns, "{}", p.name());
     let learned = p.next_action(&g, &start, &h, &mut Expansions(3));
     p.reset();
     let after = p.next_action(&g, &start, &h, &mut Expansions(3));
     assert_eq!(after, first, "{}: reset must forget", p.name());
     // (and what was learned did change the decision or the values)
-    assert!(learned != first || run.total().learned > 0.0);
+    if learns {
+        assert!(learned != first || run.total().learned > 0.0);
+    }
 }
 
-fn unbounded_follows_optimal_path(make: Make) {
+fn unbounded_follows_optimal_path(make: Make<'_>) {
     for rows in GRIDS {
         let (g, start) = Grid::parse(rows);
         let h = |s: &(i32, i32)| g.octile(s);
@@ -253,7 +294,7 @@ const STABLE: usize = 10;
 /// orders, are still raised by an ulp now and then, which can flip a tie), or
 /// `None` if that run has not ended within [`TRIALS`] trials. Every trial
 /// must reach the goal and none may cost less than the optimum.
-fn trials_to_converge(make: Make, rows: &[&str], budget: u64) -> Option<usize> {
+fn trials_to_converge(make: Make<'_>, rows: &[&str], budget: u64) -> Option<usize> {
     let (g, start) = Grid::parse(rows);
     let h = |s: &(i32, i32)| g.octile(s);
     let optimal = optimal(rows);
@@ -287,7 +328,7 @@ fn trials_to_converge(make: Make, rows: &[&str], budget: u64) -> Option<usize> {
     None
 }
 
-fn repeated_trials_converge_to_optimal(make: Make) {
+fn repeated_trials_converge_to_optimal(make: Make<'_>) {
     // Admissible learning (LRTA*, LSS-LRTA*, RTAA*) with a consistent
     // heuristic (octile): trial after trial from the same start, the cost
     // reaches the optimum and stays there (Korf 1990; Koenig & Sun 2009;
@@ -306,7 +347,7 @@ fn repeated_trials_converge_to_optimal(make: Make) {
     }
 }
 
-fn repeated_trials_stay_complete(make: Make) {
+fn repeated_trials_stay_complete(make: Make<'_>) {
     // RTA* (Korf 1990) is complete: in a finite space with positive costs
     // where the goal is reachable from every state, every trial reaches it.
     // Convergence over repeated trials is not guaranteed: RTA* stores the
@@ -322,46 +363,81 @@ fn repeated_trials_stay_complete(make: Make) {
     }
 }
 
-macro_rules! conformance {
-    ($($module:ident => $make:expr $(, also: [$($extra:ident),*])?;)*) => {$(
-        mod $module {
-            use super::*;
-            fn make() -> Box<dyn RealTimePlanner<Grid>> {
-                Box::new($make)
-            }
-            #[test]
-            fn reaches_goal_on_open_grid() { super::reaches_goal_on_open_grid(make) }
-            #[test]
-            fn escapes_dead_end() { super::escapes_dead_end(make) }
-            #[test]
-            fn respects_budget() { super::respects_budget(make) }
-            #[test]
-            fn zero_budget_returns_status() { super::zero_budget_returns_status(make) }
-            #[test]
-            fn reaches_goal_with_a_deadline() { super::reaches_goal_with_a_deadline(make) }
-            #[test]
-            fn reset_forgets() { super::reset_forgets(make) }
-            $($(
-                #[test]
-                fn $extra() { super::$extra(make) }
-            )*)?
-        }
-    )*};
+/// The checks every real-time planner passes.
+#[test]
+fn real_time_reaches_goal_on_open_grid() {
+    for_each(
+        |c| c.real_time,
+        |make, _, _| reaches_goal_on_open_grid(make),
+    );
 }
 
-// Every planner passes the common checks; `also` adds the checks that hold
-// only for some: convergence over repeated trials needs admissible learning
-// (not RTA*, which is only complete), an optimal first plan needs an
-// unbounded lookahead.
-conformance! {
-    lrta_depth1 => Lrta::new(1), also: [repeated_trials_converge_to_optimal];
-    lrta_depth4 => Lrta::new(4), also: [repeated_trials_converge_to_optimal];
-    rta_depth1 => Rta::new(1), also: [repeated_trials_stay_complete];
-    rta_depth3 => Rta::new(3), also: [repeated_trials_stay_complete];
-    lss_lrta_32 => LssLrta::new(32), also: [repeated_trials_converge_to_optimal];
-    lss_lrta_unbounded => LssLrta::new(u64::MAX),
-        also: [repeated_trials_converge_to_optimal, unbounded_follows_optimal_path];
-    rtaa_32 => Rtaa::new(32), also: [repeated_trials_converge_to_optimal];
-    rtaa_unbounded => Rtaa::new(u64::MAX),
-        also: [repeated_trials_converge_to_optimal, unbounded_follows_optimal_path];
+#[test]
+fn real_time_escapes_dead_end() {
+    for_each(
+        |c| c.real_time,
+        |make, e, _| escapes_dead_end(make, e.capabilities.learns),
+    );
+}
+
+#[test]
+fn real_time_respects_budget() {
+    for_each(|c| c.real_time, |make, _, _| respects_budget(make));
+}
+
+#[test]
+fn real_time_zero_budget_returns_status() {
+    for_each(
+        |c| c.real_time,
+        |make, _, _| zero_budget_returns_status(make),
+    );
+}
+
+#[test]
+fn real_time_reaches_goal_with_a_deadline() {
+    for_each(
+        |c| c.real_time,
+        |make, _, _| reaches_goal_with_a_deadline(make),
+    );
+}
+
+#[test]
+fn real_time_reset_forgets() {
+    for_each(
+        |c| c.real_time,
+        |make, e, _| reset_forgets(make, e.capabilities.learns),
+    );
+}
+
+/// An optimal first plan needs an unbounded lookahead (the rows whose
+/// lookahead counts expansions, at `u64::MAX`).
+#[test]
+fn unbounded_lookahead_follows_optimal_path() {
+    for_each(
+        |c| c.real_time && c.optimal_when_unbounded,
+        |make, _, c| {
+            if c.lookahead == u64::MAX {
+                unbounded_follows_optimal_path(make)
+            }
+        },
+    );
+}
+
+/// Convergence over repeated trials (admissible learning, or a search kept
+/// across trials).
+#[test]
+fn converging_planners_converge_to_optimal() {
+    for_each(
+        |c| c.real_time && c.converges,
+        |make, _, _| repeated_trials_converge_to_optimal(make),
+    );
+}
+
+/// The real-time planners that do not converge (RTA*) are still complete.
+#[test]
+fn other_planners_stay_complete() {
+    for_each(
+        |c| c.real_time && !c.converges,
+        |make, _, _| repeated_trials_stay_complete(make),
+    );
 }

@@ -203,11 +203,7 @@ pub fn offline_params() -> OfflineParams {
 /// Runs `driver` on `case`; `offline` is the length of the offline plan, if known.
 pub fn run_case(case: &Case, driver: &Driver, offline: Option<u64>) -> Result<Run, SimError> {
     let inst = &case.instance;
-    let config = |planner: PlannerKind, budget: u64| SearchConfig {
-        planner,
-        budget,
-        ..SearchConfig::default()
-    };
+    let config = SearchConfig::with_budget;
     let go = |a: &mut dyn Policy,
               b: &mut dyn Policy|
      -> Result<(RunSummary, Trace, Option<PlanningSummary>), SimError> {
@@ -304,7 +300,7 @@ pub fn default_search(case: &Case) -> Driver {
     let d = SearchConfig::default();
     Driver::Search {
         planner: d.planner,
-        budget: d.budget,
+        budget: d.budget(),
         beliefs: [case.speeds[1], case.speeds[0]],
     }
 }

@@ -21,13 +21,15 @@ use crate::model::{Pair, PairState, Robot, Side, Vector};
 use crate::policy::{Observation, PlanningStats, Policy};
 use crate::sim::Instance;
 use planners::{
-    Budget, Deadline, Either, Expansions, Lrta, LssLrta, RealTimePlanner, Rta, Rtaa, Status,
+    Budget, Deadline, Either, Expansions, Lookahead, PlannerConfig, PlannerId, RealTimePlanner,
+    Status,
 };
 use serde::{Deserialize, Serialize};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-/// Which real-time planner a robot runs.
+/// Which real-time planner a robot runs: the real-time rows of the planner
+/// registry ([`planners::PLANNERS`]), which gives their names and builds them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum PlannerKind {
@@ -42,17 +44,40 @@ pub enum PlannerKind {
 }
 
 impl PlannerKind {
-    /// The CLI name: `lrta`, `rta`, `lss-lrta`, `rtaa`.
-    pub fn cli_name(self) -> &'static str {
+    /// Every kind.
+    const ALL: [PlannerKind; 4] = [
+        PlannerKind::Lrta,
+        PlannerKind::Rta,
+        PlannerKind::LssLrta,
+        PlannerKind::Rtaa,
+    ];
+
+    /// The planner's row in the registry.
+    ///
+    /// ```
+    /// use ladder::search::PlannerKind;
+    /// assert_eq!(PlannerKind::LssLrta.id().name(), "LSS-LRTA*");
+    /// ```
+    pub fn id(self) -> PlannerId {
         match self {
-            PlannerKind::Lrta => "lrta",
-            PlannerKind::Rta => "rta",
-            PlannerKind::LssLrta => "lss-lrta",
-            PlannerKind::Rtaa => "rtaa",
+            PlannerKind::Lrta => PlannerId::Lrta,
+            PlannerKind::Rta => PlannerId::Rta,
+            PlannerKind::LssLrta => PlannerId::LssLrta,
+            PlannerKind::Rtaa => PlannerId::Rtaa,
         }
     }
 
-    /// Parses a CLI name.
+    /// The CLI name (the registry's): `lrta`, `rta`, `lss-lrta`, `rtaa`.
+    pub fn cli_name(self) -> &'static str {
+        self.id().cli_name()
+    }
+
+    /// Whether its lookahead is a depth (LRTA*, RTA*) rather than expansions.
+    pub fn has_depth(self) -> bool {
+        self.id().entry().lookahead == Lookahead::Depth
+    }
+
+    /// Parses a CLI name (the registry's).
     ///
     /// ```
     /// use ladder::search::PlannerKind;
@@ -60,25 +85,22 @@ impl PlannerKind {
     /// assert_eq!(PlannerKind::parse("dijkstra"), None);
     /// ```
     pub fn parse(s: &str) -> Option<PlannerKind> {
-        [
-            PlannerKind::Lrta,
-            PlannerKind::Rta,
-            PlannerKind::LssLrta,
-            PlannerKind::Rtaa,
-        ]
-        .into_iter()
-        .find(|k| k.cli_name() == s)
+        let id = PlannerId::parse(s)?;
+        PlannerKind::ALL.into_iter().find(|k| k.id() == id)
     }
 
-    /// A fresh planner with `budget` (expansions per move; the depth for LRTA* and RTA*).
-    pub fn build(self, budget: u64) -> Box<dyn RealTimePlanner<LadderModel> + Send> {
-        let depth = u32::try_from(budget).unwrap_or(u32::MAX).max(1);
-        match self {
-            PlannerKind::Lrta => Box::new(Lrta::new(depth)),
-            PlannerKind::Rta => Box::new(Rta::new(depth)),
-            PlannerKind::LssLrta => Box::new(LssLrta::new(budget)),
-            PlannerKind::Rtaa => Box::new(Rtaa::new(budget)),
-        }
+    /// A fresh planner with lookahead `lookahead` (a depth for LRTA* and
+    /// RTA*, expansions per move otherwise).
+    pub fn build(self, lookahead: u64) -> Box<dyn RealTimePlanner<LadderModel> + Send> {
+        let lookahead = if self.has_depth() {
+            lookahead.max(1)
+        } else {
+            lookahead
+        };
+        self.id().build(&PlannerConfig {
+            lookahead,
+            ..PlannerConfig::default()
+        })
     }
 }
 
@@ -87,8 +109,13 @@ impl PlannerKind {
 pub struct SearchConfig {
     /// The planner (default: `LssLrta`).
     pub planner: PlannerKind,
-    /// Expansions per move; the lookahead depth for LRTA* and RTA* (default: `16`).
-    pub budget: u64,
+    /// The lookahead depth of LRTA* and RTA*; ignored by the others
+    /// (default: `16`).
+    pub depth: u32,
+    /// The most states a robot expands per move, for every planner
+    /// (default: `16`). A policy spec `lrta:depth=d` sets the depth and this
+    /// cap both to `d` ([`SearchConfig::with_budget`]).
+    pub expansions_per_move: u64,
     /// An optional wall-clock limit per move in milliseconds, on top of the
     /// expansion budget (default: none, so that runs are deterministic).
     pub deadline_ms: Option<f64>,
@@ -105,7 +132,8 @@ impl Default for SearchConfig {
     fn default() -> Self {
         SearchConfig {
             planner: PlannerKind::LssLrta,
-            budget: 16,
+            depth: 16,
+            expansions_per_move: 16,
             deadline_ms: None,
             model: ModelParams::default(),
             heuristic: HeuristicParams::default(),
@@ -115,9 +143,55 @@ impl Default for SearchConfig {
 }
 
 impl SearchConfig {
-    /// The planner's name with its budget, e.g. `LSS-LRTA*(lookahead=16)`.
+    /// The default configuration of `planner` with the one number of a
+    /// policy spec: expansions per move for LSS-LRTA* and RTAA*; for LRTA*
+    /// and RTA* the depth, and the same number as the cap on expansions per
+    /// move.
+    ///
+    /// ```
+    /// use ladder::search::{PlannerKind, SearchConfig};
+    /// let c = SearchConfig::with_budget(PlannerKind::Lrta, 8);
+    /// assert_eq!((c.depth, c.expansions_per_move, c.budget()), (8, 8, 8));
+    /// ```
+    pub fn with_budget(planner: PlannerKind, budget: u64) -> SearchConfig {
+        let mut c = SearchConfig {
+            planner,
+            ..SearchConfig::default()
+        };
+        c.set_budget(budget);
+        c
+    }
+
+    /// Sets the one number of a policy spec (see [`SearchConfig::with_budget`]).
+    pub fn set_budget(&mut self, budget: u64) {
+        if self.planner.has_depth() {
+            self.depth = u32::try_from(budget).unwrap_or(u32::MAX);
+        }
+        self.expansions_per_move = budget;
+    }
+
+    /// The one number of a policy spec: the depth for LRTA* and RTA*, the
+    /// expansions per move for the others.
+    pub fn budget(&self) -> u64 {
+        if self.planner.has_depth() {
+            u64::from(self.depth)
+        } else {
+            self.expansions_per_move
+        }
+    }
+
+    /// The planner's lookahead, in the unit of its registry row.
+    fn lookahead(&self) -> u64 {
+        if self.planner.has_depth() {
+            u64::from(self.depth)
+        } else {
+            self.expansions_per_move
+        }
+    }
+
+    /// The planner's name with its lookahead, e.g. `LSS-LRTA*(lookahead=16)`.
     pub fn planner_name(&self) -> String {
-        self.planner.build(self.budget).name()
+        self.planner.build(self.lookahead()).name()
     }
 }
 
@@ -149,17 +223,13 @@ fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: P
     Mind {
         model,
         heuristic,
-        planner: config.planner.build(config.budget),
+        planner: config.planner.build(config.lookahead()),
         resets: 0,
     }
 }
 
-fn plan_once(
-    mind: &mut Mind,
-    config: &SearchConfig,
-    s: &PairState,
-) -> planners::Outcome<PairAction> {
-    let mut expansions = Expansions(config.budget);
+fn plan_once(mind: &mut Mind, config: &SearchConfig, s: &PairState) -> planners::Plan<PairAction> {
+    let mut expansions = Expansions(config.expansions_per_move);
     match config.deadline_ms {
         Some(ms) => {
             let mut b = Either(

@@ -26,7 +26,7 @@ pub enum Status {
 }
 
 impl Status {
-    /// Whether the outcome carries actions to execute (or is already there).
+    /// Whether the plan carries actions to execute (or is already there).
     ///
     /// # Example
     ///
@@ -40,13 +40,15 @@ impl Status {
     }
 }
 
-/// What a planning call returns.
+/// What a planning call returns: how it ended, the actions to execute and
+/// what the search did (named `Plan` so that it does not collide with the
+/// outcome of a simulated run, `ladder::sim::Outcome`).
 ///
 /// # Example
 ///
 /// ```
-/// use planners::{Outcome, SearchStats, Status};
-/// let o: Outcome<char> = Outcome {
+/// use planners::{Plan, SearchStats, Status};
+/// let o: Plan<char> = Plan {
 ///     status: Status::Reached,
 ///     actions: vec!['a'],
 ///     cost: 1.0,
@@ -55,7 +57,7 @@ impl Status {
 /// assert_eq!(o.actions.len(), 1);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-pub struct Outcome<A> {
+pub struct Plan<A> {
     /// How the call ended.
     pub status: Status,
     /// The actions to execute, in order.
@@ -66,18 +68,18 @@ pub struct Outcome<A> {
     pub stats: SearchStats,
 }
 
-impl<A> Outcome<A> {
-    /// An outcome without actions.
+impl<A> Plan<A> {
+    /// A plan without actions.
     ///
     /// # Example
     ///
     /// ```
-    /// use planners::{Outcome, SearchStats, Status};
-    /// let o = Outcome::<u8>::empty(Status::Unreachable, SearchStats::default());
+    /// use planners::{Plan, SearchStats, Status};
+    /// let o = Plan::<u8>::empty(Status::Unreachable, SearchStats::default());
     /// assert!(o.actions.is_empty() && o.cost == 0.0);
     /// ```
     pub fn empty(status: Status, stats: SearchStats) -> Self {
-        Outcome {
+        Plan {
             status,
             actions: Vec::new(),
             cost: 0.0,
