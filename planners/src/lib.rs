@@ -1,5 +1,5 @@
 //! Domain-free heuristic search: offline A* and weighted A*, and the
-//! real-time planners LRTA*, RTA*, LSS-LRTA* and RTAA*.
+//! real-time planners LRTA*, RTA*, LSS-LRTA*, RTAA* and TBA*.
 //!
 //! A problem is a [`Domain`] (states, keys, actions, successors, a goal
 //! predicate). A [`Heuristic`] estimates the cost to the goal (closures
@@ -19,6 +19,7 @@
 //! | [`Rta`] | current state, second-best successor value | 1 action | Korf 1990 |
 //! | [`LssLrta`] | every closed state, Dijkstra from the open list | to the best open state | Koenig & Sun 2009 |
 //! | [`Rtaa`] | every closed state, `f(best open) - g(s)` | to the best open state | Koenig & Likhachev 2006 |
+//! | [`Tba`] | nothing: one A* spread over the moves | 1 action along the best partial path (all of it once the goal is found) | Björnsson, Bulitko & Sturtevant 2009 |
 //!
 //! Every planner is a row of the registry ([`PLANNERS`], [`PlannerId`]):
 //! its names, what its lookahead counts, its [`Capabilities`] and a `build`
@@ -104,6 +105,7 @@ mod plan;
 mod realtime;
 mod registry;
 mod rtaa;
+mod tba;
 
 pub use agent::{AgentRun, AgentStatus, MoveRecord, run_agent};
 pub use astar::{AStar, Node, NodeId, Step, Stop, astar, weighted_astar};
@@ -119,6 +121,7 @@ pub use plan::{Plan, Status};
 pub use realtime::RealTimePlanner;
 pub use registry::{Capabilities, Lookahead, PLANNERS, PlannerConfig, PlannerEntry, PlannerId};
 pub use rtaa::{Rtaa, RtaaLearning};
+pub use tba::Tba;
 
 /// Everything a user of the crate needs, in one `use`.
 ///
@@ -132,7 +135,7 @@ pub mod prelude {
     pub use crate::{
         AStar, AgentRun, AgentStatus, Budget, Deadline, Domain, Either, Expansions, Heuristic,
         Learner, LearningRule, LocalSearch, Lrta, LssLrta, Max, Offline, Plan, PlannerConfig,
-        PlannerId, RealTimePlanner, Rta, Rtaa, SearchStats, Status, Successor, Unlimited, Weighted,
-        Zero, astar, run_agent, weighted_astar,
+        PlannerId, RealTimePlanner, Rta, Rtaa, SearchStats, Status, Successor, Tba, Unlimited,
+        Weighted, Zero, astar, run_agent, weighted_astar,
     };
 }

@@ -34,7 +34,7 @@
 //! assert!(PLANNERS.iter().any(|e| e.cli_name == "astar" && !e.capabilities.real_time));
 //! ```
 
-use crate::{Domain, Lrta, LssLrta, Offline, RealTimePlanner, Rta, Rtaa};
+use crate::{Domain, Lrta, LssLrta, Offline, RealTimePlanner, Rta, Rtaa, Tba};
 
 /// What a planner's lookahead counts.
 ///
@@ -184,7 +184,7 @@ macro_rules! planners {
         ///
         /// ```
         /// let names: Vec<&str> = planners::PLANNERS.iter().map(|e| e.cli_name).collect();
-        /// assert_eq!(names, ["astar", "wastar", "lrta", "rta", "lss-lrta", "rtaa"]);
+        /// assert_eq!(names, ["astar", "wastar", "lrta", "rta", "lss-lrta", "rtaa", "tba"]);
         /// ```
         pub const PLANNERS: &[PlannerEntry] = &[$(
             PlannerEntry {
@@ -277,6 +277,12 @@ planners! {
         about: "RTAA* (Koenig & Likhachev 2006): A* lookahead of N expansions, f - g learning",
         build: |c| Rtaa::new(c.lookahead),
     }
+    Tba {
+        name: "TBA*", cli: "tba", lookahead: Expansions,
+        real_time: true, optimal_when_unbounded: true, learns: false, converges: true,
+        about: "TBA* (Björnsson, Bulitko & Sturtevant 2009): one A* spread over the moves, N expansions per move",
+        build: |c| Tba::new(c.lookahead),
+    }
 }
 
 impl PlannerId {
@@ -339,7 +345,7 @@ impl PlannerId {
     /// ```
     /// use planners::PlannerId;
     /// let rt: Vec<PlannerId> = PlannerId::all(|e| e.capabilities.real_time).collect();
-    /// assert_eq!(rt.len(), 4);
+    /// assert_eq!(rt.len(), 5);
     /// ```
     pub fn all(pick: impl Fn(&PlannerEntry) -> bool) -> impl Iterator<Item = PlannerId> {
         PLANNERS.iter().filter(move |e| pick(e)).map(|e| e.id)

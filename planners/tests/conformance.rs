@@ -160,6 +160,38 @@ fn reaches_goal_on_open_grid(make: Make<'_>) {
     }
 }
 
+fn reaches_goal_from_many_starts(make: Make<'_>) {
+    // A larger open grid, where many nodes tie on f (these pairs once left
+    // TBA* standing at the end of its path): every start reaches its goal
+    // at 4 expansions per move.
+    let w = 32;
+    let pairs = [
+        ((3, 5), (28, 24)),
+        ((3, 25), (21, 8)),
+        ((3, 30), (14, 0)),
+        ((16, 16), (0, 0)),
+        ((30, 1), (9, 24)),
+    ];
+    let mut p = make();
+    for (start, goal) in pairs {
+        let g = Grid {
+            width: w,
+            height: w,
+            blocked: vec![false; (w * w) as usize],
+            goal,
+        };
+        let h = |s: &(i32, i32)| g.octile(s);
+        p.reset();
+        let run = run_agent(&g, p.as_mut(), start, &h, || Expansions(4), 20_000);
+        assert_eq!(
+            run.status,
+            AgentStatus::Reached,
+            "{}: {start:?} to {goal:?}",
+            p.name()
+        );
+    }
+}
+
 fn escapes_dead_end(make: Make<'_>, learns: bool) {
     for budget in [1, 3, 16] {
         reaches(make, DEAD_END, budget);
@@ -369,6 +401,14 @@ fn real_time_reaches_goal_on_open_grid() {
     for_each(
         |c| c.real_time,
         |make, _, _| reaches_goal_on_open_grid(make),
+    );
+}
+
+#[test]
+fn real_time_reaches_goal_from_many_starts() {
+    for_each(
+        |c| c.real_time,
+        |make, _, _| reaches_goal_from_many_starts(make),
     );
 }
 
