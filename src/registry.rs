@@ -6,7 +6,7 @@
 //! | `alg1` | `c1`, `c2`, `s` | the true maximum speed (paper Sec. 3.1) |
 //! | `alg2` | `c1`, `c2`, `s`, `estimate` (k* = v_B / v_A, default: the true ratio), `partner_speed` | an estimate (paper Sec. 3.1, Fig. 6) |
 //! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms` | the true speed as its first belief, or `partner_speed` |
-//! | `lrta`, `rta` | `depth` (alias `budget`, default 16), as above | as above |
+//! | `lrta`, `rta` | `depth` (alias `budget`, default 16), `expansions` (a cap on the expansions per move, default [`DEPTH_EXPANSION_CAP`](crate::search::DEPTH_EXPANSION_CAP)), as above | as above |
 //! | `alg3:TYPE` | the robot type `path-speed-adherence-reaction`, e.g. `alg3:out-high-low-nonlinear` | nothing (paper Sec. 4) |
 //! | `greedy` | none | nothing: straight to its goal at full speed, ignoring the ladder (a baseline) |
 //!
@@ -241,12 +241,12 @@ impl PolicySpec {
                 } else {
                     &["budget"]
                 };
-                let mut config = SearchConfig {
-                    planner,
-                    ..SearchConfig::default()
-                };
+                let mut config = SearchConfig::for_planner(planner);
                 if let Some(b) = params.count(keys)? {
                     config.set_budget(b);
+                }
+                if depth_like && let Some(cap) = params.count(&["expansions"])? {
+                    config.expansions_per_move = cap;
                 }
                 if let Some(a) = params.flag("adapt")? {
                     config.adapt_partner_speed = a;
@@ -254,6 +254,9 @@ impl PolicySpec {
                 config.deadline_ms = params.number("deadline_ms", 0.0, true)?;
                 let partner_speed = params.number("partner_speed", 0.0, true)?;
                 let mut known = keys.to_vec();
+                if depth_like {
+                    known.push("expansions");
+                }
                 known.extend(["partner_speed", "adapt", "deadline_ms"]);
                 params.done(&known)?;
                 Kind::Search {
@@ -443,6 +446,26 @@ mod tests {
         assert!(PolicySpec::parse("lrta:depth=0").is_err());
         assert!(PolicySpec::parse("greedy:x=1").is_err());
         assert!(PolicySpec::parse("alg1:c1").is_err());
+    }
+
+    #[test]
+    fn depth_planners_take_a_depth_and_a_separate_expansion_cap() {
+        use crate::search::DEPTH_EXPANSION_CAP;
+        let config = |text: &str| match PolicySpec::parse(text).unwrap().kind {
+            Kind::Search { config, .. } => (config.depth, config.expansions_per_move),
+            _ => unreachable!(),
+        };
+        assert_eq!(config("lrta:depth=4"), (4, DEPTH_EXPANSION_CAP));
+        assert_eq!(config("rta:depth=64:expansions=300"), (64, 300));
+        assert_eq!(config("lss-lrta:budget=8").1, 8);
+        assert!(PolicySpec::parse("lss-lrta:expansions=8").is_err());
+        let swept = PolicySpec::parse("lrta:depth=4:expansions=300")
+            .unwrap()
+            .with_budget(16);
+        assert_eq!(swept.budget(), Some(16));
+        assert!(
+            matches!(swept.kind, Kind::Search { ref config, .. } if config.expansions_per_move == 300)
+        );
     }
 
     #[test]

@@ -67,9 +67,12 @@ fn real_time(planner: PlannerKind, lookahead: u64, per_move_bound: u64) {
 #[test]
 fn lrta_reaches_every_goal_within_its_depth_bound() {
     // Depth d expands only states within d - 1 actions: at most (2d - 1)^2
-    // cells of an 8-connected grid.
+    // cells of an 8-connected grid, each once, except that the best-first
+    // lookahead reopens a state when it finds a cheaper path to it (learned
+    // values make the heuristic inconsistent); on these maps that adds
+    // one expansion at most, hence the bound 7 * 7 + 1 at depth 4.
     real_time(PlannerKind::Lrta, 1, 1);
-    real_time(PlannerKind::Lrta, 4, 7 * 7);
+    real_time(PlannerKind::Lrta, 4, 7 * 7 + 1);
 }
 
 #[test]

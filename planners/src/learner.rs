@@ -438,11 +438,19 @@ impl<D: Domain> Learner<D> {
     /// `root` (nodes at depth `depth`, and goals), with `g` the cheapest cost
     /// inside that space and `h` the learned values.
     ///
-    /// Run it on an engine of weight 0 (uniform-cost order): every state is
-    /// expanded at most once and only at depth below `depth`, so a call
-    /// expands at most the states within `depth - 1` actions; it stops as
-    /// soon as the cheapest open `g` reaches the best frontier value
-    /// (nothing cheaper can follow, since `h >= 0`). The budget sees
+    /// On an engine of weight 1 (best-first, `f = g + h` order, what LRTA*
+    /// and RTA* use) it stops at the first frontier node popped: every open
+    /// node has `f` at least its value, and with a consistent heuristic (or
+    /// pathmax) so has every frontier node below them, so that value is the
+    /// minimin value, and only states with a smaller `f` are expanded (the
+    /// best case of Korf's alpha pruning). On an engine of weight 0
+    /// (uniform-cost order) it stops as soon as the cheapest open `g`
+    /// reaches the best frontier value (nothing cheaper can follow, since
+    /// `h >= 0`). Either way only states at depth below `depth` are
+    /// expanded, the states within `depth - 1` actions, and best-first fewer
+    /// the better the heuristic; each once in uniform-cost order, while
+    /// best-first reopens a state when it finds a cheaper path to it
+    /// (learned values can make the heuristic inconsistent). The budget sees
     /// `prior` plus this call's statistics; if it stops the search first,
     /// the value is the smallest `g + h` over all open nodes, still a lower
     /// bound.
@@ -467,10 +475,11 @@ impl<D: Domain> Learner<D> {
         engine.init_eval(d, root.clone(), &eval);
         let mut best: Option<(NodeId, f64)> = None;
         let mut stopped = false;
+        let best_first = engine.weight() == 1.0;
         while let Some(id) = engine.best_open() {
             let node = engine.node(id);
             let (g, value) = (node.g, node.g + node.h);
-            if best.is_some_and(|(_, b)| g >= b) {
+            if best.is_some_and(|(_, b)| best_first || g >= b) {
                 break;
             }
             if node.goal || node.depth >= depth {

@@ -12,17 +12,21 @@ use crate::{
 /// Each call computes the minimin value of the current state `s`: the
 /// smallest `g + h` over the frontier of the states within `d` actions of
 /// `s` (the states at depth `d`, and goals), with duplicate detection. The
-/// stepping engine runs it in uniform-cost order (weight 0) with a cut-off
-/// as soon as no open `g` can beat the best frontier value (the analogue of
-/// Korf's alpha pruning). Then `h(s) := max(h(s), value)` and the agent
+/// stepping engine runs it best-first (`f = g + h`), stopping at the first
+/// frontier node it pops ([`Learner::minimin`]): the same value as a
+/// full-width search for a consistent heuristic (pathmax otherwise), with
+/// only the states of smaller `f` expanded (Korf's alpha pruning at its
+/// best), so the expansions of a call grow with the depth and with the
+/// heuristic's error, not with the full width. Then `h(s) := max(h(s), value)` and the agent
 /// takes the first action towards the best frontier node. Only `s` learns;
 /// one action per call. Pathmax (see [`AStar`]) keeps `value >= c(s, s1) +
 /// h(s1)` for the state `s1` moved to, the invariant of Korf's
 /// completeness argument, and the learned values stay admissible.
 ///
-/// Every state is expanded at most once per call, and only at depth below
-/// `d`: a call expands at most the states within `d - 1` actions of `s`
-/// (on an 8-connected grid, `(2d - 1)^2`). The budget passed to
+/// Only states at depth below `d` are expanded: the states within `d - 1`
+/// actions of `s` (on an 8-connected grid, `(2d - 1)^2`), each once unless
+/// a cheaper path to it reopens it (learned values can make the heuristic
+/// inconsistent). The budget passed to
 /// [`next_action`](RealTimePlanner::next_action) can stop it earlier; then
 /// the smallest `g + h` over the open nodes (still a lower bound) is used.
 ///
@@ -71,7 +75,7 @@ impl<D: Domain> Lrta<D> {
     pub fn new(depth: u32) -> Self {
         Lrta {
             depth: depth.max(1),
-            learner: Learner::new(AStar::with_weight(0.0)),
+            learner: Learner::new(AStar::new()),
         }
     }
 }
@@ -185,7 +189,7 @@ impl<D: Domain> Rta<D> {
     pub fn new(depth: u32) -> Self {
         Rta {
             depth: depth.max(1),
-            learner: Learner::new(AStar::with_weight(0.0)),
+            learner: Learner::new(AStar::new()),
             succ: Vec::new(),
         }
     }

@@ -17,6 +17,6 @@ pub use heuristic::{
 };
 pub use model::{ActionParams, KeyParams, LadderModel, ModelParams, PairAction};
 pub use policy::{
-    CentralHandle, OfflineParams, OfflinePlan, OpenLoop, PlannerKind, SearchConfig, SearchPolicy,
-    central_pair, offline_plan,
+    CentralHandle, DEPTH_EXPANSION_CAP, OfflineParams, OfflinePlan, OpenLoop, PlannerKind,
+    SearchConfig, SearchPolicy, central_pair, offline_plan,
 };

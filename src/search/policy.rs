@@ -104,6 +104,20 @@ impl PlannerKind {
     }
 }
 
+/// The default cap on the expansions of one LRTA* or RTA* move
+/// ([`SearchConfig::expansions_per_move`] of those planners): their
+/// lookahead is a depth-limited best-first search whose cost grows with the
+/// depth, and this cap keeps a deep lookahead's move bounded. Set per
+/// policy with `lrta:depth=D:expansions=N`.
+///
+/// Chosen on fig8 (distributed LRTA*, both robots): with this cap depths 4,
+/// 16 and 64 expand 41, 139 and 186 states per move on average; with 1024,
+/// 16 and 64 expand 430 and 622 at about 60 to 80 ms per move, which makes
+/// one run take minutes. (Before this cap existed, the depth was also the
+/// expansion cap, so every depth up to the branching factor expanded the
+/// same states.)
+pub const DEPTH_EXPANSION_CAP: u64 = 256;
+
 /// How a search robot is configured.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SearchConfig {
@@ -112,9 +126,10 @@ pub struct SearchConfig {
     /// The lookahead depth of LRTA* and RTA*; ignored by the others
     /// (default: `16`).
     pub depth: u32,
-    /// The most states a robot expands per move, for every planner
-    /// (default: `16`). A policy spec `lrta:depth=d` sets the depth and this
-    /// cap both to `d` ([`SearchConfig::with_budget`]).
+    /// The most states a robot expands per move: the lookahead of LSS-LRTA*
+    /// and RTAA*, a cap on the depth-limited lookahead of LRTA* and RTA*
+    /// (default: `16`; [`SearchConfig::for_planner`] gives LRTA* and RTA*
+    /// [`DEPTH_EXPANSION_CAP`]).
     pub expansions_per_move: u64,
     /// An optional wall-clock limit per move in milliseconds, on top of the
     /// expansion budget (default: none, so that runs are deterministic).
@@ -143,21 +158,42 @@ impl Default for SearchConfig {
 }
 
 impl SearchConfig {
-    /// The default configuration of `planner` with the one number of a
-    /// policy spec: expansions per move for LSS-LRTA* and RTAA*; for LRTA*
-    /// and RTA* the depth, and the same number as the cap on expansions per
-    /// move.
+    /// The default configuration of `planner`: for LRTA* and RTA* the
+    /// expansions per move are capped at [`DEPTH_EXPANSION_CAP`].
     ///
     /// ```
-    /// use ladder::search::{PlannerKind, SearchConfig};
+    /// use ladder::search::{DEPTH_EXPANSION_CAP, PlannerKind, SearchConfig};
+    /// let c = SearchConfig::for_planner(PlannerKind::Rta);
+    /// assert_eq!((c.depth, c.expansions_per_move), (16, DEPTH_EXPANSION_CAP));
+    /// assert_eq!(SearchConfig::for_planner(PlannerKind::Rtaa).expansions_per_move, 16);
+    /// ```
+    pub fn for_planner(planner: PlannerKind) -> SearchConfig {
+        let d = SearchConfig::default();
+        SearchConfig {
+            planner,
+            expansions_per_move: if planner.has_depth() {
+                DEPTH_EXPANSION_CAP
+            } else {
+                d.expansions_per_move
+            },
+            ..d
+        }
+    }
+
+    /// The default configuration of `planner` with the one number of a
+    /// policy spec: expansions per move for LSS-LRTA* and RTAA*, the depth
+    /// for LRTA* and RTA* (whose expansions stay capped at
+    /// [`DEPTH_EXPANSION_CAP`]).
+    ///
+    /// ```
+    /// use ladder::search::{DEPTH_EXPANSION_CAP, PlannerKind, SearchConfig};
     /// let c = SearchConfig::with_budget(PlannerKind::Lrta, 8);
-    /// assert_eq!((c.depth, c.expansions_per_move, c.budget()), (8, 8, 8));
+    /// assert_eq!((c.depth, c.expansions_per_move, c.budget()), (8, DEPTH_EXPANSION_CAP, 8));
+    /// let c = SearchConfig::with_budget(PlannerKind::LssLrta, 8);
+    /// assert_eq!((c.expansions_per_move, c.budget()), (8, 8));
     /// ```
     pub fn with_budget(planner: PlannerKind, budget: u64) -> SearchConfig {
-        let mut c = SearchConfig {
-            planner,
-            ..SearchConfig::default()
-        };
+        let mut c = SearchConfig::for_planner(planner);
         c.set_budget(budget);
         c
     }
@@ -166,8 +202,9 @@ impl SearchConfig {
     pub fn set_budget(&mut self, budget: u64) {
         if self.planner.has_depth() {
             self.depth = u32::try_from(budget).unwrap_or(u32::MAX);
+        } else {
+            self.expansions_per_move = budget;
         }
-        self.expansions_per_move = budget;
     }
 
     /// The one number of a policy spec: the depth for LRTA* and RTA*, the
