@@ -2,11 +2,9 @@
 //!
 //! The tie-break and pathmax rules are documented on [`AStar`].
 
-use std::cmp::Reverse;
+use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::collections::hash_map::Entry as MapEntry;
-
-use ordered_float::OrderedFloat;
 
 use crate::hash::FastMap;
 use crate::{Budget, Domain, Heuristic, Plan, SearchStats, Status, Successor};
@@ -77,20 +75,49 @@ pub struct Node<S, A> {
     edges: (u32, u32),
 }
 
-/// An open-list entry, ordered so that the greatest is popped first: the
-/// smallest `f`, then the largest `g`, then the smallest node id (the
-/// tie-break documented on [`AStar`]). Stale entries (closed node, or `g`
-/// improved since) are skipped when popped.
-type OpenEntry = (
-    Reverse<OrderedFloat<f64>>,
-    OrderedFloat<f64>,
-    Reverse<NodeId>,
-);
+/// An open-list entry; stale entries (closed node, or `g` improved since)
+/// are skipped when popped.
+///
+/// Ordered by hand with [`f64::total_cmp`] rather than with
+/// `ordered_float::OrderedFloat` keys: `benches/grid_search.rs` measured
+/// the `OrderedFloat` tuple `(Reverse(f), g, Reverse(id))` about 13 %
+/// slower (A* against the `pathfinding` crate, interleaved: ratio 1.02-1.03
+/// against 0.905-0.907 with this order), since its comparisons branch on
+/// NaN.
+#[derive(Clone, Copy, Debug)]
+struct OpenEntry {
+    f: f64,
+    g: f64,
+    id: NodeId,
+}
+
+impl PartialEq for OpenEntry {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for OpenEntry {}
+impl PartialOrd for OpenEntry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for OpenEntry {
+    /// The greatest entry is popped first: smallest f, then largest g, then
+    /// smallest id (the tie-break documented on [`AStar`]).
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .f
+            .total_cmp(&self.f)
+            .then_with(|| self.g.total_cmp(&other.g))
+            .then_with(|| other.id.cmp(&self.id))
+    }
+}
 
 /// The open-list entry of node `id` with cost `g` and `f = g + w h`.
 #[inline]
 fn open_entry(f: f64, g: f64, id: NodeId) -> OpenEntry {
-    (Reverse(OrderedFloat(f)), OrderedFloat(g), Reverse(id))
+    OpenEntry { f, g, id }
 }
 
 /// What one [`AStar::step`] did.
@@ -184,7 +211,7 @@ impl<D: Domain, H: Heuristic<D::State> + ?Sized> Eval<D> for Plain<'_, H> {
 /// what they learn and how far they move.
 ///
 /// **Tie-break** (one, documented): the open list pops the smallest
-/// `f = g + w * h` (compared as [`ordered_float::OrderedFloat`]); among equal `f`, the
+/// `f = g + w * h` (compared with [`f64::total_cmp`]); among equal `f`, the
 /// larger `g` first (the node closer to the goal by its estimate); among
 /// equal `f` and `g`, the node generated first.
 ///
@@ -480,7 +507,7 @@ impl<D: Domain> AStar<D> {
     /// assert_eq!(engine.best_open(), Some(1));
     /// ```
     pub fn best_open(&mut self) -> Option<NodeId> {
-        while let Some(&(_, OrderedFloat(g), Reverse(id))) = self.heap.peek() {
+        while let Some(&OpenEntry { g, id, .. }) = self.heap.peek() {
             let node = &self.nodes[id];
             if node.closed || node.g.to_bits() != g.to_bits() {
                 self.heap.pop();

@@ -23,24 +23,19 @@ fn best_first_minimin_is_the_full_width_value() {
                 if g.goal == start {
                     continue;
                 }
-                let a = best_first.minimin(
-                    &g,
-                    &start,
-                    &h,
-                    depth,
-                    &mut Unlimited,
-                    &SearchStats::default(),
-                );
-                let eb = best_first.engine().stats().expanded;
-                let b = full.minimin(
-                    &g,
-                    &start,
-                    &h,
-                    depth,
-                    &mut Unlimited,
-                    &SearchStats::default(),
-                );
-                let ef = full.engine().stats().expanded;
+                let run = |l: &mut Learner<Grid>| {
+                    let found = l.minimin(
+                        &g,
+                        &start,
+                        &h,
+                        depth,
+                        &mut Unlimited,
+                        &SearchStats::default(),
+                    );
+                    (found, l.engine().stats().expanded)
+                };
+                let (a, eb) = run(&mut best_first);
+                let (b, ef) = run(&mut full);
                 let (va, vb) = (a.value().unwrap(), b.value().unwrap());
                 assert!(
                     (va - vb).abs() < 1e-9,
