@@ -229,7 +229,7 @@ fn variant(spec: &str) -> SearchConfig {
             .split_once('=')
             .unwrap_or_else(|| panic!("override `{kv}`: expected KEY=VALUE"));
         match k {
-            "budget" => c.budget = v.parse().expect("budget"),
+            "budget" => c.set_budget(v.parse().expect("budget")),
             "cell" => c.heuristic.field.cell = Some(v.parse().expect("cell")),
             "nodes" => c.heuristic.field.target_nodes = v.parse().expect("nodes"),
             "maxcell" => c.heuristic.field.max_cell = v.parse().expect("maxcell"),

@@ -375,6 +375,11 @@ fn main() {
             world: inst.world.clone(),
             goal: inst.goal,
             params: ModelParams::default(),
+            // The 90 leader-follower actions without the cost-to-go's
+            // descent actions (the figures of docs/lower-bound.md were
+            // measured on this model, before the cost-to-go joined it).
+            guide: None,
+            clearance: None,
         };
         let lb = PairLowerBound::new(&inst, tol, &BoundParams::default()).estimate(&inst.start);
         let new = PairLowerBound::new(

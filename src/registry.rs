@@ -6,7 +6,7 @@
 //! | `alg1` | `c1`, `c2`, `s` | the true maximum speed (paper Sec. 3.1) |
 //! | `alg2` | `c1`, `c2`, `s`, `estimate` (k* = v_B / v_A, default: the true ratio), `partner_speed` | an estimate (paper Sec. 3.1, Fig. 6) |
 //! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms`, `partner` (`plan` (default), `observed`, `detect`, `alg1`: [`crate::search::PartnerModel`]) | the true speed as its first belief, or `partner_speed` |
-//! | `lrta`, `rta` | `depth` (alias `budget`, default 16), as above | as above |
+//! | `lrta`, `rta` | `depth` (alias `budget`, default 16), `expansions` (a cap on the expansions per move, default [`DEPTH_EXPANSION_CAP`](crate::search::DEPTH_EXPANSION_CAP)), as above | as above |
 //! | `alg3:TYPE` | the robot type `path-speed-adherence-reaction`, e.g. `alg3:out-high-low-nonlinear` | nothing (paper Sec. 4) |
 //! | `greedy` | none | nothing: straight to its goal at full speed, ignoring the ladder (a baseline) |
 //!
@@ -233,20 +233,20 @@ impl PolicySpec {
                     partner_speed,
                 }
             }
-            "lss-lrta" | "rtaa" | "lrta" | "rta" => {
-                let planner = PlannerKind::parse(name).expect("listed planner");
-                let depth_like = matches!(planner, PlannerKind::Lrta | PlannerKind::Rta);
+            name if PlannerKind::parse(name).is_some() => {
+                let planner = PlannerKind::parse(name).expect("a planner of the registry");
+                let depth_like = planner.has_depth();
                 let keys: &[&str] = if depth_like {
                     &["depth", "budget"]
                 } else {
                     &["budget"]
                 };
-                let mut config = SearchConfig {
-                    planner,
-                    ..SearchConfig::default()
-                };
+                let mut config = SearchConfig::for_planner(planner);
                 if let Some(b) = params.count(keys)? {
-                    config.budget = b;
+                    config.set_budget(b);
+                }
+                if depth_like && let Some(cap) = params.count(&["expansions"])? {
+                    config.expansions_per_move = cap;
                 }
                 if let Some(a) = params.flag("adapt")? {
                     config.adapt_partner_speed = a;
@@ -262,6 +262,9 @@ impl PolicySpec {
                     })?;
                 }
                 let mut known = keys.to_vec();
+                if depth_like {
+                    known.push("expansions");
+                }
                 known.extend(["partner_speed", "adapt", "deadline_ms", "partner"]);
                 params.done(&known)?;
                 Kind::Search {
@@ -294,7 +297,7 @@ impl PolicySpec {
     /// The search budget, if the policy has one.
     pub fn budget(&self) -> Option<u64> {
         match &self.kind {
-            Kind::Search { config, .. } => Some(config.budget),
+            Kind::Search { config, .. } => Some(config.budget()),
             _ => None,
         }
     }
@@ -315,9 +318,10 @@ impl PolicySpec {
         else {
             return self.clone();
         };
-        let key = match config.planner {
-            PlannerKind::Lrta | PlannerKind::Rta => "depth",
-            _ => "budget",
+        let key = if config.planner.has_depth() {
+            "depth"
+        } else {
+            "budget"
         };
         let mut parts: Vec<String> = self
             .text
@@ -326,13 +330,12 @@ impl PolicySpec {
             .map(str::to_string)
             .collect();
         parts.insert(1, format!("{key}={budget}"));
+        let mut config = config.clone();
+        config.set_budget(budget);
         PolicySpec {
             text: parts.join(":"),
             kind: Kind::Search {
-                config: Box::new(SearchConfig {
-                    budget,
-                    ..(**config).clone()
-                }),
+                config,
                 partner_speed: *partner_speed,
             },
         }
@@ -467,6 +470,26 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "lss-lrta:partner=psychic: partner: expected one of plan, observed, detect, alg1, got `psychic`"
+        );
+    }
+
+    #[test]
+    fn depth_planners_take_a_depth_and_a_separate_expansion_cap() {
+        use crate::search::DEPTH_EXPANSION_CAP;
+        let config = |text: &str| match PolicySpec::parse(text).unwrap().kind {
+            Kind::Search { config, .. } => (config.depth, config.expansions_per_move),
+            _ => unreachable!(),
+        };
+        assert_eq!(config("lrta:depth=4"), (4, DEPTH_EXPANSION_CAP));
+        assert_eq!(config("rta:depth=64:expansions=300"), (64, 300));
+        assert_eq!(config("lss-lrta:budget=8").1, 8);
+        assert!(PolicySpec::parse("lss-lrta:expansions=8").is_err());
+        let swept = PolicySpec::parse("lrta:depth=4:expansions=300")
+            .unwrap()
+            .with_budget(16);
+        assert_eq!(swept.budget(), Some(16));
+        assert!(
+            matches!(swept.kind, Kind::Search { ref config, .. } if config.expansions_per_move == 300)
         );
     }
 

@@ -217,6 +217,10 @@ fn optimal_plan(
         world: inst.world.clone(),
         goal: inst.goal,
         params: ModelParams::default(),
+        // The leader-follower actions only: the bound must hold below
+        // every plan, and these small rooms need no descent actions.
+        guide: None,
+        clearance: None,
     };
     let mut engine = AStar::new();
     engine.set_keep_first_path(true);

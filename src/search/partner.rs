@@ -651,12 +651,12 @@ pub(crate) fn plan_own(
                 me,
                 prediction,
             },
-            own_planner(config.planner, config.budget),
+            own_planner(config.planner, config.budget()),
         )
     });
     model.prediction = prediction;
     let once = |planner: &mut Box<dyn planners::RealTimePlanner<OwnModel> + Send>| {
-        let mut expansions = Expansions(config.budget);
+        let mut expansions = Expansions(config.expansions_per_move);
         match config.deadline_ms {
             Some(ms) => {
                 let mut b = Either(
