@@ -124,6 +124,11 @@ impl std::fmt::Display for Contact {
 pub struct Obstacle {
     shape: ConvexPolygon,
     aabb: Aabb,
+    /// The edges' unit normals that are not axis-aligned (one of each
+    /// parallel pair), with the obstacle's extent along each, for
+    /// [`Obstacle::clearly_apart`] (the axis-aligned ones are the bounding
+    /// box's, which [`Obstacle::near_box`] tests).
+    slanted: Vec<Axis>,
 }
 
 impl Obstacle {
@@ -162,7 +167,12 @@ impl Obstacle {
         }
         let shape = ConvexPolygon::from_convex_hull(points)?;
         let aabb = shape.local_aabb();
-        Some(Obstacle { shape, aabb })
+        let slanted = slanted_normals(shape.points());
+        Some(Obstacle {
+            shape,
+            aabb,
+            slanted,
+        })
     }
 
     /// The axis-aligned rectangle `[min.x, max.x] x [min.y, max.y]`; `None`
@@ -196,6 +206,83 @@ impl Obstacle {
             && self.aabb.mins.y <= hi.y + margin
             && self.aabb.maxs.y >= lo.y - margin
     }
+
+    /// Whether a separating axis proves that the obstacle is more than
+    /// `gap` + [`SEPARATION_SLACK`] away from the convex hull of `pts` grown
+    /// by `radius`. The axes tried are the normals of the closed polygon
+    /// through `pts` (in order, stopping at the first that separates) and
+    /// the obstacle's slanted edge normals. A cheap, conservative filter
+    /// before the exact parry query: `true` only where that query would find
+    /// no contact within `gap`, so skipping the query changes no result;
+    /// `false` decides nothing.
+    fn clearly_apart(&self, pts: &[Point], radius: f64, gap: f64) -> bool {
+        let need = gap + radius + SEPARATION_SLACK;
+        let verts = self.vertices();
+        let shape_axes = (0..pts.len()).any(|i| {
+            let d = pts[(i + 1) % pts.len()] - pts[i];
+            // The normal (-d.y, d.x) is not normalized: gaps along it are
+            // |d| times the true ones, so they are compared squared with
+            // need^2 |d|^2 (no square root).
+            let n = Vector::new(-d.y, d.x);
+            let len2 = n.norm_squared();
+            if len2 == 0.0 {
+                return false;
+            }
+            let (olo, ohi) = extent(verts, &n);
+            let (slo, shi) = extent(pts, &n);
+            let g = (slo - ohi).max(olo - shi);
+            g > 0.0 && g * g > need * need * len2
+        });
+        shape_axes
+            || self.slanted.iter().any(|a| {
+                let (slo, shi) = extent(pts, &a.n);
+                slo - a.hi > need || a.lo - shi > need
+            })
+    }
+}
+
+/// The margin by which [`Obstacle::clearly_apart`] must find the shapes
+/// apart before the exact query is skipped: far above the rounding error of
+/// the projections and of parry's GJK at the workspace's scale (coordinates
+/// up to thousands), far below any gap the simulation resolves.
+const SEPARATION_SLACK: f64 = 1e-6;
+
+/// The smallest and largest projection of `pts` on `n`.
+fn extent(pts: &[Point], n: &Vector) -> (f64, f64) {
+    pts.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            let d = p.x * n.x + p.y * n.y;
+            (lo.min(d), hi.max(d))
+        })
+}
+
+/// A unit axis and the extent of an obstacle along it.
+#[derive(Debug, Clone, Copy)]
+struct Axis {
+    n: Vector,
+    lo: f64,
+    hi: f64,
+}
+
+/// The unit normals of the convex polygon `verts` that are not
+/// axis-aligned, one of each parallel pair, with the polygon's extent
+/// along each.
+fn slanted_normals(verts: &[Point]) -> Vec<Axis> {
+    let mut out: Vec<Axis> = Vec::new();
+    for (i, a) in verts.iter().enumerate() {
+        let d = verts[(i + 1) % verts.len()] - a;
+        let len = d.norm();
+        if len <= 0.0 || d.x == 0.0 || d.y == 0.0 {
+            continue;
+        }
+        let n = Vector::new(-d.y / len, d.x / len);
+        if out.iter().any(|b| n.perp(&b.n).abs() < 1e-12) {
+            continue;
+        }
+        let (lo, hi) = extent(verts, &n);
+        out.push(Axis { n, lo, hi });
+    }
+    out
 }
 
 impl PartialEq for Obstacle {
@@ -341,7 +428,13 @@ impl World {
     pub fn nearest_to_disk(&self, center: Point, radius: f64, max_gap: f64) -> Option<Proximity> {
         let ball = Ball::new(radius);
         let r = Vector::new(radius, radius);
-        self.nearest(center - r, center + r, max_gap, &at(center), &ball)
+        self.nearest(
+            (center - r, center + r),
+            (&[center], radius),
+            max_gap,
+            &at(center),
+            &ball,
+        )
     }
 
     /// The obstacle nearest to the segment `a`-`b` (the ladder), among those
@@ -359,13 +452,22 @@ impl World {
         let seg = Segment::new(a, b);
         let lo = Point::new(a.x.min(b.x), a.y.min(b.y));
         let hi = Point::new(a.x.max(b.x), a.y.max(b.y));
-        self.nearest(lo, hi, max_gap, &Isometry2::identity(), &seg)
+        self.nearest(
+            (lo, hi),
+            (&[a, b], 0.0),
+            max_gap,
+            &Isometry2::identity(),
+            &seg,
+        )
     }
 
+    /// The nearest obstacle within `max_gap` of `shape` at `pose`; `bbox`
+    /// is its bounding box and `hull` the same shape for the filter (the
+    /// convex hull of the points grown by the radius).
     fn nearest(
         &self,
-        lo: Point,
-        hi: Point,
+        bbox: (Point, Point),
+        hull: (&[Point], f64),
         max_gap: f64,
         pose: &Isometry2<f64>,
         shape: &dyn Shape,
@@ -373,7 +475,7 @@ impl World {
         let id = Isometry2::identity();
         let mut best: Option<Proximity> = None;
         for (i, o) in self.obstacles.iter().enumerate() {
-            if !o.near_box(lo, hi, max_gap) {
+            if !o.near_box(bbox.0, bbox.1, max_gap) || o.clearly_apart(hull.0, hull.1, max_gap) {
                 continue;
             }
             let Ok(Some(c)) = query::contact(&id, &o.shape, pose, shape, max_gap) else {
@@ -396,7 +498,7 @@ impl World {
         let r = Vector::new(radius, radius);
         let lo = Point::new(from.x.min(to.x), from.y.min(to.y)) - r;
         let hi = Point::new(from.x.max(to.x), from.y.max(to.y)) + r;
-        if !o.near_box(lo, hi, 0.0) {
+        if !o.near_box(lo, hi, 0.0) || o.clearly_apart(&[from, to], radius, 0.0) {
             return false;
         }
         let id = Isometry2::identity();
@@ -409,26 +511,39 @@ impl World {
         hit.unwrap_or(true)
     }
 
-    fn ladder_hits(&self, o: &Obstacle, ends: &[Point; 4]) -> bool {
+    /// The first obstacle (in order) that the ladder's sweep over one
+    /// sub-step, the convex hull of `ends`, touches. Obstacles whose box
+    /// misses the sweep's box, or that a separating axis proves apart, are
+    /// skipped; the hull is built once, for the first that is not.
+    fn ladder_hit(&self, ends: &[Point; 4]) -> Option<usize> {
         let lo = ends
             .iter()
             .fold(ends[0], |m, p| Point::new(m.x.min(p.x), m.y.min(p.y)));
         let hi = ends
             .iter()
             .fold(ends[0], |m, p| Point::new(m.x.max(p.x), m.y.max(p.y)));
-        if !o.near_box(lo, hi, 0.0) {
-            return false;
-        }
         let id = Isometry2::identity();
-        let hit = match ConvexPolygon::from_convex_hull(ends) {
-            Some(hull) => query::intersection_test(&id, &o.shape, &id, &hull),
-            // Collinear ends: the ladder slid along itself; its sweep is a segment.
-            None => {
-                let (a, b) = farthest_pair(ends);
-                query::intersection_test(&id, &o.shape, &id, &Segment::new(a, b))
+        let mut sweep: Option<Result<ConvexPolygon, Segment>> = None;
+        self.obstacles.iter().position(|o| {
+            if !o.near_box(lo, hi, 0.0) {
+                return false;
             }
-        };
-        hit.unwrap_or(true)
+            if o.clearly_apart(ends, 0.0, 0.0) {
+                return false;
+            }
+            let sweep = sweep.get_or_insert_with(|| {
+                ConvexPolygon::from_convex_hull(ends).ok_or_else(|| {
+                    // Collinear ends: the ladder slid along itself; its sweep is a segment.
+                    let (a, b) = farthest_pair(ends);
+                    Segment::new(a, b)
+                })
+            });
+            let hit = match sweep {
+                Ok(hull) => query::intersection_test(&id, &o.shape, &id, hull),
+                Err(seg) => query::intersection_test(&id, &o.shape, &id, seg),
+            };
+            hit.unwrap_or(true)
+        })
     }
 
     /// Checks one configuration: robots and ladder inside the bounds and
@@ -497,11 +612,7 @@ impl World {
         for j in 1..=n {
             let next = lerp(f64::from(j) / f64::from(n));
             let ends = [prev[0], prev[1], next[1], next[0]];
-            if let Some(k) = self
-                .obstacles
-                .iter()
-                .position(|o| self.ladder_hits(o, &ends))
-            {
+            if let Some(k) = self.ladder_hit(&ends) {
                 return Some(Contact::LadderObstacle { obstacle: k });
             }
             prev = next;
@@ -559,4 +670,76 @@ fn farthest_pair(p: &[Point; 4]) -> (Point, Point) {
         }
     }
     (best.0, best.1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn point(rng: &mut ChaCha8Rng, span: f64) -> Point {
+        Point::new(rng.random_range(-span..span), rng.random_range(-span..span))
+    }
+
+    /// Random convex obstacles (rectangles and slanted hulls) and random
+    /// hulls of 1, 2 or 4 points grown by a radius: wherever the filter
+    /// says "clearly apart", parry's exact query finds no contact within the
+    /// gap, so skipping it cannot change a result. The filter must also
+    /// skip a good share of the far pairs, or it would be useless.
+    #[test]
+    fn clearly_apart_never_skips_a_contact() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let id = Isometry2::identity();
+        let (mut skipped, mut far) = (0, 0);
+        for case in 0..20_000 {
+            let o = if case % 2 == 0 {
+                let a = point(&mut rng, 50.0);
+                let b = a + Vector::new(rng.random_range(1.0..60.0), rng.random_range(1.0..60.0));
+                Obstacle::rectangle(a, b).unwrap()
+            } else {
+                let c = point(&mut rng, 50.0);
+                let pts: Vec<Point> = (0..5).map(|_| c + point(&mut rng, 30.0).coords).collect();
+                match Obstacle::convex_hull(&pts) {
+                    Some(o) => o,
+                    None => continue,
+                }
+            };
+            let n = [1, 2, 4][case % 3];
+            let base = point(&mut rng, 80.0);
+            let pts: Vec<Point> = (0..n)
+                .map(|_| base + point(&mut rng, 40.0).coords)
+                .collect();
+            let radius = if n == 4 {
+                0.0
+            } else {
+                rng.random_range(0.0..10.0)
+            };
+            let gap = [0.0, 5.0, 24.0][case % 3];
+            let apart = o.clearly_apart(&pts, radius, gap);
+            let dist = match pts[..] {
+                [a] => query::distance(&id, &o.shape, &at(a), &Ball::new(radius)),
+                [a, b] => query::distance(&id, &o.shape, &id, &Capsule::new(a, b, radius)),
+                _ => {
+                    let hull = ConvexPolygon::from_convex_hull(&pts).unwrap();
+                    query::distance(&id, &o.shape, &id, &hull)
+                }
+            }
+            .unwrap();
+            if apart {
+                assert!(
+                    dist > gap,
+                    "case {case}: skipped at distance {dist} <= gap {gap}"
+                );
+                skipped += 1;
+            }
+            if dist > gap + 1.0 {
+                far += 1;
+            }
+        }
+        assert!(
+            skipped * 2 > far,
+            "the filter skipped {skipped} of {far} far pairs"
+        );
+    }
 }

@@ -286,19 +286,24 @@ impl Polyline {
                 distance: (p - self.points[0]).norm(),
             },
         );
-        let bound = |c: &Chunk| {
+        // Squared distances from p to the chunks' boxes (no square roots).
+        // A chunk is skipped only when its box is clearly farther than the
+        // best distance so far (the factor keeps every chunk a rounding
+        // error could make equal), so the scanned set is never smaller than
+        // with exact comparisons and the result is the same.
+        let bound2 = |c: &Chunk| {
             let dx = (c.min.x - p.x).max(0.0).max(p.x - c.max.x);
             let dy = (c.min.y - p.y).max(0.0).max(p.y - c.max.y);
-            (dx * dx + dy * dy).sqrt()
+            dx * dx + dy * dy
         };
         let nearest = (0..self.chunks.len())
-            .min_by(|&a, &b| bound(&self.chunks[a]).total_cmp(&bound(&self.chunks[b])));
+            .min_by(|&a, &b| bound2(&self.chunks[a]).total_cmp(&bound2(&self.chunks[b])));
         let Some(first) = nearest else {
             return best.2;
         };
         self.scan(p, &self.chunks[first], &mut best);
         for (i, c) in self.chunks.iter().enumerate() {
-            if i != first && bound(c) <= best.0 {
+            if i != first && bound2(c) <= best.0 * best.0 * (1.0 + 1e-9) {
                 self.scan(p, c, &mut best);
             }
         }
