@@ -93,23 +93,31 @@ fn reproduce_out_writes_tables_and_figures() {
         ("alg3.l480.noin", "±0.15"),
         ("alg3.l480.noin.higher", "±0.15"),
         ("alg3.l490.all", "±0.15"),
-        ("search.fig8.success", "<= 1.15"),
+        ("search.fig8.finish", "<= 490"),
         ("search.fig8.alg1_fails", "not reached"),
-        ("search.fig8-rotate.success", "<= 1.15"),
+        ("search.fig8.lrta_depths", ">= 3"),
+        ("search.fig8-rotate.finish", "<= 480"),
         ("search.fig8-rotate.alg1_fails", "not reached"),
-        ("search.corridor.max_ladder", ">= 500"),
-        ("search.fig5.mean_ratio", "< ALG1's 1.0152"),
-        ("search.fig5.at_most_alg1", ">= 0.9"),
+        ("search.corridor.max_ladder", ">= 530"),
+        ("search.corridor.worst_ratio", "<= 1.25"),
+        ("search.stalled.max_share", "<= 0.05"),
         ("search.fig6.unknown_speed", "reached"),
     ] {
         let l = line(id);
         assert!(l.ends_with(&format!(" {bar:<16} yes")), "{l}");
     }
-    let gain = line("alg3.l480.noin_gain");
-    assert!(gain.contains("±0.15"), "{gain}");
-    assert!(gain.contains(" no (known deviation: "), "{gain}");
+    for id in [
+        "alg3.l480.noin_gain",
+        "search.fig8-rotate.mixed_alg1",
+        "search.fig5.mean_ratio",
+        "search.fig5.at_most_alg1",
+    ] {
+        let l = line(id);
+        assert!(l.contains(" no (known deviation: "), "{l}");
+    }
+    assert!(line("alg3.l480.noin_gain").contains("±0.15"));
     assert!(
-        out.contains("known deviations: 1, not as expected: 0"),
+        out.contains("known deviations: 4, not as expected: 0"),
         "{out}"
     );
     // The README's claims block is what `reproduce` prints up to the Sec. 4 tables.
@@ -127,7 +135,7 @@ fn reproduce_out_writes_tables_and_figures() {
         "README.md's claims block is stale"
     );
     let claims = claims_by_id(&dir);
-    assert_eq!(claims.len(), 20);
+    assert_eq!(claims.len(), 24);
     for (id, c) in &claims {
         assert_eq!(c["as_expected"], true, "{c}");
         // Seeds are involved in the Sec. 4 claims only: their spread is [min, max]

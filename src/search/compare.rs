@@ -719,6 +719,33 @@ pub fn compare() -> Result<Comparison, SimError> {
             Bar::NotReached,
         ));
     }
+    let lrta: Vec<(u64, f64)> = obstacle_runs
+        .iter()
+        .filter(|r| r.record.scenario == "fig8" && r.record.driver.starts_with("LRTA*("))
+        .map(|r| {
+            (
+                r.record.budget.unwrap_or(0),
+                r.record.planning.map_or(f64::NAN, |p| p.mean_expansions),
+            )
+        })
+        .collect();
+    let mut distinct: Vec<f64> = lrta.iter().map(|(_, e)| *e).collect();
+    distinct.sort_by(f64::total_cmp);
+    distinct.dedup();
+    claims.push(Claim::new(
+        "search.fig8.lrta_depths",
+        &format!(
+            "distinct mean expansions per move of LRTA* at depths 4, 16 and 64 on fig8 (a depth-limited lookahead, capped at {} expansions: {})",
+            super::DEPTH_EXPANSION_CAP,
+            lrta.iter()
+                .map(|(d, e)| format!("depth {d}: {e:.1}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        None,
+        distinct.len() as f64,
+        Bar::AtLeast(3.0),
+    ));
     let mixed: Vec<&Run> = obstacle_runs
         .iter()
         .filter(|r| r.record.scenario == "fig8-rotate" && r.record.driver.contains('+'))
