@@ -420,3 +420,26 @@ fn the_midpoint_field_sees_the_fig8_obstacle() {
     );
     let _ = Point::origin();
 }
+
+/// TBA* on the ladder model, where keys merge nearby continuous states: the
+/// agent follows the best partial path from its own state, not from the
+/// representative of the path node it is on. Taking the node's stored
+/// action from the agent's state collided in this corridor at t = 663.
+#[test]
+fn tba_robots_take_the_corridor_without_a_collision() {
+    let inst = scenarios::corridor(460.0).unwrap();
+    let config = SearchConfig::with_budget(ladder::search::PlannerKind::Tba, 16);
+    let mut a = SearchPolicy::new(config.clone(), 1.0);
+    let mut b = SearchPolicy::new(config, 1.0);
+    let sim = SimConfig {
+        step_limit: 4_000,
+        ..SimConfig::default()
+    };
+    let (summary, trace) = simulate(&inst, &sim, [&mut a, &mut b]).unwrap();
+    assert!(
+        matches!(summary.outcome, Outcome::Reached { .. }),
+        "{}",
+        summary.outcome
+    );
+    validate(&inst, &trace);
+}

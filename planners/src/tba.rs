@@ -262,9 +262,25 @@ impl<D: Domain> RealTimePlanner<D> for Tba<D> {
         } else {
             i + 2
         };
-        let actions: Vec<D::Action> = self.path[i + 1..end]
-            .iter()
-            .map(|&n| self.engine.node(n).action.clone().expect("a child node"))
+        // The first action is found again from the agent's own state: where
+        // keys merge nearby continuous states, the node's stored action left
+        // the node's representative, which may differ from `at`, and the
+        // stored action taken from `at` may be invalid (a collision). In a
+        // discrete domain this finds the stored action.
+        let Some((first, _)) = self.action_to(d, at, self.path[i + 1]) else {
+            // No successor of `at` reaches the next node: search anew from
+            // here next move.
+            stats.generated += self.succ.len() as u64;
+            self.restart(d, at, h);
+            return Plan::empty(Status::BudgetExhausted, stats);
+        };
+        stats.generated += self.succ.len() as u64;
+        let actions: Vec<D::Action> = std::iter::once(first)
+            .chain(
+                self.path[i + 2..end]
+                    .iter()
+                    .map(|&n| self.engine.node(n).action.clone().expect("a child node")),
+            )
             .collect();
         let last = self.path[end - 1];
         self.trail.extend_from_slice(&self.path[i + 1..end]);

@@ -72,6 +72,7 @@ impl Driver {
             PlannerKind::Rta => "RTA*",
             PlannerKind::LssLrta => "LSS-LRTA*",
             PlannerKind::Rtaa => "RTAA*",
+            PlannerKind::Tba => "TBA*",
         };
         match self {
             Driver::Alg1 => "ALG1".into(),

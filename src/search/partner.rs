@@ -588,6 +588,7 @@ pub(crate) fn own_planner(
         PlannerKind::Rta => Box::new(planners::Rta::new(depth)),
         PlannerKind::LssLrta => Box::new(planners::LssLrta::new(budget)),
         PlannerKind::Rtaa => Box::new(planners::Rtaa::new(budget)),
+        PlannerKind::Tba => Box::new(planners::Tba::new(budget)),
     }
 }
 

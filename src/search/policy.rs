@@ -41,15 +41,19 @@ pub enum PlannerKind {
     LssLrta,
     /// RTAA* with an expansion budget (Koenig & Likhachev 2006).
     Rtaa,
+    /// Time-Bounded A* with an expansion budget per move (Björnsson,
+    /// Bulitko & Sturtevant 2009): one A* search spread over the moves.
+    Tba,
 }
 
 impl PlannerKind {
     /// Every kind.
-    const ALL: [PlannerKind; 4] = [
+    const ALL: [PlannerKind; 5] = [
         PlannerKind::Lrta,
         PlannerKind::Rta,
         PlannerKind::LssLrta,
         PlannerKind::Rtaa,
+        PlannerKind::Tba,
     ];
 
     /// The planner's row in the registry.
@@ -64,6 +68,7 @@ impl PlannerKind {
             PlannerKind::Rta => PlannerId::Rta,
             PlannerKind::LssLrta => PlannerId::LssLrta,
             PlannerKind::Rtaa => PlannerId::Rtaa,
+            PlannerKind::Tba => PlannerId::Tba,
         }
     }
 

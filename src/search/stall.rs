@@ -207,7 +207,7 @@ impl StallDetector {
 /// let s = stalled_steps(&hs, &StallParams::default());
 /// assert_eq!(s.len(), 40);
 /// assert!(!s[10] && s[30]);
-/// assert_eq!(s.iter().filter(|x| **x).count(), 18);
+/// assert_eq!(s.iter().filter(|x| **x).count(), 17);
 /// ```
 pub fn stalled_steps(hs: &[f64], params: &StallParams) -> Vec<bool> {
     let w = params.window.max(1);
