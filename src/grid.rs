@@ -12,6 +12,7 @@
 
 use std::fmt;
 
+#[cfg(feature = "cli")]
 use clap::builder::TypedValueParser as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -98,6 +99,7 @@ impl Domain for GridDomain {
 
 /// Parses `--planner`: a command-line name of the planner registry
 /// ([`planners::PLANNERS`]).
+#[cfg(feature = "cli")]
 fn planner_arg() -> impl clap::builder::TypedValueParser<Value = PlannerId> {
     clap::builder::PossibleValuesParser::new(planners::PLANNERS.iter().map(|e| e.cli_name))
         .map(|s: String| PlannerId::parse(&s).expect("a possible value"))
@@ -119,26 +121,27 @@ fn planner_arg() -> impl clap::builder::TypedValueParser<Value = PlannerId> {
 /// let cli = Cli::parse_from(["x", "a.map", "a.scen", "--planner", "lss-lrta", "--lookahead", "8"]);
 /// assert_eq!((cli.grid.planner, cli.grid.lookahead), (PlannerId::LssLrta, 8));
 /// ```
-#[derive(Clone, Debug, clap::Args)]
+#[derive(Clone, Debug)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 pub struct GridArgs {
     /// The Moving AI map file (`.map`).
     pub map: PathBuf,
     /// The Moving AI scenario file (`.scen`); its rows must name MAP (by basename).
     pub scen: PathBuf,
     /// The planner (a command-line name of the planner registry).
-    #[arg(long, value_parser = planner_arg())]
+    #[cfg_attr(feature = "cli", arg(long, value_parser = planner_arg()))]
     pub planner: PlannerId,
     /// Per-move expansion budget (LSS-LRTA*, RTAA*) or lookahead depth (LRTA*, RTA*).
-    #[arg(long, default_value_t = 32)]
+    #[cfg_attr(feature = "cli", arg(long, default_value_t = 32))]
     pub lookahead: u64,
     /// The heuristic weight of weighted A* (at least 1).
-    #[arg(long, default_value_t = 1.5)]
+    #[cfg_attr(feature = "cli", arg(long, default_value_t = 1.5))]
     pub weight: f64,
     /// The most actions a real-time agent may take per problem.
-    #[arg(long, default_value_t = 100_000)]
+    #[cfg_attr(feature = "cli", arg(long, default_value_t = 100_000))]
     pub move_limit: usize,
     /// Print the summary as one JSON object.
-    #[arg(long)]
+    #[cfg_attr(feature = "cli", arg(long))]
     pub json: bool,
 }
 

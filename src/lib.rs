@@ -20,6 +20,7 @@
 //! ```
 
 pub mod animate;
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod corridor;
 pub mod experiments;

@@ -322,24 +322,25 @@ pub fn validate(instance: &Instance, trace: &Trace, params: &ValidateParams) -> 
 }
 
 /// Arguments of `ladder validate`.
-#[derive(Debug, Clone, clap::Args)]
+#[derive(Debug, Clone)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 pub struct ValidateArgs {
     /// A trace in the format of `ladder run --trace` (its header holds the instance).
-    #[arg(value_name = "TRACE")]
+    #[cfg_attr(feature = "cli", arg(value_name = "TRACE"))]
     pub trace: PathBuf,
     /// The scenario the trace claims to solve (a file or a built-in name):
     /// its instance must equal the trace's, and its finish region, if any, counts.
-    #[arg(long, value_name = "SCENARIO")]
+    #[cfg_attr(feature = "cli", arg(long, value_name = "SCENARIO"))]
     pub scenario: Option<String>,
     /// Also check every step with this many sub-steps of the ladder's swept
     /// test (finer than the simulator's own).
-    #[arg(long, value_name = "N")]
+    #[cfg_attr(feature = "cli", arg(long, value_name = "N"))]
     pub substeps: Option<u32>,
     /// Slack in length units on each step's displacement over the maximum speed.
-    #[arg(long, default_value_t = ValidateParams::default().slack)]
+    #[cfg_attr(feature = "cli", arg(long, default_value_t = ValidateParams::default().slack))]
     pub slack: f64,
     /// Print the verdict as JSON.
-    #[arg(long)]
+    #[cfg_attr(feature = "cli", arg(long))]
     pub json: bool,
 }
 

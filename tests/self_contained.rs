@@ -123,3 +123,38 @@ fn a_clone_alone_lists_and_runs_every_shipped_scenario() {
     assert!(out.contains("\"outcome\": \"reached\""), "{out}");
     let _ = std::fs::remove_dir_all(&empty);
 }
+
+/// The library compiles no command-line crates: without the default `cli`
+/// feature its normal dependency tree has no clap, indicatif or anyhow.
+#[test]
+fn the_library_without_the_cli_feature_depends_on_no_cli_crate() {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let out = std::process::Command::new(cargo)
+        .args([
+            "tree",
+            "--offline",
+            "-e",
+            "normal",
+            "-p",
+            "ladder",
+            "--no-default-features",
+            "--prefix",
+            "none",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let tree = String::from_utf8_lossy(&out.stdout);
+    assert!(tree.lines().any(|l| l.starts_with("ladder ")), "{tree}");
+    for name in ["clap ", "indicatif ", "anyhow "] {
+        assert!(
+            !tree.lines().any(|l| l.starts_with(name)),
+            "{name}in the library's tree:\n{tree}"
+        );
+    }
+}
