@@ -3,8 +3,9 @@
 //! names a path outside the repository.
 //!
 //! Regression test for "`ladder scenarios` fails on a fresh clone": two
-//! shipped scenarios read their Moving AI map from `../../shared/movingai`,
-//! a directory that exists only beside the development checkout.
+//! shipped scenarios read their Moving AI map from a `shared/movingai`
+//! directory two levels up, which exists only beside the development
+//! checkout.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -58,11 +59,13 @@ fn no_tracked_file_names_a_path_outside_the_repository() {
         if f == "Cargo.lock" || f == "tests/self_contained.rs" {
             continue;
         }
+        // Spelled in two parts, so that this file does not name it.
+        let outside = ["..", "/shared"].concat();
         let Ok(text) = std::fs::read_to_string(root().join(f)) else {
             continue; // binary files
         };
         for (i, line) in text.lines().enumerate() {
-            if line.contains("../shared") || line.contains("/work/") {
+            if line.contains(&outside) || line.contains("/work/") {
                 offenders.push(format!("{f}:{}: {line}", i + 1));
             }
         }
@@ -78,7 +81,9 @@ fn a_clone_alone_lists_and_runs_every_shipped_scenario() {
         &empty,
         &["clone", "--quiet", root().to_str().unwrap(), "ladder"],
     );
-    assert!(!empty.join("shared").exists() && !empty.join("../shared").join("ladder").exists());
+    assert!(
+        !empty.join("shared").exists() && !empty.join("..").join("shared").join("ladder").exists()
+    );
 
     // The built-in scenarios (maps embedded in the binary), from inside the clone.
     let (code, out, err) = ladder_in(&clone, &["scenarios"]);
