@@ -105,6 +105,9 @@ pub struct Case {
     /// The default cost-to-go field of the instance (true speeds), built on
     /// first use: the instrument of the `stalled` column.
     field: std::sync::OnceLock<std::sync::Arc<CtgField>>,
+    /// [`Case::lower_bound`] and [`Case::pair_bound`], computed once for
+    /// all the drivers of the case.
+    bounds: std::sync::OnceLock<(f64, f64)>,
 }
 
 impl Case {
@@ -122,6 +125,7 @@ impl Case {
             },
             speeds,
             field: std::sync::OnceLock::new(),
+            bounds: std::sync::OnceLock::new(),
         }
     }
 
@@ -149,27 +153,37 @@ impl Case {
     /// tied to one homotopy class, the midpoint sharing its speed budget
     /// with the turn; `docs/lower-bound.md`).
     pub fn lower_bound(&self) -> f64 {
-        PairLowerBound::new(
-            &self.instance,
-            self.sim.finish_tolerance,
-            &BoundParams::default(),
-        )
-        .estimate(&self.instance.start)
+        self.bounds().0
     }
 
     /// The older, decoupled bound [`PairBound`] (each robot alone on a
     /// rasterized field, the midpoint and the rotation), kept as a column.
     pub fn pair_bound(&self) -> f64 {
-        let i = &self.instance;
-        PairBound::new(
-            &i.pair,
-            &i.world,
-            &i.goal,
-            self.sim.finish_tolerance,
-            5.0,
-            &i.start.pos,
-        )
-        .estimate(&i.start)
+        self.bounds().1
+    }
+
+    fn bounds(&self) -> (f64, f64) {
+        *self.bounds.get_or_init(|| {
+            let lower = PairLowerBound::new(
+                &self.instance,
+                self.sim.finish_tolerance,
+                &BoundParams::default(),
+            )
+            .estimate(&self.instance.start);
+            let pair = {
+                let i = &self.instance;
+                PairBound::new(
+                    &i.pair,
+                    &i.world,
+                    &i.goal,
+                    self.sim.finish_tolerance,
+                    5.0,
+                    &i.start.pos,
+                )
+                .estimate(&i.start)
+            };
+            (lower, pair)
+        })
     }
 }
 
@@ -858,7 +872,7 @@ pub fn compare() -> Result<Comparison, SimError> {
     claims.push(Claim::new(
         "search.fig5.at_most_alg1",
         &format!(
-            "Fig. 5 instances (of {}) where the default search finishes no later than ALG1 (182 before the cost-to-go)",
+            "Fig. 5 instances (of {}) where the default search finishes no later than ALG1 (the bar: the figure with rotation_gain 2.5)",
             score.instances
         ),
         None,
