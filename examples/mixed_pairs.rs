@@ -13,29 +13,13 @@
 //! over a window of 8 steps around the step), and when a `detect` robot
 //! stopped trusting its plans for the partner. Runs are deterministic.
 
-use ladder::model::PairState;
 use ladder::policy::{Alg1, Alg1Params, Policy};
 use ladder::scenario_file;
 use ladder::search::ctg::{CtgField, CtgParams};
+use ladder::search::stall::{StallParams, stalled_share};
 use ladder::search::{PartnerModel, SearchConfig, SearchPolicy};
 use ladder::sim::{SimConfig, simulate};
 use rayon::prelude::*;
-
-/// Which steps `t -> t + 1` of a run whose field values are `hs` are
-/// stalled (as in the `ctg_study` example).
-fn stalled_steps(hs: &[f64]) -> Vec<bool> {
-    const PROGRESS: f64 = 0.25;
-    const WINDOW: usize = 8;
-    let steps = hs.len().saturating_sub(1);
-    (0..steps)
-        .map(|t| {
-            let lo = t.saturating_sub(WINDOW / 2);
-            let hi = (lo + WINDOW).min(steps);
-            let lo = hi.saturating_sub(WINDOW);
-            (hs[lo] - hs[hi]) < PROGRESS * (hi - lo) as f64
-        })
-        .collect()
-}
 
 /// A robot of a run: search with a partner model, or ALG1.
 #[derive(Clone, Copy)]
@@ -99,12 +83,6 @@ fn run(name: &str, robots: [Robot; 2]) -> Row {
         Some(&inst.start),
         &CtgParams::default(),
     );
-    let hs: Vec<f64> = trace
-        .steps
-        .iter()
-        .map(|x| field.estimate(&PairState { pos: x.pos }))
-        .collect();
-    let flags = stalled_steps(&hs);
     let switched = search
         .iter()
         .flatten()
@@ -121,7 +99,7 @@ fn run(name: &str, robots: [Robot; 2]) -> Row {
         pair: format!("{} + {}", robots[0].label(), robots[1].label()),
         outcome: sum.outcome.label().to_string(),
         finish: sum.outcome.finish_time(),
-        stalled: flags.iter().filter(|f| **f).count() as f64 / flags.len().max(1) as f64,
+        stalled: stalled_share(&field, &trace, &StallParams::default()),
         switched,
     }
 }

@@ -157,21 +157,7 @@ fn stalled_share(inst: &Instance, trace: &Trace) -> f64 {
         Some(&inst.start),
         &CtgParams::default(),
     );
-    let hs: Vec<f64> = trace
-        .steps
-        .iter()
-        .map(|x| f.estimate(&PairState { pos: x.pos }))
-        .collect();
-    let steps = hs.len() - 1;
-    let stalled = (0..steps)
-        .filter(|&t| {
-            let lo = t.saturating_sub(4);
-            let hi = (lo + 8).min(steps);
-            let lo = hi.saturating_sub(8);
-            hs[lo] - hs[hi] < 0.25 * (hi - lo) as f64
-        })
-        .count();
-    stalled as f64 / steps as f64
+    ladder::search::stall::stalled_share(&f, trace, &ladder::search::stall::StallParams::default())
 }
 
 /// Two identical search robots follow each other's plans exactly: under
