@@ -6,11 +6,11 @@
 //! the whole study 11.7 s.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ladder::corridor::Corridor;
 use ladder::model::{PairState, Point, Side};
+use ladder::paper::sec4::{StudyParams, Variant, run_study, section4_claims, success_table};
 use ladder::policy::alg3::{Alg3, Alg3Params};
 use ladder::policy::{Observation, Policy};
-use ladder::study::{StudyParams, Variant, run_study, section4_claims, success_table};
+use ladder::scenario::corridor::Corridor;
 use std::hint::black_box;
 
 fn alg3_step(c: &mut Criterion) {

@@ -26,8 +26,8 @@ use std::time::{Duration, Instant};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use heuristics::{Connectivity, OccupancyGrid};
-use ladder::grid::{Cell, GridDomain, matches_optimal};
-use ladder::movingai::{ScenarioRow, benchmark_pairs, data_dir, load_map, load_scen};
+use ladder::bench::grid::{Cell, GridDomain, matches_optimal};
+use ladder::scenario::movingai::{ScenarioRow, benchmark_pairs, data_dir, load_map, load_scen};
 use ordered_float::OrderedFloat;
 use planners::{AStar, PLANNERS, PlannerConfig, Status, Unlimited};
 

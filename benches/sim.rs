@@ -2,8 +2,8 @@
 //! whole Fig. 5 sweep (run in parallel with rayon).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use ladder::experiments::{alg1_pair, fig5_sweep};
 use ladder::model::Side;
+use ladder::paper::sec3::{alg1_pair, fig5_sweep};
 use ladder::policy::{Alg1Params, Policy};
 use ladder::scenario::Fig2;
 use ladder::sim::{NoObserver, SimConfig, run};

@@ -5,7 +5,7 @@
 //! offset, and the gaps of the ladder and both disks to the nearest wall.
 
 use ladder::model::PairState;
-use ladder::study::{StudyParams, corner_run};
+use ladder::paper::sec4::{StudyParams, corner_run};
 
 fn main() {
     let a: Vec<String> = std::env::args().skip(1).collect();

@@ -5,7 +5,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let cell: f64 = args[0].parse().unwrap();
     for name in &args[1..] {
-        let sc = ladder::scenario_file::resolve(name).unwrap();
+        let sc = ladder::scenario::file::resolve(name).unwrap();
         let i = &sc.instance;
         let p = CtgParams {
             cell: (cell > 0.0).then_some(cell),

@@ -40,7 +40,7 @@
 
 use ladder::model::{Pair, PairState, Point, Robot};
 use ladder::policy::{Observation, PlanningStats, Policy};
-use ladder::scenario_file;
+use ladder::scenario::file;
 use ladder::search::ctg::{CtgField, CtgParams};
 use ladder::search::{
     HeuristicKind, PairAction, PairBound, PlannerKind, SearchConfig, SearchPolicy,
@@ -197,7 +197,7 @@ fn scene(name: &str) -> Vec<Scene> {
             vec![calibration(name[4..].parse().expect("cal-N: N a seed"))]
         }
         _ => {
-            let s = scenario_file::resolve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let s = file::resolve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
             let limit = if name.starts_with("corridor") {
                 6000
             } else {

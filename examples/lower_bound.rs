@@ -27,7 +27,7 @@ fn scenes() -> Vec<(String, Instance)> {
         ),
     ];
     for name in ["den312d-room", "den312d-passage"] {
-        let s = ladder::scenario_file::builtin(name)
+        let s = ladder::scenario::file::builtin(name)
             .expect("a built-in scenario")
             .expect("it loads");
         v.push((name.to_string(), s.instance));

@@ -14,7 +14,7 @@
 //! stopped trusting its plans for the partner. Runs are deterministic.
 
 use ladder::policy::{Alg1, Alg1Params, Policy};
-use ladder::scenario_file;
+use ladder::scenario::file;
 use ladder::search::ctg::{CtgField, CtgParams};
 use ladder::search::stall::{StallParams, stalled_share};
 use ladder::search::{PartnerModel, SearchConfig, SearchPolicy};
@@ -47,7 +47,7 @@ struct Row {
 }
 
 fn run(name: &str, robots: [Robot; 2]) -> Row {
-    let s = scenario_file::resolve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let s = file::resolve(name).unwrap_or_else(|e| panic!("{name}: {e}"));
     let inst = &s.instance;
     let sim = SimConfig {
         step_limit: s.run.step_limit.unwrap_or(5000),

@@ -363,7 +363,7 @@ fn main() {
         "scene", "method", "w", "C", "expanded", "s", "open f", "LB", "C/LB", "stopped"
     );
     for name in &args.scenes {
-        let inst = match ladder::scenario_file::resolve(name) {
+        let inst = match ladder::scenario::file::resolve(name) {
             Ok(s) => s.instance,
             Err(e) => {
                 eprintln!("offline_reference: {name}: {e}");
@@ -446,12 +446,12 @@ fn main() {
             let plan = ladder::search::offline_plan(
                 &inst,
                 &ladder::search::SearchConfig::default(),
-                &ladder::search::compare::offline_params(),
+                &ladder::paper::sec5::offline_params(),
             );
             let cost = plan.actions.map(|a| replay(&inst, Arc::new(a)));
             results.push(Found {
                 method: "today",
-                weight: ladder::search::compare::offline_params().weight,
+                weight: ladder::paper::sec5::offline_params().weight,
                 cost,
                 expanded: plan.expanded,
                 seconds: t0.elapsed().as_secs_f64(),

@@ -12,9 +12,9 @@
 //! `cargo run --release --example rotation_gain [-- GAIN...]`
 //! (default gains: 1 1.5 2 2.4 2.5 2.6 2.75 3).
 
-use ladder::experiments::fig5_instances;
+use ladder::paper::sec3::fig5_instances;
+use ladder::paper::sec5::{GridScore, calibration_grid, fig5_pairs_on};
 use ladder::search::SearchConfig;
-use ladder::search::compare::{GridScore, calibration_grid, fig5_pairs_on};
 
 fn main() {
     let gains: Vec<f64> = {

@@ -7,8 +7,8 @@
 //! The data comes from `LADDER_MOVINGAI_DIR` or `data/movingai` in
 //! the repository.
 
-use ladder::grid::{GridArgs, GridSummary, run_grid};
-use ladder::movingai::{benchmark_pairs, data_dir};
+use ladder::bench::grid::{GridArgs, GridSummary, run_grid};
+use ladder::scenario::movingai::{benchmark_pairs, data_dir};
 use planners::PlannerId as PlannerKind;
 
 const LOOKAHEADS: [u64; 5] = [1, 4, 16, 64, 256];
@@ -40,7 +40,7 @@ impl Total {
         self.expansions += s.mean_expansions_per_move * s.moves as f64;
         self.max_per_move = self.max_per_move.max(s.max_expansions_per_move);
         self.ms += s.total_ms;
-        let name = ladder::movingai::basename(&s.map)
+        let name = ladder::scenario::movingai::basename(&s.map)
             .trim_end_matches(".map")
             .to_string();
         self.per_map.push((name, s.mean_suboptimality));

@@ -9,7 +9,7 @@
 //! `Alg3Params`, comma-separated `key=value` with JSON values
 //! (`guide.distance=[30,100,160]`; commas inside brackets belong to the value).
 
-use ladder::study::{
+use ladder::paper::sec4::{
     StudyParams, Variant, run_study, section4_claims, success_table, table_markdown,
 };
 

@@ -19,26 +19,14 @@
 //! assert!((t as f64 - 205.0).abs() <= 0.02 * 205.0); // the paper reports 205
 //! ```
 
-pub mod animate;
-#[cfg(feature = "cli")]
-pub mod cli;
-pub mod corridor;
-pub mod experiments;
-pub mod grid;
-pub mod harness;
+pub mod bench;
 pub mod model;
-pub mod movingai;
+pub mod output;
+pub mod paper;
 pub mod policy;
-pub mod registry;
-pub mod render;
-pub mod reproduce;
 pub mod scenario;
-pub mod scenario_file;
 pub mod search;
 pub mod sim;
-pub mod study;
-pub mod trace_file;
-pub mod validate;
 pub mod world;
 
 /// The README's code blocks, compiled and run as doc tests.

@@ -1,10 +1,12 @@
 //! The `ladder` command-line tool: parse, validate, call the library, exit code.
 
-use anyhow::Context;
-use clap::Parser;
-use ladder::cli::{
+mod cli;
+
+use crate::cli::{
     BenchAction, BenchArgs, Cli, Command, RenderArgs, ReproduceArgs, RunArgs, ScenariosArgs,
 };
+use anyhow::Context;
+use clap::Parser;
 use std::io::IsTerminal;
 use std::process::ExitCode;
 
@@ -35,11 +37,11 @@ fn main() -> ExitCode {
 
 fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
     let sections = match &args.sections {
-        Some(list) => ladder::reproduce::Sections::parse(list)
+        Some(list) => ladder::paper::reproduce::Sections::parse(list)
             .map_err(|e| anyhow::anyhow!("--sections: {e}"))?,
-        None => ladder::reproduce::Sections::ALL,
+        None => ladder::paper::reproduce::Sections::ALL,
     };
-    let report = ladder::reproduce::reproduce_sections(sections)?;
+    let report = ladder::paper::reproduce::reproduce_sections(sections)?;
     if let Some(dir) = &args.out {
         let files = report.write_out(dir)?;
         eprintln!("wrote {} files into {}", files.len(), dir.display());
@@ -56,8 +58,8 @@ fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
     })
 }
 
-fn grid(args: &ladder::grid::GridArgs) -> anyhow::Result<ExitCode> {
-    let summary = ladder::grid::run_grid(args)?;
+fn grid(args: &ladder::bench::grid::GridArgs) -> anyhow::Result<ExitCode> {
+    let summary = ladder::bench::grid::run_grid(args)?;
     if args.json {
         println!("{}", summary.to_json());
     } else {
@@ -77,8 +79,11 @@ fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
         write(path, &config.svg(&report, &trace)?)?;
     }
     if let Some(path) = &args.html {
-        let html =
-            ladder::animate::motion_html(&config.title(&report), &config.scenario.instance, &trace);
+        let html = ladder::output::animate::motion_html(
+            &config.title(&report),
+            &config.scenario.instance,
+            &trace,
+        );
         write(path, &html)?;
     }
     if let Some(path) = &args.trace {
@@ -117,7 +122,7 @@ fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
-    use ladder::harness::{Results, Shard};
+    use ladder::bench::{Results, Shard};
     if let Some(BenchAction::Merge(m)) = &args.action {
         let mut parts = Vec::new();
         for d in &m.dirs {
@@ -175,7 +180,7 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn render(args: &RenderArgs) -> anyhow::Result<ExitCode> {
-    let saved = ladder::trace_file::SavedRun::load(&args.trace)?;
+    let saved = ladder::output::trace::SavedRun::load(&args.trace)?;
     let out = args
         .out
         .clone()
@@ -185,16 +190,16 @@ fn render(args: &RenderArgs) -> anyhow::Result<ExitCode> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm"));
     let text = if is_html {
-        ladder::animate::motion_html(&title, &saved.instance, &saved.trace)
+        ladder::output::animate::motion_html(&title, &saved.instance, &saved.trace)
     } else {
-        ladder::cli::motion_picture(&title, &saved.instance, &saved.trace)
+        crate::cli::motion_picture(&title, &saved.instance, &saved.trace)
     };
     write(&out, &text)?;
     eprintln!("wrote {}", out.display());
     Ok(ExitCode::SUCCESS)
 }
 
-fn validate(args: &ladder::validate::ValidateArgs) -> anyhow::Result<ExitCode> {
+fn validate(args: &ladder::output::validate::ValidateArgs) -> anyhow::Result<ExitCode> {
     let report = args.execute()?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
@@ -210,7 +215,7 @@ fn validate(args: &ladder::validate::ValidateArgs) -> anyhow::Result<ExitCode> {
 
 fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
     if let Some(name) = &args.instance {
-        let s = ladder::scenario_file::resolve(name)?;
+        let s = ladder::scenario::file::resolve(name)?;
         let v = serde_json::json!({
             "name": s.name,
             "instance": s.instance,
@@ -224,8 +229,8 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
     // hide the others.
     let mut list = Vec::new();
     let mut broken = Vec::new();
-    for (name, _) in ladder::scenario_file::BUILTIN {
-        match ladder::scenario_file::builtin(name) {
+    for (name, _) in ladder::scenario::file::BUILTIN {
+        match ladder::scenario::file::builtin(name) {
             Some(Ok(s)) => list.push(s),
             Some(Err(e)) => broken.push(format!("{name}: {e}")),
             None => broken.push(format!("{name}: listed but not built in")),
@@ -249,7 +254,7 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
                 })
             })
             .collect();
-        let suites: Vec<serde_json::Value> = ladder::harness::SUITES
+        let suites: Vec<serde_json::Value> = ladder::bench::SUITES
             .iter()
             .map(|s| serde_json::json!({"name": s.name, "about": s.about, "scenarios": s.scenarios, "policies": s.policies, "budgets": s.budgets, "seeds": s.seeds}))
             .collect();
@@ -275,7 +280,7 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
         );
     }
     println!("suites (for ladder bench):");
-    for s in ladder::harness::SUITES {
+    for s in ladder::bench::SUITES {
         println!("  {:<16} {}", s.name, s.about);
     }
     for b in &broken {

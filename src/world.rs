@@ -5,7 +5,7 @@
 //! ladder must stay inside (the `fig8` workspace of the search scenarios is
 //! `[0,600] x [0,400]`). Obstacles are convex polygons held as
 //! `parry2d-f64` shapes (the corridor of paper Sec. 4 is built by
-//! [`crate::corridor`]); [`World::check_step`] tests the motion between two
+//! [`crate::scenario::corridor`]); [`World::check_step`] tests the motion between two
 //! steps with swept shapes, and [`World::nearest_to_disk`] /
 //! [`World::nearest_to_segment`] give policies the gap and direction to the
 //! nearest wall.
@@ -119,7 +119,7 @@ impl std::fmt::Display for Contact {
 /// `parry2d-f64` [`ConvexPolygon`] for the queries.
 ///
 /// Non-convex walls are unions of several convex obstacles (see
-/// [`crate::corridor`]).
+/// [`crate::scenario::corridor`]).
 #[derive(Debug, Clone)]
 pub struct Obstacle {
     shape: ConvexPolygon,

@@ -1,10 +1,10 @@
 //! ALG3, its robot types and the Kochanek-Bartels spline (paper Sec. 4).
 
-use ladder::corridor::{Corridor, PathChoice};
 use ladder::model::{Point, Side, Vector};
 use ladder::policy::alg3::{Alg3, Alg3Params, Reaction, RobotType};
 use ladder::policy::spline::{KbParams, KochanekBartels};
 use ladder::policy::{Observation, Policy};
+use ladder::scenario::corridor::{Corridor, PathChoice};
 use ladder::world::World;
 use proptest::prelude::*;
 
@@ -247,8 +247,8 @@ fn alg3_uses_no_partner_type() {
     // differs in every part of its type, on every observation of real runs
     // with either partner, in front and behind, for each of the 36 types:
     // nothing of the partner's type reaches it.
+    use ladder::paper::sec4::corridor_setup;
     use ladder::sim::{NoObserver, run};
-    use ladder::study::corridor_setup;
     let c = Corridor::default();
     let p = Alg3Params::default();
     let ty = |s: &str| s.parse::<RobotType>().unwrap();

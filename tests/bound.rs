@@ -1,8 +1,8 @@
 //! The tied lower bound (`PairLowerBound`) against analytic values and
 //! against the truth: optimal plans of offline A*, ALG1 and search runs.
 
-use ladder::experiments::alg1_pair;
 use ladder::model::{Pair, PairState, Point, Robot, Side};
+use ladder::paper::sec3::alg1_pair;
 use ladder::policy::Alg1Params;
 use ladder::scenario::Fig2;
 use ladder::search::bound::{BoundParams, PairLowerBound};
@@ -129,7 +129,7 @@ fn in_free_space_it_is_the_straight_line_bound() {
 #[test]
 fn the_bound_never_exceeds_the_known_optimum_of_the_fig5_instances() {
     let mut exact = 0;
-    for f in ladder::experiments::fig5_instances() {
+    for f in ladder::paper::sec3::fig5_instances() {
         let inst = f.instance().unwrap();
         let p = PairLowerBound::new(&inst, 0.0, &BoundParams::default()).parts(&inst.start);
         let straight = p.robot_a.max(p.robot_b);

@@ -132,10 +132,10 @@ fn trace_then_render_svg_and_html() {
 fn scenarios_lists_every_builtin_and_suite() {
     let (code, out, _) = ladder(&["scenarios"]);
     assert_eq!(code, 0);
-    for (name, _) in ladder::scenario_file::BUILTIN {
+    for (name, _) in ladder::scenario::file::BUILTIN {
         assert!(out.contains(name), "{name} missing");
     }
-    for s in ladder::harness::SUITES {
+    for s in ladder::bench::SUITES {
         assert!(out.contains(s.name));
     }
     let (code, out, _) = ladder(&["scenarios", "--json"]);
@@ -143,7 +143,7 @@ fn scenarios_lists_every_builtin_and_suite() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(
         v["scenarios"].as_array().unwrap().len(),
-        ladder::scenario_file::BUILTIN.len()
+        ladder::scenario::file::BUILTIN.len()
     );
 }
 

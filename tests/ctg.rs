@@ -1,8 +1,8 @@
 //! The cost-to-go field of the rigid ladder (`search::ctg`) and the
 //! clearance grid it is built on (`search::clearance`).
 
-use ladder::corridor::Corridor;
 use ladder::model::{Pair, PairState, Point, Vector};
+use ladder::scenario::corridor::Corridor;
 use ladder::search::clearance::{ClearanceGrid, ClearanceParams, Geometry, StepCertificate};
 use ladder::search::ctg::{CtgField, CtgParams};
 use ladder::search::scenarios;

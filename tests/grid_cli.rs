@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn data() -> PathBuf {
-    let dir = ladder::movingai::data_dir();
+    let dir = ladder::scenario::movingai::data_dir();
     assert!(
         dir.join("maps/arena.map").is_file(),
         "the Moving AI data must be at {} (or set LADDER_MOVINGAI_DIR)",

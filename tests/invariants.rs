@@ -1,7 +1,7 @@
 //! Invariants of the policies and the simulator, as property tests.
 
-use ladder::experiments::alg1_pair;
 use ladder::model::{Point, Side, Vector};
+use ladder::paper::sec3::alg1_pair;
 use ladder::policy::alg1::alg1_velocities;
 use ladder::policy::{Alg1, Alg1Params, Alg2, Observation, Policy};
 use ladder::scenario::Fig2;

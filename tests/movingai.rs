@@ -5,8 +5,8 @@
 //! The data is read from `LADDER_MOVINGAI_DIR` or from `shared/movingai`
 //! beside the repository; these tests fail (they do not skip) without it.
 
-use ladder::grid::{GridArgs, run_grid};
-use ladder::movingai::{benchmark_pairs, data_dir, load_scen};
+use ladder::bench::grid::{GridArgs, run_grid};
+use ladder::scenario::movingai::{benchmark_pairs, data_dir, load_scen};
 use planners::PlannerId as PlannerKind;
 
 fn pairs() -> Vec<(std::path::PathBuf, std::path::PathBuf)> {
@@ -101,8 +101,8 @@ fn exact_distance_field_is_a_perfect_heuristic_on_every_tenth_row() {
     // With the exact cost as heuristic A* expands only states on optimal
     // paths (f = optimal up to rounding).
     use heuristics::{Connectivity, DistanceField};
-    use ladder::grid::{Cell, GridDomain, matches_optimal};
-    use ladder::movingai::load_map;
+    use ladder::bench::grid::{Cell, GridDomain, matches_optimal};
+    use ladder::scenario::movingai::load_map;
     use planners::{AStar, Unlimited};
     let mut engine = AStar::new();
     for (map, scen) in pairs() {

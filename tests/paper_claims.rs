@@ -1,9 +1,9 @@
 //! The claims of paper Sec. 3.2, checked with their tolerances.
 
-use ladder::experiments::{fig5_sweep, section3, summarize_fig5, trend_curves};
+use ladder::paper::sec3::{fig5_sweep, section3, summarize_fig5, trend_curves};
 use ladder::policy::Alg1Params;
 
-fn claim(id: &str) -> ladder::experiments::Claim {
+fn claim(id: &str) -> ladder::paper::sec3::Claim {
     let s = section3(&Alg1Params::default()).unwrap();
     s.claims.into_iter().find(|c| c.id == id).unwrap()
 }

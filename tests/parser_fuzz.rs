@@ -1,7 +1,7 @@
 //! Fuzz-style property tests of the parsers: any input gives a value or an
 //! error that names the file, never a panic.
 
-use ladder::scenario_file::{grid_rectangles, parse_scenario};
+use ladder::scenario::file::{grid_rectangles, parse_scenario};
 use proptest::prelude::*;
 use std::path::Path;
 
@@ -49,7 +49,7 @@ proptest! {
     #[test]
     fn scenario_parser_never_panics_on_fragments(parts in prop::collection::vec(toml_fragment(), 0..8)) {
         let text = parts.concat();
-        let file = ladder::scenario_file::builtin_dir().join("fuzz.toml");
+        let file = ladder::scenario::file::builtin_dir().join("fuzz.toml");
         if let Err(e) = parse_scenario(&text, &file) {
             prop_assert!(e.to_string().starts_with(&file.display().to_string()), "{e}");
         }
@@ -79,7 +79,7 @@ proptest! {
         rows in prop::collection::vec("[.@TGSWO#x]{0,7}", 0..7),
     ) {
         let text = [header, rows].concat().join("\n");
-        match ladder::movingai::parse_map(&text, Path::new("fuzz.map")) {
+        match ladder::scenario::movingai::parse_map(&text, Path::new("fuzz.map")) {
             Ok(grid) => {
                 // Every blocked cell is covered by exactly one rectangle.
                 let mut cover = vec![0u32; grid.width() * grid.height()];

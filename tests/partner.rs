@@ -177,7 +177,7 @@ fn detect_leaves_the_search_pair_as_plan_does() {
 /// within 1.2 times the search pair's finish time and is stalled at most 5 %
 /// of its steps. `search` is the search robot's side.
 fn mixed_pair_within_the_bar(search: Side, model: PartnerModel) {
-    let inst = ladder::scenario_file::resolve("fig8-rotate")
+    let inst = ladder::scenario::file::resolve("fig8-rotate")
         .unwrap()
         .instance;
     let (pair, _) = run_pair(&inst, [Some(PartnerModel::Plan); 2], 3000);

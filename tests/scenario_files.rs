@@ -2,7 +2,7 @@
 //! built-in instance of the library equal it exactly.
 
 use ladder::scenario::Fig2;
-use ladder::scenario_file::{BUILTIN, builtin, builtin_dir, load};
+use ladder::scenario::file::{BUILTIN, builtin, builtin_dir, load};
 
 #[test]
 fn every_shipped_scenario_validates_and_is_listed() {
@@ -40,10 +40,10 @@ fn corridor_file_equals_the_corridor_builder() {
         ladder::search::scenarios::corridor(460.0).unwrap()
     );
     assert_eq!(s.finish_region, None);
-    let generated = ladder::scenario_file::resolve("corridor-460").unwrap();
+    let generated = ladder::scenario::file::resolve("corridor-460").unwrap();
     assert_eq!(generated.name, "corridor-460");
     assert_eq!(generated.instance, s.instance);
-    let other = ladder::scenario_file::resolve("corridor-430").unwrap();
+    let other = ladder::scenario::file::resolve("corridor-430").unwrap();
     assert_eq!(
         other.instance,
         ladder::search::scenarios::corridor(430.0).unwrap()
@@ -71,8 +71,10 @@ fn free_space_files_equal_the_paper_instances() {
 #[test]
 fn map_scenarios_turn_cells_into_few_rectangles() {
     let s = builtin("den312d-room").unwrap().unwrap();
-    let grid =
-        ladder::movingai::load_map(&ladder::movingai::data_dir().join("maps/den312d.map")).unwrap();
+    let grid = ladder::scenario::movingai::load_map(
+        &ladder::scenario::movingai::data_dir().join("maps/den312d.map"),
+    )
+    .unwrap();
     let blocked = grid.width() * grid.height() - grid.free_cells();
     let n = s.instance.world.obstacles.len();
     assert!(
@@ -85,12 +87,12 @@ fn map_scenarios_turn_cells_into_few_rectangles() {
 
 #[test]
 fn every_suite_names_scenarios_and_policies_that_resolve() {
-    for suite in ladder::harness::SUITES {
+    for suite in ladder::bench::SUITES {
         for n in suite.scenarios {
-            ladder::scenario_file::resolve(n).unwrap_or_else(|e| panic!("{}: {e}", suite.name));
+            ladder::scenario::file::resolve(n).unwrap_or_else(|e| panic!("{}: {e}", suite.name));
         }
         for p in suite.policies {
-            ladder::harness::parse_pair(p).unwrap_or_else(|e| panic!("{}: {e}", suite.name));
+            ladder::bench::parse_pair(p).unwrap_or_else(|e| panic!("{}: {e}", suite.name));
         }
     }
 }
@@ -98,9 +100,10 @@ fn every_suite_names_scenarios_and_policies_that_resolve() {
 #[test]
 fn a_json_scenario_equals_its_toml() {
     let toml = std::fs::read_to_string(builtin_dir().join("fig8.toml")).unwrap();
-    let spec = ladder::scenario_file::parse_spec(&toml, std::path::Path::new("fig8.toml")).unwrap();
+    let spec =
+        ladder::scenario::file::parse_spec(&toml, std::path::Path::new("fig8.toml")).unwrap();
     let json = serde_json::to_string_pretty(&spec).unwrap();
     let from_json =
-        ladder::scenario_file::parse_scenario(&json, std::path::Path::new("fig8.json")).unwrap();
+        ladder::scenario::file::parse_scenario(&json, std::path::Path::new("fig8.json")).unwrap();
     assert_eq!(from_json.instance, ladder::search::scenarios::fig8());
 }

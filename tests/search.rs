@@ -1,7 +1,7 @@
 //! The ladder search model, its heuristic and the search policies.
 
-use ladder::experiments::alg1_pair;
 use ladder::model::{PairState, Point, Side, Vector};
+use ladder::paper::sec3::alg1_pair;
 use ladder::policy::{Alg1, Alg1Params};
 use ladder::scenario::Fig2;
 use ladder::search::{

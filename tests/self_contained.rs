@@ -89,7 +89,7 @@ fn a_clone_alone_lists_and_runs_every_shipped_scenario() {
     let (code, out, err) = ladder_in(&clone, &["scenarios"]);
     assert_eq!(code, 0, "{err}");
     assert!(err.is_empty(), "{err}");
-    for (name, _) in ladder::scenario_file::BUILTIN {
+    for (name, _) in ladder::scenario::file::BUILTIN {
         assert!(out.contains(name), "{name} not listed:\n{out}");
     }
 
@@ -100,7 +100,7 @@ fn a_clone_alone_lists_and_runs_every_shipped_scenario() {
         .filter(|p| p.extension().is_some_and(|e| e == "toml" || e == "json"))
         .collect();
     files.sort();
-    assert!(files.len() >= ladder::scenario_file::BUILTIN.len());
+    assert!(files.len() >= ladder::scenario::file::BUILTIN.len());
     for f in &files {
         let (code, out, err) = ladder_in(
             &empty,

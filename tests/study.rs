@@ -5,7 +5,7 @@
 //! 25-pair subset over all ten lengths; the whole study runs in
 //! `cargo run --release --example study` and in the `study` bench.
 
-use ladder::study::{
+use ladder::paper::sec4::{
     CLAIM_CELLS, StudyParams, Variant, fig7, run_study, section4, section4_claims, success_table,
     variant_pairs,
 };
@@ -210,7 +210,7 @@ fn section4_claims_are_means_over_the_claim_seeds_with_their_spread() {
     assert_eq!(gain.paper, Some(0.25));
     assert!(matches!(
         gain.expected,
-        ladder::experiments::Expected::Deviates(_)
+        ladder::paper::sec3::Expected::Deviates(_)
     ));
 }
 
@@ -235,9 +235,9 @@ fn known_trap_fast_low_reaction_leader_with_slow_partner() {
     // on a straight (2 (1 - 0.5 |o| / 10) = 1); in the turn the equilibrium
     // moves above 10. The offset guard of c keeps it below 10; without it
     // the pair fails by offset (docs/alg3-calibration.md, item 1).
-    use ladder::corridor::Corridor;
+    use ladder::paper::sec4::{Failure, run_pair};
     use ladder::policy::alg3::Alg3Params;
-    use ladder::study::{Failure, run_pair};
+    use ladder::scenario::corridor::Corridor;
     let front = "middle-high-high-low".parse().unwrap();
     let rear = "middle-low-high-high".parse().unwrap();
     let c = Corridor::default();

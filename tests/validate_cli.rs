@@ -2,7 +2,7 @@
 //! simulator's rules), `ladder scenarios --instance` and
 //! `ladder bench merge --combine`, the three commands `peers/ompl` uses.
 
-use ladder::trace_file::SavedRun;
+use ladder::output::trace::SavedRun;
 use std::path::{Path, PathBuf};
 
 mod common;
@@ -184,7 +184,7 @@ fn scenarios_instance_prints_the_instance_the_simulator_runs() {
     let inst: ladder::sim::Instance = serde_json::from_value(v["instance"].clone()).unwrap();
     assert_eq!(
         inst,
-        ladder::scenario_file::corridor(430.0).unwrap().instance
+        ladder::scenario::file::corridor(430.0).unwrap().instance
     );
     assert!(v["finish_region"].is_null());
     let (code, _, err) = ladder(&["scenarios", "--instance", "no-such-scenario"]);

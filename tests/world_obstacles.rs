@@ -1,8 +1,8 @@
 //! Obstacles, swept collision checks and distance queries of `ladder::world`.
 
-use ladder::corridor::{Corridor, INNER_BLOCK, PathChoice};
 use ladder::model::{Pair, PairState, Point, Side, Vector};
 use ladder::policy::{Observation, Policy};
+use ladder::scenario::corridor::{Corridor, INNER_BLOCK, PathChoice};
 use ladder::sim::{Instance, NoObserver, Outcome, SimConfig, run};
 use ladder::world::{Contact, Obstacle, World};
 

@@ -4,7 +4,7 @@ Everything here is the standard library only, so that it can be tested
 without OMPL installed (``python3 -m unittest discover peers/ompl``):
 
 - ``load_scenario``: a scenario of the project (a TOML file in the format
-  of ``src/scenario_file.rs``, a built-in name, or ``corridor-L``) as a
+  of ``src/scenario/file.rs``, a built-in name, or ``corridor-L``) as a
   ``Scenario``: bounds, convex obstacles (counter-clockwise vertex lists),
   the robots, start and goal;
 - ``Checker``: the exact test of a rigid ladder pose against the workspace
@@ -14,7 +14,7 @@ without OMPL installed (``python3 -m unittest discover peers/ompl``):
 - ``time_parameterize``: a path of SE(2) poses to the unit-time samples
   of the simulator (``src/sim.rs``), each robot moving at most its speed
   per step;
-- ``trace_text``: the samples in the trace format of ``src/trace_file.rs``.
+- ``trace_text``: the samples in the trace format of ``src/output/trace.rs``.
 """
 
 from __future__ import annotations
@@ -25,11 +25,11 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-# Default number of sides of a circle's polygon (src/scenario_file.rs, CIRCLE_SIDES).
+# Default number of sides of a circle's polygon (src/scenario/file.rs, CIRCLE_SIDES).
 CIRCLE_SIDES = 24
 # The simulator's finish tolerance (src/sim.rs, SimConfig::finish_tolerance).
 FINISH_TOLERANCE = 0.1
-# The first line of a trace file (src/trace_file.rs, MAGIC).
+# The first line of a trace file (src/output/trace.rs, MAGIC).
 TRACE_MAGIC = "# ladder trace v1"
 TRACE_COLUMNS = "t,ax,ay,bx,by,vax,vay,vbx,vby,offset"
 
@@ -87,7 +87,7 @@ def rectangle(lo, hi):
 
 def circle_polygon(center, radius, n):
     """The regular n-gon circumscribing the circle, vertex i at angle 2 pi i / n
-    (src/scenario_file.rs, circle_polygon)."""
+    (src/scenario/file.rs, circle_polygon)."""
     r = radius / math.cos(math.pi / n)
     return [
         (center[0] + r * math.cos(math.tau * i / n), center[1] + r * math.sin(math.tau * i / n))
@@ -269,7 +269,7 @@ def _box(v, file, name):
 
 
 def parse_map(text: str, file) -> list[str]:
-    """The rows of a Moving AI map (row 0 on top), checked as src/movingai.rs does."""
+    """The rows of a Moving AI map (row 0 on top), checked as src/scenario/movingai.rs does."""
     lines = text.splitlines()
     if len(lines) < 4 or lines[0].strip() != "type octile":
         raise ScenarioError(f"{file}:1: expected `type octile`")
@@ -294,7 +294,7 @@ def parse_map(text: str, file) -> list[str]:
 def grid_rectangles(rows: list[str]):
     """Blocked cells as rectangles (x0, x1, y0, y1), exclusive ends, row 0 on
     top: runs of blocked cells in a row, merged with equal runs of the rows
-    below, sorted (src/scenario_file.rs, grid_rectangles)."""
+    below, sorted (src/scenario/file.rs, grid_rectangles)."""
     h = len(rows)
     w = len(rows[0]) if rows else 0
     done, open_ = [], []
@@ -324,7 +324,7 @@ def grid_rectangles(rows: list[str]):
 
 
 def scenario_from_spec(spec: dict, file: Path, read_map=None) -> Scenario:
-    """A scenario from the parsed TOML (the format of src/scenario_file.rs)."""
+    """A scenario from the parsed TOML (the format of src/scenario/file.rs)."""
     known = {"name", "description", "ladder", "workspace", "robots", "start", "goal", "run"}
     for k in spec:
         if k not in known:
@@ -414,7 +414,7 @@ def scenario_from_spec(spec: dict, file: Path, read_map=None) -> Scenario:
 
 def corridor_scenario(l: float) -> Scenario:
     """``corridor-L``: the corridor of paper Sec. 4 as the search comparison
-    builds it (src/search/scenarios.rs, corridor; src/corridor.rs): width
+    builds it (src/search/scenarios.rs, corridor; src/scenario/corridor.rs): width
     200, walls 10, lower leg 700, right leg l + 150, both robots on the
     middle line (100 from the inner walls), A in front at y = -150, the
     goals 50 from the right leg's end."""
@@ -444,7 +444,7 @@ def corridor_scenario(l: float) -> Scenario:
 
 def load_scenario(arg: str) -> Scenario:
     """A scenario file, a built-in name (scenarios/NAME.toml) or corridor-L,
-    resolved as src/scenario_file.rs, resolve does."""
+    resolved as src/scenario/file.rs, resolve does."""
     path = Path(arg)
     if not path.exists():
         builtin = BUILTIN_DIR / f"{arg}.toml"
@@ -581,7 +581,7 @@ def time_parameterize(pts, speed, goal, tolerance=FINISH_TOLERANCE):
 
 
 def trace_text(scenario: str, policies: str, outcome: str, instance_json: str, samples, ladder: float) -> str:
-    """The trace file (src/trace_file.rs): header with the instance, then
+    """The trace file (src/output/trace.rs): header with the instance, then
     t, positions, the velocity of each step (zero at the last instant) and
     the offset |D - l| / 2. Floats are written as Python's repr, which
     reads back to the same double."""

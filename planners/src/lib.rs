@@ -29,7 +29,7 @@
 //! Adding a planner is one file and one row: implement [`RealTimePlanner`]
 //! (usually on a [`Learner`], the learned values with the engine, or as a
 //! [`LocalSearch`] with a new [`LearningRule`]) and add its row to the
-//! registry (`src/registry.rs`). Everything the planners of the crate are
+//! registry (`src/policy/spec.rs`). Everything the planners of the crate are
 //! made of is public, so a planner can also be written outside the crate:
 //! `examples/path_learning.rs` does.
 //!

@@ -35,7 +35,7 @@
 //! its own path and the [`Observation`].
 //!
 //! ```
-//! use ladder::corridor::Corridor;
+//! use ladder::scenario::corridor::Corridor;
 //! use ladder::policy::alg3::{Alg3, Alg3Params, RobotType};
 //! use ladder::policy::Policy;
 //! let ty: RobotType = "out-high-low-nonlinear".parse().unwrap();
@@ -43,10 +43,10 @@
 //! assert_eq!(a.name(), "ALG3(out-high-low-nonlinear)");
 //! ```
 
-use crate::corridor::{Corridor, GuideParams, PathChoice};
 use crate::model::{PairState, Robot, Vector};
 use crate::policy::spline::{KbParams, KochanekBartels, Polyline};
 use crate::policy::{Observation, Policy, clamp_length};
+use crate::scenario::corridor::{Corridor, GuideParams, PathChoice};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
@@ -373,7 +373,7 @@ impl Alg3Params {
     /// guide's control points, sampled as a polyline.
     ///
     /// ```
-    /// use ladder::corridor::{Corridor, PathChoice};
+    /// use ladder::scenario::corridor::{Corridor, PathChoice};
     /// use ladder::policy::alg3::Alg3Params;
     /// let path = Alg3Params::default().path(&Corridor::default(), PathChoice::Middle);
     /// assert!(path.length() > 1500.0);
@@ -432,7 +432,7 @@ impl Alg3 {
     /// Steps 1-3 with their terms.
     ///
     /// ```
-    /// use ladder::corridor::Corridor;
+    /// use ladder::scenario::corridor::Corridor;
     /// use ladder::model::{Point, Side, Vector};
     /// use ladder::policy::alg3::{Alg3, Alg3Params};
     /// use ladder::policy::Observation;

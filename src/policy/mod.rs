@@ -30,6 +30,7 @@
 pub mod alg1;
 pub mod alg2;
 pub mod alg3;
+pub mod spec;
 pub mod spline;
 
 pub use alg1::{Alg1, Alg1Params};

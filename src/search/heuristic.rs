@@ -555,7 +555,7 @@ pub struct HeuristicParams {
     /// slower, and a search that learns this only at the goal pays for it in
     /// long detours. The default is calibrated apart from the Fig. 5 grid its
     /// claims are measured on: on the grid of
-    /// [`crate::search::compare::calibration_grid`] (L = 300, 500; alpha =
+    /// [`crate::paper::sec5::calibration_grid`] (L = 300, 500; alpha =
     /// 2.5, 7.5, ..., 87.5) the most instances at or below ALG1's finish
     /// time, ties broken by the lower mean ratio to the bound, among 1, 1.5,
     /// 2, 2.4, 2.5, 2.6, 2.75, 3: 2.6 with 179 of 180 (2.5: 178, 3: 175).

@@ -7,7 +7,6 @@
 
 pub mod bound;
 pub mod clearance;
-pub mod compare;
 pub mod ctg;
 pub mod heuristic;
 pub mod model;

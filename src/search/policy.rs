@@ -47,8 +47,8 @@ pub enum PlannerKind {
 }
 
 impl PlannerKind {
-    /// Every kind.
-    const ALL: [PlannerKind; 5] = [
+    /// Every kind the search robots offer.
+    pub const ALL: [PlannerKind; 5] = [
         PlannerKind::Lrta,
         PlannerKind::Rta,
         PlannerKind::LssLrta,

@@ -8,8 +8,8 @@
 //! - `corridor`: the L-shaped corridor of paper Sec. 4 (width 200), both
 //!   robots of speed 1 on the `middle` line, for a given ladder length.
 
-use crate::corridor::{Corridor, PathChoice};
 use crate::model::{Pair, PairState, Point, Robot};
+use crate::scenario::corridor::{Corridor, PathChoice};
 use crate::sim::Instance;
 use crate::world::{Bounds, Obstacle, World};
 

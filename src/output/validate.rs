@@ -2,7 +2,7 @@
 //! that a motion planned outside `ladder` (for instance by OMPL, see
 //! `peers/ompl/`) is judged exactly as a simulated run is.
 //!
-//! A trace (format in [`crate::trace_file`]) is valid when, in order:
+//! A trace (format in [`crate::output::trace`]) is valid when, in order:
 //!
 //! 1. its times are `0, 1, 2, ...` and its first state is the instance's
 //!    start (to within [`ValidateParams::slack`]);
@@ -22,13 +22,13 @@
 //!
 //! The velocity and offset columns of the file are not trusted: speeds and
 //! offsets are recomputed from the positions. The verdict also carries the
-//! bounds a harness record holds ([`crate::harness::bounds`]), so that a
+//! bounds a harness record holds ([`crate::bench::bounds`]), so that a
 //! record can be written for the trace.
 //!
 //! ```
 //! use ladder::model::{PairState, Point, Vector};
 //! use ladder::sim::{Trace, TraceStep};
-//! use ladder::validate::{validate, ValidateParams, ViolationKind};
+//! use ladder::output::validate::{validate, ValidateParams, ViolationKind};
 //! let mut inst = ladder::search::scenarios::fig8();
 //! inst.goal = PairState::new(Point::new(102.0, 150.0), Point::new(102.0, 250.0));
 //! let step = |t: u64, x: f64| TraceStep {
@@ -128,9 +128,9 @@ pub struct Verdict {
     /// Per robot (A first), the largest displacement of one step over the
     /// robot's maximum speed (at most 1 in a valid trace, up to the slack).
     pub max_speed_ratio: [f64; 2],
-    /// The straight-line bound max(|g_i - s_i| / v_i) ([`crate::harness::bounds`]).
+    /// The straight-line bound max(|g_i - s_i| / v_i) ([`crate::bench::bounds`]).
     pub lower_bound: Option<f64>,
-    /// The workspace-aware pair bound ([`crate::harness::bounds`]).
+    /// The workspace-aware pair bound ([`crate::bench::bounds`]).
     pub pair_bound: Option<f64>,
     /// Finish time over the pair bound, for a valid trace.
     pub ratio: Option<f64>,
@@ -150,7 +150,7 @@ pub fn validate(instance: &Instance, trace: &Trace, params: &ValidateParams) -> 
         finish_region: params.finish_region,
         ..SimConfig::default()
     };
-    let (lower_bound, pair_bound) = crate::harness::bounds(instance, &sim);
+    let (lower_bound, pair_bound) = crate::bench::bounds(instance, &sim);
     let finer: Option<World> = params.substeps.map(|n| {
         let mut w = instance.world.clone();
         w.check.substeps = n.max(1);
@@ -349,10 +349,10 @@ pub struct ValidateArgs {
 pub enum ValidateError {
     /// The trace does not parse.
     #[error(transparent)]
-    Trace(#[from] crate::trace_file::TraceError),
+    Trace(#[from] crate::output::trace::TraceError),
     /// The scenario does not load.
     #[error(transparent)]
-    Scenario(#[from] crate::scenario_file::ScenarioError),
+    Scenario(#[from] crate::scenario::file::ScenarioError),
     /// A flag or the trace's instance is not acceptable.
     #[error("{0}")]
     Input(String),
@@ -386,7 +386,7 @@ impl ValidateArgs {
                 "--substeps: expected an integer > 0, got 0".into(),
             ));
         }
-        let saved = crate::trace_file::SavedRun::load(&self.trace)?;
+        let saved = crate::output::trace::SavedRun::load(&self.trace)?;
         saved.instance.validate().map_err(|e| {
             ValidateError::Input(format!(
                 "{}: the instance in the header is not a valid problem: {e}",
@@ -399,7 +399,7 @@ impl ValidateArgs {
             ..ValidateParams::default()
         };
         if let Some(name) = &self.scenario {
-            let scn = crate::scenario_file::resolve(name)?;
+            let scn = crate::scenario::file::resolve(name)?;
             if scn.instance != saved.instance {
                 return Err(ValidateError::Input(format!(
                     "--scenario {name}: the trace's instance ({}) is not this scenario's",

@@ -16,7 +16,7 @@ use heuristics::OccupancyGrid;
 /// # Example
 ///
 /// ```
-/// use ladder::movingai::{parse_map, MovingAiError};
+/// use ladder::scenario::movingai::{parse_map, MovingAiError};
 /// let err = parse_map("type octile\nheight x\n", "bad.map".as_ref()).unwrap_err();
 /// assert!(matches!(err, MovingAiError::Syntax { line: 2, .. }));
 /// assert_eq!(err.to_string(), "bad.map:2: expected `height N` with a positive integer N, found \"height x\"");
@@ -50,7 +50,7 @@ pub enum MovingAiError {
 /// # Example
 ///
 /// ```
-/// use ladder::movingai::parse_scen;
+/// use ladder::scenario::movingai::parse_scen;
 /// let rows = parse_scen("version 1\n0\tmaps/dao/arena.map\t49\t49\t1\t11\t1\t12\t1\n", "a.scen".as_ref()).unwrap();
 /// assert_eq!(rows[0].map_basename(), "arena.map");
 /// assert_eq!((rows[0].start, rows[0].goal, rows[0].optimal), ((1, 11), (1, 12), 1.0));
@@ -93,8 +93,8 @@ impl ScenarioRow {
 /// # Example
 ///
 /// ```
-/// assert_eq!(ladder::movingai::basename("maps/dao/den312d.map"), "den312d.map");
-/// assert_eq!(ladder::movingai::basename("empty-32-32.map"), "empty-32-32.map");
+/// assert_eq!(ladder::scenario::movingai::basename("maps/dao/den312d.map"), "den312d.map");
+/// assert_eq!(ladder::scenario::movingai::basename("empty-32-32.map"), "empty-32-32.map");
 /// ```
 pub fn basename(path: &str) -> &str {
     path.rsplit(['/', '\\']).next().unwrap_or(path)
@@ -121,7 +121,7 @@ fn read(path: &Path) -> Result<String, MovingAiError> {
 /// # Example
 ///
 /// ```
-/// use ladder::movingai::parse_map;
+/// use ladder::scenario::movingai::parse_map;
 /// let g = parse_map("type octile\nheight 2\nwidth 3\nmap\n..@\nT.G\n", "m.map".as_ref()).unwrap();
 /// assert!(g.is_free(0, 0) && !g.is_free(2, 0) && !g.is_free(0, 1) && g.is_free(2, 1));
 /// ```
@@ -194,7 +194,7 @@ pub fn parse_map(text: &str, file: &Path) -> Result<OccupancyGrid, MovingAiError
 /// # Example
 ///
 /// ```
-/// let err = ladder::movingai::load_map("no/such.map".as_ref()).unwrap_err();
+/// let err = ladder::scenario::movingai::load_map("no/such.map".as_ref()).unwrap_err();
 /// assert!(err.to_string().starts_with("no/such.map: cannot read"));
 /// ```
 pub fn load_map(path: &Path) -> Result<OccupancyGrid, MovingAiError> {
@@ -208,7 +208,7 @@ pub fn load_map(path: &Path) -> Result<OccupancyGrid, MovingAiError> {
 /// # Example
 ///
 /// ```
-/// use ladder::movingai::parse_scen;
+/// use ladder::scenario::movingai::parse_scen;
 /// let err = parse_scen("version 1\n0 m.map 4 4 0 0 9 z 1.0\n", "s.scen".as_ref()).unwrap_err();
 /// assert!(err.to_string().starts_with("s.scen:2: expected the goal y"));
 /// ```
@@ -276,8 +276,8 @@ pub fn parse_scen(text: &str, file: &Path) -> Result<Vec<ScenarioRow>, MovingAiE
 /// # Example
 ///
 /// ```
-/// let dir = ladder::movingai::data_dir();
-/// let rows = ladder::movingai::load_scen(&dir.join("scen/arena.map.scen")).unwrap();
+/// let dir = ladder::scenario::movingai::data_dir();
+/// let rows = ladder::scenario::movingai::load_scen(&dir.join("scen/arena.map.scen")).unwrap();
 /// assert_eq!(rows.len(), 160);
 /// ```
 pub fn load_scen(path: &Path) -> Result<Vec<ScenarioRow>, MovingAiError> {
@@ -293,7 +293,7 @@ pub fn load_scen(path: &Path) -> Result<Vec<ScenarioRow>, MovingAiError> {
 /// # Example
 ///
 /// ```
-/// let dir = ladder::movingai::data_dir();
+/// let dir = ladder::scenario::movingai::data_dir();
 /// assert!(dir.ends_with("movingai"));
 /// ```
 pub fn data_dir() -> PathBuf {
@@ -314,7 +314,7 @@ pub fn data_dir() -> PathBuf {
 /// # Example
 ///
 /// ```
-/// let pairs = ladder::movingai::benchmark_pairs(&ladder::movingai::data_dir()).unwrap();
+/// let pairs = ladder::scenario::movingai::benchmark_pairs(&ladder::scenario::movingai::data_dir()).unwrap();
 /// assert_eq!(pairs.len(), 5);
 /// ```
 pub fn benchmark_pairs(dir: &Path) -> Result<Vec<(PathBuf, PathBuf)>, MovingAiError> {

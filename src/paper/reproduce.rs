@@ -4,14 +4,14 @@
 //! Everything is computed before anything is written, so a failure leaves no
 //! partial output.
 
-use crate::experiments::{
+use crate::output::render::{LineChart, MotionFigure, Series, line_chart_svg, motion_svg};
+use crate::paper::sec3::{
     Bar, Claim, Expected, Fig5Row, Section3, Tolerance, section3, short_number,
 };
+use crate::paper::sec4::{CornerFigure, Section4, StudyParams, SuccessRow, section4};
+use crate::paper::sec5::{Comparison, Record, compare};
 use crate::policy::Alg1Params;
-use crate::render::{LineChart, MotionFigure, Series, line_chart_svg, motion_svg};
-use crate::search::compare::{Comparison, Record, compare};
 use crate::sim::SimError;
-use crate::study::{CornerFigure, Section4, StudyParams, SuccessRow, section4};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -123,8 +123,8 @@ impl From<&Claim> for ClaimRecord {
 /// known deviation holds (then its mark must go).
 ///
 /// ```
-/// use ladder::experiments::{Bar, Claim};
-/// use ladder::reproduce::exit_code;
+/// use ladder::paper::sec3::{Bar, Claim};
+/// use ladder::paper::reproduce::exit_code;
 /// let ok = Claim::new("a", "", None, 520.0, Bar::AtLeast(500.0));
 /// let marked = Claim::new("b", "", None, 400.0, Bar::AtLeast(500.0)).known_deviation("too short");
 /// assert_eq!(exit_code(&[&ok, &marked]), 0);
@@ -182,7 +182,7 @@ impl Sections {
     /// Parses a comma-separated list of `sec3`, `sec4`, `search`.
     ///
     /// ```
-    /// use ladder::reproduce::Sections;
+    /// use ladder::paper::reproduce::Sections;
     /// assert_eq!(Sections::parse("sec3,search").unwrap(), Sections { sec3: true, sec4: false, search: true });
     /// assert!(Sections::parse("sec5").is_err());
     /// ```
@@ -211,7 +211,7 @@ impl Sections {
 /// Runs every experiment.
 ///
 /// ```no_run
-/// let report = ladder::reproduce::reproduce().unwrap();
+/// let report = ladder::paper::reproduce::reproduce().unwrap();
 /// assert!(report.claims().iter().all(|c| c.as_expected()));
 /// ```
 pub fn reproduce() -> Result<Report, ReproduceError> {
@@ -345,7 +345,7 @@ impl Report {
                     r.step_limit
                 );
             }
-            let cells: Vec<String> = crate::study::CLAIM_CELLS
+            let cells: Vec<String> = crate::paper::sec4::CLAIM_CELLS
                 .iter()
                 .map(|(v, l)| format!("{} {l}", v.id()))
                 .collect();
@@ -356,7 +356,7 @@ impl Report {
                 cells.join(" / ")
             );
             for &seed in &sec4.claim_seeds {
-                let rates: Vec<String> = crate::study::CLAIM_CELLS
+                let rates: Vec<String> = crate::paper::sec4::CLAIM_CELLS
                     .iter()
                     .map(|&(v, l)| {
                         sec4.claim_rows
@@ -369,7 +369,7 @@ impl Report {
             }
         }
         if let Some(search) = &self.search {
-            let (n, alg1, srch) = crate::search::compare::steps_above_exact(&search.fig5);
+            let (n, alg1, srch) = crate::paper::sec5::steps_above_exact(&search.fig5);
             let _ = writeln!(
                 s,
                 "\nFig. 5 grid, where the lower bound is the exact optimum ({n} instances): ALG1 {alg1:.2} steps above it on average, the default search {srch:.2}"
@@ -572,7 +572,7 @@ impl Report {
 }
 
 /// The Fig. 5 grid of the search comparison as CSV.
-pub fn search_fig5_csv(rows: &[crate::search::compare::Fig5Pair]) -> String {
+pub fn search_fig5_csv(rows: &[crate::paper::sec5::Fig5Pair]) -> String {
     let mut s = String::from("L,alpha,k,alg1,search,lower_bound,bound_exact\n");
     for r in rows {
         let t = |x: Option<u64>| x.map_or(String::new(), |v| v.to_string());
@@ -604,7 +604,7 @@ fn format_measured(x: f64) -> String {
 /// The Sec. 4 success table as CSV.
 ///
 /// ```
-/// let csv = ladder::reproduce::success_csv(&[]);
+/// let csv = ladder::paper::reproduce::success_csv(&[]);
 /// assert_eq!(csv, "seed,variant,ladder,runs,rate,offset,robot_wall,ladder_wall,step_limit\n");
 /// ```
 pub fn success_csv(rows: &[SuccessRow]) -> String {
@@ -634,10 +634,10 @@ pub fn success_csv(rows: &[SuccessRow]) -> String {
 /// leg; the run ends when both robots are past the corner).
 ///
 /// ```
-/// use ladder::study::{corner_run, StudyParams};
+/// use ladder::paper::sec4::{corner_run, StudyParams};
 /// let run = corner_run(&StudyParams::default(), "out-high-low-high".parse().unwrap(),
 ///     "out-low-low-nonlinear".parse().unwrap(), 400.0).unwrap();
-/// let svg = ladder::reproduce::corner_svg(&run);
+/// let svg = ladder::paper::reproduce::corner_svg(&run);
 /// assert!(svg.starts_with("<svg") && svg.contains("corner"));
 /// ```
 pub fn corner_svg(fig: &CornerFigure) -> String {

@@ -88,7 +88,7 @@ impl SavedRun {
     /// Parses a trace file's text; `file` names it in errors.
     ///
     /// ```
-    /// use ladder::trace_file::SavedRun;
+    /// use ladder::output::trace::SavedRun;
     /// use std::path::Path;
     /// let err = SavedRun::parse("t,ax\n", Path::new("x.csv")).unwrap_err();
     /// assert!(err.to_string().starts_with("x.csv:1: expected `# ladder trace v1`"), "{err}");

@@ -7,18 +7,18 @@
 //! Errors go to stderr as `error: FILE:LINE: what is wrong` (or
 //! `error: FILE: FIELD: ...`, `error: --FLAG: ...` where no line applies).
 
-use crate::harness;
-use crate::model::{ModelError, require_non_negative, require_positive};
-use crate::policy::PlanningSummary;
-use crate::policy::alg3::RobotType;
-use crate::registry::PolicySpec;
-use crate::render::{MotionFigure, motion_svg};
-use crate::scenario::Fig2;
-use crate::scenario_file::{Scenario, ScenarioError};
-use crate::sim::{Instance, Perturbation, SimConfig, Trace};
-use crate::study::{StudyParams, corner_run};
-use crate::trace_file::SavedRun;
 use clap::{Args, Parser, Subcommand};
+use ladder::bench;
+use ladder::model::{ModelError, require_non_negative, require_positive};
+use ladder::output::render::{MotionFigure, motion_svg};
+use ladder::output::trace::SavedRun;
+use ladder::paper::sec4::{StudyParams, corner_run};
+use ladder::policy::PlanningSummary;
+use ladder::policy::alg3::RobotType;
+use ladder::policy::spec::PolicySpec;
+use ladder::scenario::Fig2;
+use ladder::scenario::file::{Scenario, ScenarioError};
+use ladder::sim::{Instance, Perturbation, SimConfig, Trace};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -81,7 +81,7 @@ pub enum Command {
     /// Run a planner on every row of a Moving AI scenario file.
     ///
     /// Example: ladder grid arena.map arena.map.scen --planner lss-lrta --lookahead 16 --json
-    Grid(crate::grid::GridArgs),
+    Grid(ladder::bench::grid::GridArgs),
     /// Replay a saved trace under the simulator's rules (speed, offset,
     /// collision, finish), e.g. a motion planned by another tool.
     ///
@@ -92,7 +92,7 @@ pub enum Command {
     ///   ladder validate run.csv
     ///   ladder validate plan.csv --scenario fig8 --substeps 64 --json
     #[command(verbatim_doc_comment)]
-    Validate(crate::validate::ValidateArgs),
+    Validate(ladder::output::validate::ValidateArgs),
 }
 
 /// Arguments of `ladder reproduce`.
@@ -270,43 +270,52 @@ fn flag(e: ModelError) -> ModelError {
     }
 }
 
-/// Adds `key=value` to an ALG1/ALG2 policy string unless it is there already.
-fn with_param(spec: &str, key: &str, value: f64) -> Result<String, CliError> {
-    let name = spec.split(':').next().unwrap_or_default();
-    if !matches!(name, "alg1" | "alg2") || (key == "estimate" && name != "alg2") {
-        return Err(CliError::Usage(format!(
-            "--{key}: applies to {} only, not to `{spec}`",
-            if key == "estimate" {
-                "alg2"
-            } else {
-                "alg1 and alg2"
+/// Sets `--estimate` (ALG2) and `--c1`, `--c2`, `--s` (ALG1 and ALG2) on a
+/// parsed policy, unless its string gave them already.
+fn set_vector_flags(
+    spec: &mut PolicySpec,
+    estimate: Option<f64>,
+    [c1, c2, s]: [Option<f64>; 3],
+) -> Result<(), CliError> {
+    let shown = spec.to_string();
+    if let Some(e) = estimate {
+        match spec {
+            PolicySpec::Alg2 { estimate: own, .. } => {
+                own.get_or_insert(e);
             }
-        )));
+            _ => {
+                return Err(CliError::Usage(format!(
+                    "--estimate: applies to alg2 only, not to `{shown}`"
+                )));
+            }
+        }
     }
-    if spec.split(':').any(|p| p.starts_with(&format!("{key}="))) {
-        return Ok(spec.to_string());
+    for (key, v) in [("c1", c1), ("c2", c2), ("s", s)] {
+        let Some(v) = v else { continue };
+        let Some(p) = spec.vector_params_mut() else {
+            return Err(CliError::Usage(format!(
+                "--{key}: applies to alg1 and alg2 only, not to `{shown}`"
+            )));
+        };
+        let field = match key {
+            "c1" => &mut p.c1,
+            "c2" => &mut p.c2,
+            _ => &mut p.s,
+        };
+        field.get_or_insert(v);
     }
-    Ok(format!("{spec}:{key}={value}"))
+    Ok(())
 }
 
 impl RunArgs {
     /// Validates the flags and the scenario; errors name the flag, or the
     /// file and the field or line, and what was expected.
-    ///
-    /// ```
-    /// use clap::Parser;
-    /// use ladder::cli::{Cli, Command};
-    /// let cli = Cli::parse_from(["ladder", "run", "--k", "-2"]);
-    /// let Command::Run(args) = cli.command else { unreachable!() };
-    /// let err = args.validate().unwrap_err();
-    /// assert_eq!(err.to_string(), "--k: expected a finite number > 0, got -2");
-    /// ```
     pub fn validate(&self) -> Result<RunConfig, CliError> {
         if self.family == Some(ScenarioName::Corridor) {
             return self.validate_corridor();
         }
         let (scenario, fig2) = match &self.scenario {
-            Some(s) => (crate::scenario_file::resolve(s)?, None),
+            Some(s) => (ladder::scenario::file::resolve(s)?, None),
             None => {
                 let f = Fig2 {
                     alpha_deg: self.alpha,
@@ -349,7 +358,7 @@ impl RunArgs {
         }
         let a = texts[0].take().unwrap_or_else(|| "alg1".into());
         let b = texts[1].take().unwrap_or_else(|| a.clone());
-        let mut texts = [a, b];
+        let texts = [a, b];
         if let Some(e) = self.estimate {
             require_positive("--estimate", e)?;
         }
@@ -358,25 +367,18 @@ impl RunArgs {
                 require_non_negative(&format!("--{key}"), v)?;
             }
         }
-        for t in &mut texts {
-            if let Some(e) = self.estimate {
-                *t = with_param(t, "estimate", e)?;
-            }
-            for (key, v) in [("c1", self.c1), ("c2", self.c2), ("s", self.s)] {
-                if let Some(v) = v {
-                    *t = with_param(t, key, v)?;
-                }
-            }
-        }
         let parse = |flag: &str, t: &str| {
             PolicySpec::parse(t).map_err(|e| CliError::Usage(format!("{flag}: {e}")))
         };
-        let policies = [
+        let mut policies = [
             parse("--policy", &texts[0])?,
             parse("--partner", &texts[1])?,
         ];
+        for p in &mut policies {
+            set_vector_flags(p, self.estimate, [self.c1, self.c2, self.s])?;
+        }
         require_non_negative("--noise", self.noise)?;
-        let sim = harness::sim_config(
+        let sim = bench::sim_config(
             &scenario,
             self.step_limit,
             Perturbation {
@@ -406,7 +408,7 @@ impl RunArgs {
         require_positive("--ladder", self.ladder)?;
         let params = StudyParams::default();
         let step_limit = self.step_limit.unwrap_or(params.step_limit);
-        let (instance, _, sim) = crate::study::corridor_setup(
+        let (instance, _, sim) = ladder::paper::sec4::corridor_setup(
             &params.corridor,
             &params.alg3,
             front,
@@ -470,15 +472,7 @@ pub struct RunReport {
 
 impl RunConfig {
     /// Runs the configured pair; returns the report and the trace.
-    ///
-    /// ```
-    /// use clap::Parser;
-    /// use ladder::cli::{Cli, Command};
-    /// let Command::Run(args) = Cli::parse_from(["ladder", "run", "--k", "3"]).command else { unreachable!() };
-    /// let (report, _) = args.validate().unwrap().execute().unwrap();
-    /// assert_eq!(report.finish_time, Some(204));
-    /// ```
-    pub fn execute(&self) -> Result<(RunReport, Trace), crate::sim::SimError> {
+    pub fn execute(&self) -> Result<(RunReport, Trace), ladder::sim::SimError> {
         if let Some(([front, rear], ladder)) = self.corridor {
             let params = StudyParams {
                 step_limit: self.sim.step_limit,
@@ -506,7 +500,7 @@ impl RunConfig {
             ));
         }
         let mut trace = Trace::default();
-        let r = harness::run_pair(&self.scenario, &self.policies, &self.sim, &mut trace)?;
+        let r = bench::run_pair(&self.scenario, &self.policies, &self.sim, &mut trace)?;
         let ratio = r.ratio();
         Ok((
             RunReport {
@@ -541,7 +535,7 @@ impl RunConfig {
     }
 
     /// The SVG picture of a run of this configuration.
-    pub fn svg(&self, report: &RunReport, trace: &Trace) -> Result<String, crate::sim::SimError> {
+    pub fn svg(&self, report: &RunReport, trace: &Trace) -> Result<String, ladder::sim::SimError> {
         if let Some(([front, rear], ladder)) = self.corridor {
             // The study's picture, with the intended paths.
             let params = StudyParams {
@@ -549,7 +543,7 @@ impl RunConfig {
                 ..StudyParams::default()
             };
             let run = corner_run(&params, front, rear, ladder)?;
-            return Ok(crate::reproduce::corner_svg(&run));
+            return Ok(ladder::paper::reproduce::corner_svg(&run));
         }
         Ok(motion_picture(
             &self.title(report),
@@ -611,7 +605,7 @@ pub struct BenchArgs {
     pub threads: Option<usize>,
     /// Run only the slice I of N (1-based): runs i with i mod N = I - 1.
     #[arg(long, value_name = "I/N")]
-    pub shard: Option<harness::Shard>,
+    pub shard: Option<bench::Shard>,
     /// Directory of the records, summary and plots.
     #[arg(long, value_name = "DIR", default_value = "bench-out")]
     pub out: PathBuf,
@@ -649,22 +643,22 @@ pub struct MergeArgs {
 
 impl BenchArgs {
     /// Validates the items and flags into a sweep.
-    pub fn sweep(&self) -> Result<harness::Sweep, CliError> {
+    pub fn sweep(&self) -> Result<bench::Sweep, CliError> {
         let items = if self.items.is_empty() {
             vec!["default".to_string()]
         } else {
             self.items.clone()
         };
         let mut scenarios = Vec::new();
-        let mut suite: Option<&harness::Suite> = None;
+        let mut suite: Option<&bench::Suite> = None;
         for item in &items {
-            if let Some(s) = harness::SUITES.iter().find(|s| s.name == item) {
+            if let Some(s) = bench::SUITES.iter().find(|s| s.name == item) {
                 suite = suite.or(Some(s));
                 for n in s.scenarios {
-                    scenarios.push(crate::scenario_file::resolve(n)?);
+                    scenarios.push(ladder::scenario::file::resolve(n)?);
                 }
             } else {
-                scenarios.push(crate::scenario_file::resolve(item)?);
+                scenarios.push(ladder::scenario::file::resolve(item)?);
             }
         }
         let policies_text = match (&self.policies, suite) {
@@ -675,7 +669,7 @@ impl BenchArgs {
         let mut policies = Vec::new();
         for p in policies_text.split(',').filter(|p| !p.trim().is_empty()) {
             policies.push(
-                harness::parse_pair(p.trim())
+                bench::parse_pair(p.trim())
                     .map_err(|e| CliError::Usage(format!("--policies: {e}")))?,
             );
         }
@@ -707,7 +701,7 @@ impl BenchArgs {
                 "--threads: expected an integer > 0, got 0".into(),
             ));
         }
-        Ok(harness::Sweep {
+        Ok(bench::Sweep {
             scenarios,
             policies,
             budgets,
@@ -742,4 +736,30 @@ pub struct ScenariosArgs {
     /// a trace's header.
     #[arg(long, value_name = "SCENARIO")]
     pub instance: Option<String>,
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_bad_flag_is_named_in_the_error() {
+        use super::{Cli, Command};
+        use clap::Parser;
+        let cli = Cli::parse_from(["ladder", "run", "--k", "-2"]);
+        let Command::Run(args) = cli.command else {
+            unreachable!()
+        };
+        let err = args.validate().unwrap_err();
+        assert_eq!(err.to_string(), "--k: expected a finite number > 0, got -2");
+    }
+
+    #[test]
+    fn run_executes_the_configured_pair() {
+        use super::{Cli, Command};
+        use clap::Parser;
+        let Command::Run(args) = Cli::parse_from(["ladder", "run", "--k", "3"]).command else {
+            unreachable!()
+        };
+        let (report, _) = args.validate().unwrap().execute().unwrap();
+        assert_eq!(report.finish_time, Some(204));
+    }
 }

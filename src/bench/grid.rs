@@ -22,7 +22,7 @@ use planners::{
     AgentStatus, Domain, PlannerConfig, PlannerId, Status, Successor, Unlimited, run_agent,
 };
 
-use crate::movingai::{self, MovingAiError, ScenarioRow};
+use crate::scenario::movingai::{self, MovingAiError, ScenarioRow};
 
 /// A cell `(x, y)` of the grid.
 pub type Cell = (usize, usize);
@@ -34,7 +34,7 @@ pub type Cell = (usize, usize);
 ///
 /// ```
 /// use heuristics::OccupancyGrid;
-/// use ladder::grid::GridDomain;
+/// use ladder::bench::grid::GridDomain;
 /// use planners::{astar, Domain};
 /// let d = GridDomain::new(OccupancyGrid::from_rows(&["...", ".#.", "..."]).unwrap(), (2, 2));
 /// let out = astar(&d, (0, 0), &|c: &(usize, usize)| d.octile(c));
@@ -111,7 +111,7 @@ fn planner_arg() -> impl clap::builder::TypedValueParser<Value = PlannerId> {
 ///
 /// ```
 /// use clap::Parser;
-/// use ladder::grid::GridArgs;
+/// use ladder::bench::grid::GridArgs;
 /// use planners::PlannerId;
 /// #[derive(Parser)]
 /// struct Cli {
@@ -151,7 +151,7 @@ impl GridArgs {
     /// # Example
     ///
     /// ```
-    /// use ladder::grid::GridArgs;
+    /// use ladder::bench::grid::GridArgs;
     /// let a = GridArgs::new("a.map".into(), "a.scen".into(), planners::PlannerId::AStar);
     /// assert_eq!((a.lookahead, a.weight, a.json), (32, 1.5, false));
     /// ```
@@ -173,7 +173,7 @@ impl GridArgs {
 /// # Example
 ///
 /// ```
-/// use ladder::grid::{run_grid, GridArgs, GridError};
+/// use ladder::bench::grid::{run_grid, GridArgs, GridError};
 /// let mut a = GridArgs::new("a.map".into(), "a.scen".into(), planners::PlannerId::Rtaa);
 /// a.lookahead = 0;
 /// assert!(matches!(run_grid(&a), Err(GridError::InvalidArgument(_))));
@@ -203,8 +203,8 @@ pub enum GridError {
 /// # Example
 ///
 /// ```
-/// use ladder::grid::{run_grid, GridArgs};
-/// let dir = ladder::movingai::data_dir();
+/// use ladder::bench::grid::{run_grid, GridArgs};
+/// let dir = ladder::scenario::movingai::data_dir();
 /// let args = GridArgs::new(dir.join("maps/maze-32-32-2.map"), dir.join("scen/maze-32-32-2-even-1.scen"), planners::PlannerId::AStar);
 /// let s = run_grid(&args).unwrap();
 /// assert_eq!((s.problems, s.solved, s.optimal_matches), (230, 230, 230));
@@ -247,8 +247,8 @@ impl GridSummary {
     /// # Example
     ///
     /// ```
-    /// use ladder::grid::{run_grid, GridArgs};
-    /// let dir = ladder::movingai::data_dir();
+    /// use ladder::bench::grid::{run_grid, GridArgs};
+    /// let dir = ladder::scenario::movingai::data_dir();
     /// let mut args = GridArgs::new(dir.join("maps/empty-32-32.map"), dir.join("scen/empty-32-32-even-1.scen"), planners::PlannerId::Lrta);
     /// args.lookahead = 1;
     /// let json = run_grid(&args).unwrap().to_json();
@@ -293,8 +293,8 @@ impl fmt::Display for GridSummary {
 /// # Example
 ///
 /// ```
-/// assert!(ladder::grid::matches_optimal(3.414213, 3.41421));
-/// assert!(!ladder::grid::matches_optimal(3.5, 3.41421));
+/// assert!(ladder::bench::grid::matches_optimal(3.414213, 3.41421));
+/// assert!(!ladder::bench::grid::matches_optimal(3.5, 3.41421));
 /// ```
 pub fn matches_optimal(cost: f64, optimal: f64) -> bool {
     (cost - optimal).abs() <= 1e-4 * optimal.max(1.0)

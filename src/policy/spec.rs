@@ -30,7 +30,7 @@
 //! one in [`PolicySpec::build`].
 //!
 //! ```
-//! use ladder::registry::PolicySpec;
+//! use ladder::policy::spec::PolicySpec;
 //! use ladder::model::Side;
 //! let spec: PolicySpec = "lss-lrta:budget=32".parse().unwrap();
 //! let inst = ladder::search::scenarios::fig8();
@@ -40,11 +40,11 @@
 //! assert!(err.to_string().contains("unknown policy `dijkstra`"));
 //! ```
 
-use crate::corridor::Corridor;
 use crate::model::{Side, Vector};
 use crate::policy::spline::Polyline;
 use crate::policy::{Alg1, Alg1Params, Alg2, Alg3, Alg3Params, Observation, Policy, RobotType};
-use crate::search::{PlannerKind, SearchConfig, SearchPolicy};
+use crate::scenario::corridor::Corridor;
+use crate::search::{PartnerModel, PlannerKind, SearchConfig, SearchPolicy};
 use crate::sim::Instance;
 
 /// The policy names [`PolicySpec::parse`] knows, for messages and `--help`.
@@ -60,6 +60,12 @@ pub const NAMES: &[&str] = &[
     "greedy",
 ];
 
+/// The largest search budget a policy string may ask for: expansions per
+/// move, or the depth of LRTA*/RTA* (default limit: `1000000`). A larger
+/// number would not plan within any real-time bound and could exhaust the
+/// machine's memory; it is refused with a message that names this limit.
+pub const MAX_BUDGET: u64 = 1_000_000;
+
 /// A policy string that does not parse.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{spec}: {message}")]
@@ -70,32 +76,210 @@ pub struct RegistryError {
     pub message: String,
 }
 
-#[derive(Debug, Clone, PartialEq)]
-enum Kind {
-    Alg1(Alg1Params),
-    Alg2 {
-        params: Alg1Params,
-        estimate: Option<f64>,
-        partner_speed: Option<f64>,
-    },
-    Search {
-        config: Box<SearchConfig>,
-        partner_speed: Option<f64>,
-    },
-    Alg3(RobotType),
-    Greedy,
+/// ALG1's constants as given in a policy string: `None` is
+/// [`Alg1Params::default`]'s value.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct VectorParams {
+    /// `c1` (paper Sec. 3.1).
+    pub c1: Option<f64>,
+    /// `c2` (paper Sec. 3.1).
+    pub c2: Option<f64>,
+    /// `s` (paper Sec. 3.1).
+    pub s: Option<f64>,
 }
 
-/// A parsed, checked policy string.
+impl VectorParams {
+    /// The constants with the defaults filled in.
+    ///
+    /// ```
+    /// use ladder::policy::spec::VectorParams;
+    /// let p = VectorParams { c1: Some(0.5), ..VectorParams::default() }.resolve();
+    /// assert_eq!(p.c1, 0.5);
+    /// assert_eq!(p.c2, ladder::policy::Alg1Params::default().c2);
+    /// ```
+    pub fn resolve(&self) -> Alg1Params {
+        let d = Alg1Params::default();
+        Alg1Params {
+            c1: self.c1.unwrap_or(d.c1),
+            c2: self.c2.unwrap_or(d.c2),
+            s: self.s.unwrap_or(d.s),
+        }
+    }
+}
+
+/// A search robot's parameters as given in a policy string: `None` is the
+/// planner's default ([`SearchConfig::for_planner`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct PolicySpec {
-    text: String,
-    kind: Kind,
+pub struct SearchSpec {
+    /// The planner (from the planner registry).
+    pub planner: PlannerKind,
+    /// Expansions per move, or the depth of LRTA*/RTA* (key `budget`, or
+    /// `depth` for those two).
+    pub budget: Option<u64>,
+    /// LRTA*/RTA* only: the cap on expansions per move (key `expansions`).
+    pub expansions: Option<u64>,
+    /// Whether the robot revises its belief of the partner's speed (key `adapt`).
+    pub adapt: Option<bool>,
+    /// A wall-clock deadline per move in milliseconds (key `deadline_ms`).
+    pub deadline_ms: Option<f64>,
+    /// The robot's first belief of its partner's maximum speed (key `partner_speed`).
+    pub partner_speed: Option<f64>,
+    /// What the robot assumes its partner does (key `partner`).
+    pub partner: Option<PartnerModel>,
+}
+
+impl SearchSpec {
+    /// The spec of `planner` with every parameter at its default.
+    pub fn new(planner: PlannerKind) -> SearchSpec {
+        SearchSpec {
+            planner,
+            budget: None,
+            expansions: None,
+            adapt: None,
+            deadline_ms: None,
+            partner_speed: None,
+            partner: None,
+        }
+    }
+
+    /// The robot's configuration: the planner's defaults, then every given field.
+    ///
+    /// ```
+    /// use ladder::policy::spec::PolicySpec;
+    /// let PolicySpec::Search(s) = "lrta:depth=4".parse().unwrap() else { unreachable!() };
+    /// let c = s.config();
+    /// assert_eq!((c.depth, c.expansions_per_move), (4, ladder::search::DEPTH_EXPANSION_CAP));
+    /// ```
+    pub fn config(&self) -> SearchConfig {
+        let mut config = SearchConfig::for_planner(self.planner);
+        if let Some(b) = self.budget {
+            config.set_budget(b);
+        }
+        if let Some(cap) = self.expansions {
+            config.expansions_per_move = cap;
+        }
+        if let Some(a) = self.adapt {
+            config.adapt_partner_speed = a;
+        }
+        config.deadline_ms = self.deadline_ms;
+        if let Some(m) = &self.partner {
+            config.partner = *m;
+        }
+        config
+    }
+
+    /// The key of the budget in the canonical form: `depth` for the
+    /// depth-limited planners (LRTA*, RTA*), else `budget`.
+    pub fn budget_key(&self) -> &'static str {
+        if self.planner.has_depth() {
+            "depth"
+        } else {
+            "budget"
+        }
+    }
+}
+
+/// The name of a partner model as policy strings write it
+/// ([`PartnerModel::parse`] reads it back).
+fn partner_name(m: &PartnerModel) -> &'static str {
+    match m {
+        PartnerModel::Plan => "plan",
+        PartnerModel::Observed { .. } => "observed",
+        PartnerModel::Detect(_) => "detect",
+        PartnerModel::Known(k) => k.name(),
+    }
+}
+
+/// A parsed, checked policy: one variant per policy of [`NAMES`], with
+/// typed parameters. Its `Display` is the canonical string: the name, then
+/// the parameters that were given, in a fixed order (`c1`, `c2`, `s`,
+/// `estimate`, `partner_speed` for the vector algorithms; the budget,
+/// `expansions`, `adapt`, `deadline_ms`, `partner_speed`, `partner` for the
+/// search robots), so `parse(display(spec)) == spec`. Flags of the command
+/// line set its fields; nothing edits policy text.
+///
+/// ```
+/// use ladder::policy::spec::PolicySpec;
+/// let spec: PolicySpec = "rtaa : partner=alg1 : budget=8".parse().unwrap();
+/// assert_eq!(spec.to_string(), "rtaa:budget=8:partner=alg1");
+/// assert_eq!(spec.to_string().parse::<PolicySpec>().unwrap(), spec);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub enum PolicySpec {
+    /// ALG1 (paper Sec. 3.1), which knows the partner's speed.
+    Alg1(VectorParams),
+    /// ALG2 (paper Sec. 3.1), with an estimate of the partner's speed.
+    Alg2 {
+        /// ALG1's constants.
+        params: VectorParams,
+        /// k* = v_B / v_A, which both robots assume (key `estimate`).
+        estimate: Option<f64>,
+        /// The belief of the partner's speed, directly (key `partner_speed`).
+        partner_speed: Option<f64>,
+    },
+    /// A real-time search robot.
+    Search(SearchSpec),
+    /// ALG3 (paper Sec. 4) of one robot type.
+    Alg3(RobotType),
+    /// Straight to the goal, ignoring the ladder.
+    Greedy,
 }
 
 impl std::fmt::Display for PolicySpec {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.text)
+        fn vector(f: &mut std::fmt::Formatter<'_>, p: &VectorParams) -> std::fmt::Result {
+            for (k, v) in [("c1", p.c1), ("c2", p.c2), ("s", p.s)] {
+                if let Some(v) = v {
+                    write!(f, ":{k}={v}")?;
+                }
+            }
+            Ok(())
+        }
+        match self {
+            PolicySpec::Alg1(p) => {
+                f.write_str("alg1")?;
+                vector(f, p)
+            }
+            PolicySpec::Alg2 {
+                params,
+                estimate,
+                partner_speed,
+            } => {
+                f.write_str("alg2")?;
+                vector(f, params)?;
+                if let Some(e) = estimate {
+                    write!(f, ":estimate={e}")?;
+                }
+                if let Some(v) = partner_speed {
+                    write!(f, ":partner_speed={v}")?;
+                }
+                Ok(())
+            }
+            PolicySpec::Search(s) => {
+                f.write_str(s.planner.cli_name())?;
+                if let Some(b) = s.budget {
+                    write!(f, ":{}={b}", s.budget_key())?;
+                }
+                if let Some(e) = s.expansions {
+                    write!(f, ":expansions={e}")?;
+                }
+                if let Some(a) = s.adapt {
+                    write!(f, ":adapt={a}")?;
+                }
+                if let Some(d) = s.deadline_ms {
+                    write!(f, ":deadline_ms={d}")?;
+                }
+                if let Some(v) = s.partner_speed {
+                    write!(f, ":partner_speed={v}")?;
+                }
+                if let Some(m) = &s.partner {
+                    write!(f, ":partner={}", partner_name(m))?;
+                }
+                Ok(())
+            }
+            PolicySpec::Alg3(ty) => write!(f, "alg3:{ty}"),
+            PolicySpec::Greedy => f.write_str("greedy"),
+        }
     }
 }
 
@@ -139,8 +323,10 @@ impl<'a> Params<'a> {
         for key in keys {
             if let Some(v) = self.take(key) {
                 return match v.parse::<u64>() {
-                    Ok(n) if n > 0 => Ok(Some(n)),
-                    _ => Err(self.err(format!("{key}: expected an integer > 0, got `{v}`"))),
+                    Ok(n) if (1..=MAX_BUDGET).contains(&n) => Ok(Some(n)),
+                    _ => Err(self.err(format!(
+                        "{key}: expected an integer from 1 to {MAX_BUDGET}, got `{v}`"
+                    ))),
                 };
             }
         }
@@ -154,12 +340,11 @@ impl<'a> Params<'a> {
             Some(v) => Err(self.err(format!("{key}: expected true or false, got `{v}`"))),
         }
     }
-    fn alg1(&mut self) -> Result<Alg1Params, RegistryError> {
-        let d = Alg1Params::default();
-        Ok(Alg1Params {
-            c1: self.number("c1", 0.0, false)?.unwrap_or(d.c1),
-            c2: self.number("c2", 0.0, false)?.unwrap_or(d.c2),
-            s: self.number("s", 0.0, false)?.unwrap_or(d.s),
+    fn vector(&mut self) -> Result<VectorParams, RegistryError> {
+        Ok(VectorParams {
+            c1: self.number("c1", 0.0, false)?,
+            c2: self.number("c2", 0.0, false)?,
+            s: self.number("s", 0.0, false)?,
         })
     }
     /// Fails on any parameter left over.
@@ -179,14 +364,17 @@ impl<'a> Params<'a> {
 }
 
 impl PolicySpec {
-    /// Parses `NAME[:PARAM=VALUE]...` and checks every parameter.
+    /// Parses `NAME[:PARAM=VALUE]...` and checks every parameter; a
+    /// parameter given twice, and a budget above [`MAX_BUDGET`], are errors.
     ///
     /// ```
-    /// use ladder::registry::PolicySpec;
+    /// use ladder::policy::spec::PolicySpec;
     /// assert!(PolicySpec::parse("alg2:estimate=3").is_ok());
     /// let e = PolicySpec::parse("alg2:estimate=-3").unwrap_err();
     /// assert_eq!(e.to_string(), "alg2:estimate=-3: estimate: expected a finite number > 0, got `-3`");
     /// assert!(PolicySpec::parse("rtaa:lookahead=3").unwrap_err().to_string().contains("expected one of budget"));
+    /// let e = PolicySpec::parse("rtaa:budget=4:budget=8").unwrap_err();
+    /// assert_eq!(e.to_string(), "rtaa:budget=4:budget=8: parameter `budget` given twice");
     /// ```
     pub fn parse(text: &str) -> Result<PolicySpec, RegistryError> {
         let mut parts = text.split(':');
@@ -196,40 +384,39 @@ impl PolicySpec {
             pairs: Vec::new(),
         };
         if name == "alg3" {
-            let ty = match (parts.next(), parts.next()) {
+            return match (parts.next(), parts.next()) {
                 (Some(t), None) => t
                     .trim()
                     .parse::<RobotType>()
-                    .map_err(|e| params.err(e.to_string()))?,
-                _ => {
-                    return Err(params.err(
-                        "expected alg3:TYPE with TYPE = path-speed-adherence-reaction, e.g. alg3:out-high-low-nonlinear".into(),
-                    ));
-                }
+                    .map(PolicySpec::Alg3)
+                    .map_err(|e| params.err(e.to_string())),
+                _ => Err(params.err(
+                    "expected alg3:TYPE with TYPE = path-speed-adherence-reaction, e.g. alg3:out-high-low-nonlinear".into(),
+                )),
             };
-            return Ok(PolicySpec {
-                text: text.trim().to_string(),
-                kind: Kind::Alg3(ty),
-            });
         }
         for p in parts {
             let Some((k, v)) = p.split_once('=') else {
-                return Err(params.err(format!("parameter `{p}`: expected KEY=VALUE")));
+                return Err(params.err(format!("parameter `{}`: expected KEY=VALUE", p.trim())));
             };
-            params.pairs.push((k.trim(), v.trim()));
+            let k = k.trim();
+            if params.pairs.iter().any(|(seen, _)| *seen == k) {
+                return Err(params.err(format!("parameter `{k}` given twice")));
+            }
+            params.pairs.push((k, v.trim()));
         }
-        let kind = match name {
+        let spec = match name {
             "alg1" => {
-                let p = params.alg1()?;
+                let p = params.vector()?;
                 params.done(&["c1", "c2", "s"])?;
-                Kind::Alg1(p)
+                PolicySpec::Alg1(p)
             }
             "alg2" => {
-                let p = params.alg1()?;
+                let p = params.vector()?;
                 let estimate = params.number("estimate", 0.0, true)?;
                 let partner_speed = params.number("partner_speed", 0.0, true)?;
                 params.done(&["c1", "c2", "s", "estimate", "partner_speed"])?;
-                Kind::Alg2 {
+                PolicySpec::Alg2 {
                     params: p,
                     estimate,
                     partner_speed,
@@ -243,25 +430,33 @@ impl PolicySpec {
                 } else {
                     &["budget"]
                 };
-                let mut config = SearchConfig::for_planner(planner);
-                if let Some(b) = params.count(keys)? {
-                    config.set_budget(b);
+                if depth_like
+                    && params
+                        .pairs
+                        .iter()
+                        .filter(|(k, _)| keys.contains(k))
+                        .count()
+                        > 1
+                {
+                    return Err(params.err(
+                        "give the depth once: `depth` and `budget` are the same parameter".into(),
+                    ));
                 }
-                if depth_like && let Some(cap) = params.count(&["expansions"])? {
-                    config.expansions_per_move = cap;
+                let mut s = SearchSpec::new(planner);
+                s.budget = params.count(keys)?;
+                if depth_like {
+                    s.expansions = params.count(&["expansions"])?;
                 }
-                if let Some(a) = params.flag("adapt")? {
-                    config.adapt_partner_speed = a;
-                }
-                config.deadline_ms = params.number("deadline_ms", 0.0, true)?;
-                let partner_speed = params.number("partner_speed", 0.0, true)?;
+                s.adapt = params.flag("adapt")?;
+                s.deadline_ms = params.number("deadline_ms", 0.0, true)?;
+                s.partner_speed = params.number("partner_speed", 0.0, true)?;
                 if let Some(m) = params.take("partner") {
-                    config.partner = crate::search::PartnerModel::parse(m).ok_or_else(|| {
+                    s.partner = Some(PartnerModel::parse(m).ok_or_else(|| {
                         params.err(format!(
                             "partner: expected one of {}, got `{m}`",
-                            crate::search::PartnerModel::NAMES.join(", ")
+                            PartnerModel::NAMES.join(", ")
                         ))
-                    })?;
+                    })?);
                 }
                 let mut known = keys.to_vec();
                 if depth_like {
@@ -269,14 +464,11 @@ impl PolicySpec {
                 }
                 known.extend(["partner_speed", "adapt", "deadline_ms", "partner"]);
                 params.done(&known)?;
-                Kind::Search {
-                    config: Box::new(config),
-                    partner_speed,
-                }
+                PolicySpec::Search(s)
             }
             "greedy" => {
                 params.done(&[])?;
-                Kind::Greedy
+                PolicySpec::Greedy
             }
             _ => {
                 return Err(params.err(format!(
@@ -285,21 +477,19 @@ impl PolicySpec {
                 )));
             }
         };
-        Ok(PolicySpec {
-            text: text.trim().to_string(),
-            kind,
-        })
+        Ok(spec)
     }
 
     /// Whether the policy plans with a search budget (so `--budgets` applies).
     pub fn has_budget(&self) -> bool {
-        matches!(self.kind, Kind::Search { .. })
+        matches!(self, PolicySpec::Search(_))
     }
 
-    /// The search budget, if the policy has one.
+    /// The search budget, if the policy has one (the planner's default
+    /// where the string gave none).
     pub fn budget(&self) -> Option<u64> {
-        match &self.kind {
-            Kind::Search { config, .. } => Some(config.budget()),
+        match self {
+            PolicySpec::Search(s) => Some(s.config().budget()),
             _ => None,
         }
     }
@@ -307,39 +497,41 @@ impl PolicySpec {
     /// The same policy with the search budget replaced (no change for policies without one).
     ///
     /// ```
-    /// use ladder::registry::PolicySpec;
+    /// use ladder::policy::spec::PolicySpec;
     /// let s = PolicySpec::parse("rtaa:budget=8").unwrap().with_budget(64);
     /// assert_eq!(s.budget(), Some(64));
     /// assert_eq!(s.to_string(), "rtaa:budget=64");
     /// ```
     pub fn with_budget(&self, budget: u64) -> PolicySpec {
-        let Kind::Search {
-            config,
-            partner_speed,
-        } = &self.kind
-        else {
-            return self.clone();
-        };
-        let key = if config.planner.has_depth() {
-            "depth"
-        } else {
-            "budget"
-        };
-        let mut parts: Vec<String> = self
-            .text
-            .split(':')
-            .filter(|p| !p.trim().starts_with("budget=") && !p.trim().starts_with("depth="))
-            .map(str::to_string)
-            .collect();
-        parts.insert(1, format!("{key}={budget}"));
-        let mut config = config.clone();
-        config.set_budget(budget);
-        PolicySpec {
-            text: parts.join(":"),
-            kind: Kind::Search {
-                config,
-                partner_speed: *partner_speed,
-            },
+        let mut out = self.clone();
+        if let PolicySpec::Search(s) = &mut out {
+            s.budget = Some(budget);
+        }
+        out
+    }
+
+    /// The same policy without a budget parameter: the name a sweep's rows
+    /// share across its budgets (`rtaa:budget=8` and `rtaa:budget=64` are
+    /// both `rtaa`).
+    ///
+    /// ```
+    /// use ladder::policy::spec::PolicySpec;
+    /// let s = PolicySpec::parse("lrta:depth=8:expansions=300").unwrap();
+    /// assert_eq!(s.without_budget().to_string(), "lrta:expansions=300");
+    /// ```
+    pub fn without_budget(&self) -> PolicySpec {
+        let mut out = self.clone();
+        if let PolicySpec::Search(s) = &mut out {
+            s.budget = None;
+        }
+        out
+    }
+
+    /// ALG1's constants, for ALG1 and ALG2 (the command line's `--c1`, `--c2`, `--s` set them).
+    pub fn vector_params_mut(&mut self) -> Option<&mut VectorParams> {
+        match self {
+            PolicySpec::Alg1(p) | PolicySpec::Alg2 { params: p, .. } => Some(p),
+            _ => None,
         }
     }
 
@@ -348,9 +540,9 @@ impl PolicySpec {
     pub fn build(&self, instance: &Instance, side: Side) -> Box<dyn Policy> {
         let own = instance.pair.robot(side).max_speed;
         let partner = instance.pair.robot(side.partner()).max_speed;
-        match &self.kind {
-            Kind::Alg1(p) => Box::new(Alg1::new(*p, partner)),
-            Kind::Alg2 {
+        match self {
+            PolicySpec::Alg1(p) => Box::new(Alg1::new(p.resolve(), partner)),
+            PolicySpec::Alg2 {
                 params,
                 estimate,
                 partner_speed,
@@ -363,16 +555,13 @@ impl PolicySpec {
                     },
                     (None, None) => partner,
                 };
-                Box::new(Alg2::new(*params, belief))
+                Box::new(Alg2::new(params.resolve(), belief))
             }
-            Kind::Search {
-                config,
-                partner_speed,
-            } => Box::new(SearchPolicy::new(
-                (**config).clone(),
-                partner_speed.unwrap_or(partner),
+            PolicySpec::Search(s) => Box::new(SearchPolicy::new(
+                s.config(),
+                s.partner_speed.unwrap_or(partner),
             )),
-            Kind::Alg3(ty) => {
+            PolicySpec::Alg3(ty) => {
                 let params = Alg3Params::default();
                 if let Some(corridor) = corridor_of(&instance.world) {
                     Box::new(Alg3::for_corridor(*ty, &corridor, &params))
@@ -382,7 +571,7 @@ impl PolicySpec {
                     Box::new(Alg3::new(*ty, path, params))
                 }
             }
-            Kind::Greedy => Box::new(Greedy),
+            PolicySpec::Greedy => Box::new(Greedy),
         }
     }
 }
@@ -435,7 +624,7 @@ mod tests {
             .instance()
             .unwrap();
         let spec = PolicySpec::parse("alg2:estimate=3").unwrap();
-        let Kind::Alg2 { estimate, .. } = spec.kind else {
+        let PolicySpec::Alg2 { estimate, .. } = spec else {
             panic!()
         };
         assert_eq!(estimate, Some(3.0));
@@ -460,12 +649,11 @@ mod tests {
 
     #[test]
     fn search_takes_a_partner_model() {
-        let Kind::Search { config, .. } = PolicySpec::parse("rtaa:partner=alg1").unwrap().kind
-        else {
+        let PolicySpec::Search(s) = PolicySpec::parse("rtaa:partner=alg1").unwrap() else {
             panic!()
         };
         assert_eq!(
-            config.partner,
+            s.config().partner,
             crate::search::PartnerModel::parse("alg1").unwrap()
         );
         let e = PolicySpec::parse("lss-lrta:partner=psychic").unwrap_err();
@@ -478,8 +666,8 @@ mod tests {
     #[test]
     fn depth_planners_take_a_depth_and_a_separate_expansion_cap() {
         use crate::search::DEPTH_EXPANSION_CAP;
-        let config = |text: &str| match PolicySpec::parse(text).unwrap().kind {
-            Kind::Search { config, .. } => (config.depth, config.expansions_per_move),
+        let config = |text: &str| match PolicySpec::parse(text).unwrap() {
+            PolicySpec::Search(s) => (s.config().depth, s.config().expansions_per_move),
             _ => unreachable!(),
         };
         assert_eq!(config("lrta:depth=4"), (4, DEPTH_EXPANSION_CAP));
@@ -491,13 +679,13 @@ mod tests {
             .with_budget(16);
         assert_eq!(swept.budget(), Some(16));
         assert!(
-            matches!(swept.kind, Kind::Search { ref config, .. } if config.expansions_per_move == 300)
+            matches!(swept, PolicySpec::Search(ref s) if s.config().expansions_per_move == 300)
         );
     }
 
     #[test]
     fn alg3_finds_the_corridor_of_any_right_leg() {
-        let long = crate::corridor::Corridor::default();
+        let long = crate::scenario::corridor::Corridor::default();
         assert_eq!(corridor_of(&long.world()), Some(long));
         let short = crate::search::scenarios::corridor(460.0).unwrap();
         assert_eq!(corridor_of(&short.world).map(|c| c.right_leg), Some(610.0));

@@ -17,11 +17,13 @@
 //! are kept out of the record files: they go to `timings.csv` (and into the
 //! summary and the planning-time plot), which are not compared byte for byte.
 
+pub mod grid;
+
 use crate::model::Side;
+use crate::output::render::{LineChart, Series, line_chart_svg};
+use crate::policy::spec::PolicySpec;
 use crate::policy::{PlanningSummary, Policy};
-use crate::registry::PolicySpec;
-use crate::render::{LineChart, Series, line_chart_svg};
-use crate::scenario_file::Scenario;
+use crate::scenario::file::Scenario;
 use crate::search::{HeuristicParams, PairBound};
 use crate::sim::{Instance, Observer, Perturbation, RunSummary, SimConfig, SimError, run};
 use rayon::prelude::*;
@@ -120,7 +122,7 @@ pub fn run_pair(
 /// are to the goals). `ladder validate` reports the same for a saved trace.
 ///
 /// ```
-/// use ladder::harness::bounds;
+/// use ladder::bench::bounds;
 /// let fig8 = ladder::search::scenarios::fig8();
 /// let (straight, pair) = bounds(&fig8, &ladder::sim::SimConfig::default());
 /// assert_eq!(straight, Some(400.0));
@@ -237,7 +239,7 @@ pub struct Shard {
 impl std::str::FromStr for Shard {
     type Err = String;
     /// ```
-    /// use ladder::harness::Shard;
+    /// use ladder::bench::Shard;
     /// assert_eq!("2/3".parse::<Shard>(), Ok(Shard { index: 2, count: 3 }));
     /// assert!("0/3".parse::<Shard>().is_err() && "4/3".parse::<Shard>().is_err());
     /// ```
@@ -847,7 +849,7 @@ impl Results {
     /// is required of the parts' manifests.
     ///
     /// ```
-    /// use ladder::harness::{Manifest, Results};
+    /// use ladder::bench::{Manifest, Results};
     /// let empty = |sweep: &str| Results {
     ///     manifest: Manifest { sweep: sweep.into(), runs: 0, shard: "1/1".into() },
     ///     records: vec![], timings: vec![],
@@ -888,11 +890,11 @@ impl Results {
 /// Per budget: the ratios of reached runs and the planning times per move.
 type RatiosAndTimes = (Vec<f64>, Vec<f64>);
 
+/// A record's policy without its budget parameter (the series name of the
+/// plots): parsed and shown without the budget where it is one of ours,
+/// as recorded otherwise (the OMPL peer's records name their planners).
 fn strip_budget(spec: &str) -> String {
-    spec.split(':')
-        .filter(|p| !p.starts_with("budget=") && !p.starts_with("depth="))
-        .collect::<Vec<_>>()
-        .join(":")
+    PolicySpec::parse(spec).map_or_else(|_| spec.to_string(), |p| p.without_budget().to_string())
 }
 
 /// A built-in suite: scenario names, policy pairs, budgets, seeds, noise.
@@ -979,10 +981,10 @@ pub const SUITES: &[Suite] = &[
 /// Parses a policy pair `A[+B]` (B defaults to A).
 ///
 /// ```
-/// let [a, b] = ladder::harness::parse_pair("alg1+rtaa:budget=8").unwrap();
+/// let [a, b] = ladder::bench::parse_pair("alg1+rtaa:budget=8").unwrap();
 /// assert_eq!((a.to_string(), b.to_string()), ("alg1".into(), "rtaa:budget=8".into()));
 /// ```
-pub fn parse_pair(s: &str) -> Result<[PolicySpec; 2], crate::registry::RegistryError> {
+pub fn parse_pair(s: &str) -> Result<[PolicySpec; 2], crate::policy::spec::RegistryError> {
     match s.split_once('+') {
         Some((a, b)) => Ok([PolicySpec::parse(a)?, PolicySpec::parse(b)?]),
         None => {

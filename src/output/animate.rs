@@ -90,7 +90,7 @@ if (location.hash === '#final') { frame = D.steps.length - 1; show(frame); } els
 /// let inst = ladder::scenario::Fig2::paper(30.0, 200.0, 1.0).instance().unwrap();
 /// let (_, trace) = simulate(&inst, &SimConfig::default(),
 ///     [&mut Alg1::new(Default::default(), 1.0), &mut Alg1::new(Default::default(), 1.0)]).unwrap();
-/// let html = ladder::animate::motion_html("Fig. 3", &inst, &trace);
+/// let html = ladder::output::animate::motion_html("Fig. 3", &inst, &trace);
 /// assert!(html.starts_with("<!DOCTYPE html>"));
 /// assert!(!html.contains("<script src") && !html.contains("https://"));
 /// ```

@@ -37,7 +37,7 @@ impl Tolerance {
     /// Whether `measured` is within the tolerance of `paper`.
     ///
     /// ```
-    /// use ladder::experiments::Tolerance;
+    /// use ladder::paper::sec3::Tolerance;
     /// assert!(Tolerance::Relative(0.02).accepts(205.0, 207.0));
     /// assert!(!Tolerance::Absolute(0.08).accepts(1.26, 1.40));
     /// ```
@@ -70,7 +70,7 @@ impl std::fmt::Display for Tolerance {
 /// Its `Display` is what the `bar` column of `ladder reproduce` prints.
 ///
 /// ```
-/// use ladder::experiments::{Bar, Tolerance};
+/// use ladder::paper::sec3::{Bar, Tolerance};
 /// let t = Bar::Paper(Tolerance::Absolute(0.15));
 /// assert!(t.accepts(Some(0.75), 0.88) && !t.accepts(None, 0.75));
 /// assert_eq!(t.to_string(), "±0.15");
@@ -124,7 +124,7 @@ impl Bar {
 /// with at most four.
 ///
 /// ```
-/// use ladder::experiments::short_number;
+/// use ladder::paper::sec3::short_number;
 /// assert_eq!(short_number(500.0), "500");
 /// assert_eq!(short_number(1.015193), "1.0152");
 /// assert_eq!(short_number(0.25), "0.25");
@@ -194,7 +194,7 @@ impl Claim {
     /// hold and has no spread.
     ///
     /// ```
-    /// use ladder::experiments::{Bar, Claim};
+    /// use ladder::paper::sec3::{Bar, Claim};
     /// let c = Claim::new("x", "largest ladder", None, 520.0, Bar::AtLeast(500.0));
     /// assert!(c.holds && c.as_expected());
     /// ```
@@ -214,7 +214,7 @@ impl Claim {
     /// A claim against a paper value; `holds` is computed from the tolerance.
     ///
     /// ```
-    /// use ladder::experiments::{Claim, Tolerance};
+    /// use ladder::paper::sec3::{Claim, Tolerance};
     /// let c = Claim::against_paper("x", "a value", 205.0, 207.0, Tolerance::Relative(0.02));
     /// assert!(c.holds);
     /// ```
@@ -243,7 +243,7 @@ impl Claim {
     /// The claim marked as a known deviation with a one-line reason.
     ///
     /// ```
-    /// use ladder::experiments::{Claim, Tolerance};
+    /// use ladder::paper::sec3::{Claim, Tolerance};
     /// let c = Claim::against_paper("gain", "a gain", 0.25, 0.03, Tolerance::Absolute(0.15))
     ///     .known_deviation("the paths barely matter in our dynamics");
     /// assert!(!c.holds && c.as_expected());
@@ -276,7 +276,7 @@ impl Claim {
 /// The mean of `values` and their `[min, max]`; NaN and `[NaN, NaN]` when empty.
 ///
 /// ```
-/// use ladder::experiments::mean_and_spread;
+/// use ladder::paper::sec3::mean_and_spread;
 /// assert_eq!(mean_and_spread(&[0.5, 1.0, 0.75]), (0.75, [0.5, 1.0]));
 /// ```
 pub fn mean_and_spread(values: &[f64]) -> (f64, [f64; 2]) {
@@ -292,7 +292,7 @@ pub fn mean_and_spread(values: &[f64]) -> (f64, [f64; 2]) {
 /// Runs ALG1 on a Fig. 2 instance (both robots know both speeds).
 ///
 /// ```
-/// use ladder::experiments::run_alg1;
+/// use ladder::paper::sec3::run_alg1;
 /// use ladder::scenario::Fig2;
 /// let s = run_alg1(&Fig2::paper(30.0, 400.0, 3.0), &Default::default()).unwrap();
 /// assert!(s.outcome.finish_time().is_some());
@@ -317,7 +317,7 @@ pub fn alg1_pair(inst: &Fig2, params: &Alg1Params) -> (Alg1, Alg1) {
 /// v_A = k / k*).
 ///
 /// ```
-/// use ladder::experiments::alg2_pair;
+/// use ladder::paper::sec3::alg2_pair;
 /// use ladder::scenario::Fig2;
 /// let (a, b) = alg2_pair(&Fig2::paper(30.0, 200.0, 1.0 / 3.0), &Default::default(), 3.0);
 /// assert_eq!(a.partner_estimate, 3.0);
@@ -356,7 +356,7 @@ pub struct Fig5Row {
 /// The instances of Fig. 5: L in {200, 400}, alpha = 0, 5, ..., 90, k = 1..5, in that nesting order.
 ///
 /// ```
-/// assert_eq!(ladder::experiments::fig5_instances().len(), 2 * 19 * 5);
+/// assert_eq!(ladder::paper::sec3::fig5_instances().len(), 2 * 19 * 5);
 /// ```
 pub fn fig5_instances() -> Vec<Fig2> {
     let mut v = Vec::new();
@@ -462,7 +462,7 @@ fn curves(rows: &[Fig5Row]) -> Vec<Vec<&Fig5Row>> {
 /// with alpha = 0, 5, 10, 15 and L = 400 with alpha = 0.
 ///
 /// ```
-/// use ladder::experiments::{fig5_sweep, trend_curves};
+/// use ladder::paper::sec3::{fig5_sweep, trend_curves};
 /// let rows = fig5_sweep(&Default::default()).unwrap();
 /// let c = trend_curves(&rows);
 /// assert_eq!(c.len(), 5);
@@ -479,7 +479,7 @@ pub fn trend_curves(rows: &[Fig5Row]) -> Vec<Vec<&Fig5Row>> {
 /// the finish time never rises from k to k + 1 and falls strictly at least once.
 ///
 /// ```
-/// use ladder::experiments::{falls_as_k_grows, Fig5Row};
+/// use ladder::paper::sec3::{falls_as_k_grows, Fig5Row};
 /// let row = |k: f64, t: u64| Fig5Row { length: 200.0, alpha_deg: 0.0, k, outcome: "reached".into(),
 ///     finish_time: Some(t), max_offset: 0.0, lower_bound: 200.0, ratio: None, bound_exact: false };
 /// assert!(falls_as_k_grows(&[&row(1.0, 226), &row(2.0, 216), &row(3.0, 216)]));

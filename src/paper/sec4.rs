@@ -35,10 +35,10 @@
 //! | `alg3.l490.all` | 0.00 ("the robots always fail when l = 490") | holds |
 //! | `alg3.l480.noin_gain` | 0.25 (noin minus all at 480, per seed) | known deviation ([`NOIN_GAIN_DEVIATION`]) |
 
-use crate::corridor::{Corridor, PathChoice};
-use crate::experiments::{Claim, Tolerance, mean_and_spread};
 use crate::model::Point;
+use crate::paper::sec3::{Claim, Tolerance, mean_and_spread};
 use crate::policy::alg3::{Alg3, Alg3Params, RobotType};
+use crate::scenario::corridor::{Corridor, PathChoice};
 use crate::sim::simulate;
 use crate::sim::{Instance, NoObserver, Outcome, RunSummary, SimConfig, SimError, Trace, run};
 use rand::{RngExt, SeedableRng};
@@ -64,7 +64,7 @@ impl Variant {
     /// The id used in claim ids: `all`, `noin`, `noin.higher`.
     ///
     /// ```
-    /// use ladder::study::Variant;
+    /// use ladder::paper::sec4::Variant;
     /// assert_eq!(Variant::NoInEvenHigher.id(), "noin.higher");
     /// ```
     pub fn id(self) -> &'static str {
@@ -78,7 +78,7 @@ impl Variant {
     /// The robot types a pair is drawn from.
     ///
     /// ```
-    /// use ladder::study::Variant;
+    /// use ladder::paper::sec4::Variant;
     /// assert_eq!(Variant::All.pool().len(), 36);
     /// assert_eq!(Variant::NoIn.pool().len(), 24);
     /// ```
@@ -96,7 +96,7 @@ impl Variant {
     /// The ALG3 constants of the variant.
     ///
     /// ```
-    /// use ladder::study::Variant;
+    /// use ladder::paper::sec4::Variant;
     /// use ladder::policy::Alg3Params;
     /// let base = Alg3Params::default();
     /// assert_eq!(Variant::NoIn.params(&base), base);
@@ -173,7 +173,7 @@ impl Failure {
     /// The cause of a finished run's failure; `None` if it succeeded.
     ///
     /// ```
-    /// use ladder::study::Failure;
+    /// use ladder::paper::sec4::Failure;
     /// use ladder::sim::Outcome;
     /// assert_eq!(Failure::of(&Outcome::StepLimit { t: 5 }), Some(Failure::StepLimit));
     /// assert_eq!(Failure::of(&Outcome::Reached { finish_time: 5 }), None);
@@ -192,7 +192,7 @@ impl Failure {
 /// Draws `n` (front, rear) pairs with replacement from `pool` with ChaCha8 seeded by `seed`.
 ///
 /// ```
-/// use ladder::study::{draw_pairs, Variant};
+/// use ladder::paper::sec4::{draw_pairs, Variant};
 /// let a = draw_pairs(&Variant::All.pool(), 100, 7);
 /// assert_eq!(a.len(), 100);
 /// assert_eq!(a, draw_pairs(&Variant::All.pool(), 100, 7));
@@ -211,7 +211,7 @@ pub fn draw_pairs(pool: &[RobotType], n: usize, seed: u64) -> Vec<(RobotType, Ro
 /// The pairs of a variant: `noin` and `noin.higher` get the same ones.
 ///
 /// ```
-/// use ladder::study::{variant_pairs, StudyParams, Variant};
+/// use ladder::paper::sec4::{variant_pairs, StudyParams, Variant};
 /// let p = StudyParams::default();
 /// assert_eq!(variant_pairs(&p, Variant::NoIn), variant_pairs(&p, Variant::NoInEvenHigher));
 /// ```
@@ -227,8 +227,8 @@ pub fn variant_pairs(params: &StudyParams, v: Variant) -> Vec<(RobotType, RobotT
 /// the config (finish region past the corner, the step limit).
 ///
 /// ```
-/// use ladder::study::corridor_setup;
-/// use ladder::corridor::Corridor;
+/// use ladder::paper::sec4::corridor_setup;
+/// use ladder::scenario::corridor::Corridor;
 /// let (inst, [a, b], cfg) = corridor_setup(&Corridor::default(), &Default::default(),
 ///     "in-high-high-low".parse().unwrap(), "out-low-low-high".parse().unwrap(), 450.0, 6000).unwrap();
 /// assert_eq!(inst.pair.robots[0].max_speed, 2.0);
@@ -264,8 +264,8 @@ pub fn corridor_setup(
 /// Runs one pair through the corner.
 ///
 /// ```
-/// use ladder::study::run_pair;
-/// use ladder::corridor::Corridor;
+/// use ladder::paper::sec4::run_pair;
+/// use ladder::scenario::corridor::Corridor;
 /// let s = run_pair(&Corridor::default(), &Default::default(),
 ///     "out-high-low-high".parse().unwrap(), "out-low-low-nonlinear".parse().unwrap(),
 ///     400.0, 6000).unwrap();
@@ -334,7 +334,7 @@ pub struct SuccessRow {
 /// records come back ordered by variant, length and pair whatever the number of threads.
 ///
 /// ```
-/// use ladder::study::{run_study, success_table, table_markdown, StudyParams, Variant};
+/// use ladder::paper::sec4::{run_study, success_table, table_markdown, StudyParams, Variant};
 /// let p = StudyParams { pairs: 3, lengths: vec![400.0], ..Default::default() };
 /// let recs = run_study(&p, &[Variant::All]).unwrap();
 /// assert_eq!(recs.len(), 3);
@@ -356,7 +356,7 @@ pub fn run_study(params: &StudyParams, variants: &[Variant]) -> Result<Vec<RunRe
 /// [`StudyParams::seed`] and [`StudyParams::lengths`] are not used.
 ///
 /// ```
-/// use ladder::study::{run_cells, StudyParams, Variant};
+/// use ladder::paper::sec4::{run_cells, StudyParams, Variant};
 /// let p = StudyParams { pairs: 2, ..Default::default() };
 /// let recs = run_cells(&p, &[(100, vec![(Variant::All, 400.0)]), (101, vec![(Variant::NoIn, 480.0)])]).unwrap();
 /// assert_eq!(recs.iter().map(|r| (r.seed, r.variant)).collect::<Vec<_>>(),
@@ -487,7 +487,7 @@ pub struct CornerFigure {
 /// (what `ladder run --scenario corridor` runs and draws).
 ///
 /// ```
-/// use ladder::study::{corner_run, StudyParams};
+/// use ladder::paper::sec4::{corner_run, StudyParams};
 /// let r = corner_run(&StudyParams::default(), "middle-low-low-high".parse().unwrap(),
 ///     "middle-low-low-high".parse().unwrap(), 420.0).unwrap();
 /// assert!(r.summary.outcome.finish_time().is_some());
@@ -525,7 +525,7 @@ pub fn corner_run(
 /// reaction (paper Sec. 4; the paper does not give l).
 ///
 /// ```
-/// let f = ladder::study::fig7(&Default::default(), 420.0).unwrap();
+/// let f = ladder::paper::sec4::fig7(&Default::default(), 420.0).unwrap();
 /// assert_eq!(f.name, "fig7_corner");
 /// ```
 pub fn fig7(params: &StudyParams, ladder: f64) -> Result<CornerFigure, SimError> {
@@ -579,7 +579,7 @@ fn rate(rows: &[SuccessRow], seed: u64, v: Variant, l: f64) -> f64 {
 /// spread (NaN where a row is missing, so the claim does not hold).
 ///
 /// ```
-/// use ladder::study::section4_claims;
+/// use ladder::paper::sec4::section4_claims;
 /// let claims = section4_claims(&[], &[100, 101]);
 /// assert_eq!(claims.len(), 6);
 /// assert!(claims.iter().all(|c| !c.holds));
@@ -648,7 +648,7 @@ pub fn section4_claims(rows: &[SuccessRow], seeds: &[u64]) -> Vec<Claim> {
 /// Fig. 7 pair at l = 460 (the paper gives no l).
 ///
 /// ```no_run
-/// let s = ladder::study::section4(&Default::default()).unwrap();
+/// let s = ladder::paper::sec4::section4(&Default::default()).unwrap();
 /// assert_eq!(s.table.len(), 30);
 /// assert_eq!(s.records.len(), 3000 + 9 * 500);
 /// ```

@@ -145,8 +145,8 @@ fn pose(frame: &Frame, pair: &Pair, s: &PairState, opacity: f64, dashed: bool) -
 /// the paths of the robot centres, obstacles, intended paths, the goal).
 ///
 /// ```
-/// use ladder::experiments::alg1_pair;
-/// use ladder::render::{motion_svg, MotionFigure};
+/// use ladder::paper::sec3::alg1_pair;
+/// use ladder::output::render::{motion_svg, MotionFigure};
 /// use ladder::scenario::Fig2;
 /// use ladder::sim::{simulate, SimConfig};
 /// let f = Fig2::paper(30.0, 200.0, 1.0);
@@ -308,7 +308,7 @@ fn nice_ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
 /// Draws a line chart as an SVG document.
 ///
 /// ```
-/// use ladder::render::{line_chart_svg, LineChart, Series};
+/// use ladder::output::render::{line_chart_svg, LineChart, Series};
 /// let c = LineChart { title: "Fig. 5".into(), x_label: "alpha".into(), y_label: "time".into(),
 ///     series: vec![Series { name: "k = 1".into(), points: vec![(0.0, 226.0), (90.0, 201.0)] }] };
 /// let svg = line_chart_svg(&c);

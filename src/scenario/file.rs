@@ -214,7 +214,7 @@ fn default_robots() -> PerRobot<RobotSpec> {
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RunDefaults {
-    /// Robot A's policy, `NAME[:PARAMS]` (see [`crate::registry`]).
+    /// Robot A's policy, `NAME[:PARAMS]` (see [`crate::policy::spec`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub policy: Option<String>,
     /// Robot B's policy (default: the same as A's).
@@ -285,7 +285,7 @@ fn line_of(text: &str, offset: usize) -> usize {
 /// Parses the text of a scenario file: TOML, or JSON if `file` ends in `.json`.
 ///
 /// ```
-/// use ladder::scenario_file::parse_spec;
+/// use ladder::scenario::file::parse_spec;
 /// use std::path::Path;
 /// let err = parse_spec("ladder = 100\nstart = 3\n", Path::new("s.toml")).unwrap_err();
 /// assert!(err.to_string().starts_with("s.toml:2: "), "{err}");
@@ -320,7 +320,7 @@ fn strip_position(m: &str) -> String {
 /// Loads the `.map` file and turns blocked cells into rectangles.
 ///
 /// ```
-/// use ladder::scenario_file::grid_rectangles;
+/// use ladder::scenario::file::grid_rectangles;
 /// let g = heuristics::OccupancyGrid::from_rows(&["##.", "##.", "..#"]).unwrap();
 /// // The 2x2 block merges into one rectangle; the lone cell is another.
 /// assert_eq!(grid_rectangles(&g).len(), 2);
@@ -441,7 +441,7 @@ impl ScenarioSpec {
                     format!("cannot read {}: {source}", path.display()),
                 )
             })?;
-            let grid = crate::movingai::parse_map(&text, &path)
+            let grid = crate::scenario::movingai::parse_map(&text, &path)
                 .map_err(|e| field("workspace.map.file", e.to_string()))?;
             let (c, h) = (map.cell, grid.height());
             for (x0, x1, y0, y1) in grid_rectangles(&grid) {
@@ -609,7 +609,7 @@ fn circle_polygon(centre: Point, radius: f64, n: usize) -> Option<Obstacle> {
 /// messages and to resolve the map path.
 ///
 /// ```
-/// use ladder::scenario_file::parse_scenario;
+/// use ladder::scenario::file::parse_scenario;
 /// use std::path::Path;
 /// let text = "ladder = 100\nstart = { a = [0, 0], b = [100, 0] }\ngoal = { a = [0, 50], b = [100, 50] }\n";
 /// let s = parse_scenario(text, Path::new("free.toml")).unwrap();
@@ -633,24 +633,27 @@ pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
 
 /// The shipped scenarios, embedded in the binary: (name, file text).
 pub const BUILTIN: &[(&str, &str)] = &[
-    ("fig3-L200", include_str!("../scenarios/fig3-L200.toml")),
-    ("fig3-L400", include_str!("../scenarios/fig3-L400.toml")),
-    ("fig4-L200", include_str!("../scenarios/fig4-L200.toml")),
-    ("fig4-L400", include_str!("../scenarios/fig4-L400.toml")),
-    ("fig6", include_str!("../scenarios/fig6.toml")),
-    ("fig8", include_str!("../scenarios/fig8.toml")),
-    ("fig8-rotate", include_str!("../scenarios/fig8-rotate.toml")),
+    ("fig3-L200", include_str!("../../scenarios/fig3-L200.toml")),
+    ("fig3-L400", include_str!("../../scenarios/fig3-L400.toml")),
+    ("fig4-L200", include_str!("../../scenarios/fig4-L200.toml")),
+    ("fig4-L400", include_str!("../../scenarios/fig4-L400.toml")),
+    ("fig6", include_str!("../../scenarios/fig6.toml")),
+    ("fig8", include_str!("../../scenarios/fig8.toml")),
+    (
+        "fig8-rotate",
+        include_str!("../../scenarios/fig8-rotate.toml"),
+    ),
     (
         "corridor-460",
-        include_str!("../scenarios/corridor-460.toml"),
+        include_str!("../../scenarios/corridor-460.toml"),
     ),
     (
         "den312d-room",
-        include_str!("../scenarios/den312d-room.toml"),
+        include_str!("../../scenarios/den312d-room.toml"),
     ),
     (
         "den312d-passage",
-        include_str!("../scenarios/den312d-passage.toml"),
+        include_str!("../../scenarios/den312d-passage.toml"),
     ),
 ];
 
@@ -659,7 +662,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
 /// its map from here, so `ladder run den312d-room` needs no file on disk.
 pub const BUILTIN_MAPS: &[(&str, &str)] = &[(
     "data/movingai/maps/den312d.map",
-    include_str!("../data/movingai/maps/den312d.map"),
+    include_str!("../../data/movingai/maps/den312d.map"),
 )];
 
 /// The directory of the shipped scenario files (map paths are relative to it).
@@ -701,7 +704,7 @@ fn builtin_map(path: &Path) -> std::io::Result<String> {
 /// Loads a built-in scenario by name.
 ///
 /// ```
-/// let s = ladder::scenario_file::builtin("fig8").unwrap().unwrap();
+/// let s = ladder::scenario::file::builtin("fig8").unwrap().unwrap();
 /// assert_eq!(s.instance, ladder::search::scenarios::fig8());
 /// ```
 pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
@@ -715,7 +718,7 @@ pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
 /// just past the corner. `corridor-460.toml` is the same for 460.
 ///
 /// ```
-/// let s = ladder::scenario_file::corridor(430.0).unwrap();
+/// let s = ladder::scenario::file::corridor(430.0).unwrap();
 /// assert_eq!(s.name, "corridor-430");
 /// ```
 pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {

@@ -15,16 +15,16 @@
 //! All planners run with expansion budgets, so every outcome is
 //! deterministic; the planning *times* are measured and vary from run to run.
 
-use super::bound::{BoundParams, PairLowerBound};
-use super::ctg::{CtgField, CtgParams};
-use super::heuristic::PairBound;
-use super::policy::{OfflineParams, PlannerKind, SearchConfig, SearchPolicy, central_pair};
-use super::scenarios;
-use super::stall::{StallParams, stalled_share};
-use crate::experiments::{Bar, Claim, alg1_pair, fig5_instances};
 use crate::model::Side;
+use crate::paper::sec3::{Bar, Claim, alg1_pair, fig5_instances};
 use crate::policy::{Alg1, Alg1Params, PlanningStats, PlanningSummary, Policy};
 use crate::scenario::Fig2;
+use crate::search::bound::{BoundParams, PairLowerBound};
+use crate::search::ctg::{CtgField, CtgParams};
+use crate::search::heuristic::PairBound;
+use crate::search::policy::{OfflineParams, PlannerKind, SearchConfig, SearchPolicy, central_pair};
+use crate::search::scenarios;
+use crate::search::stall::{StallParams, stalled_share};
 use crate::sim::{Instance, RunSummary, SimConfig, SimError, Trace, simulate};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -240,7 +240,7 @@ fn merged(a: Option<&PlanningStats>, b: Option<&PlanningStats>) -> Option<Planni
 }
 
 /// How the corridor of the search comparison ([`scenarios::corridor`])
-/// differs from the Sec. 4 study's ([`crate::study`]), in the words the claim
+/// differs from the Sec. 4 study's ([`crate::paper::sec4`]), in the words the claim
 /// and the documents use.
 pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 1 (ALG3: 2 or 1), each knowing its partner's speed (ALG3: nothing of it), start and goal on the middle path (ALG3: each on its own path), a right leg of l + 150 (ALG3: 900), success = both at their goals (ALG3: both past the corner)";
 
@@ -405,7 +405,7 @@ pub fn map_cases() -> Vec<Case> {
     ["den312d-room", "den312d-passage"]
         .iter()
         .map(|name| {
-            let s = crate::scenario_file::builtin(name)
+            let s = crate::scenario::file::builtin(name)
                 .expect("a shipped scenario")
                 .expect("the shipped scenarios load (tests/self_contained.rs)");
             Case::new(*name, s.instance, s.run.step_limit.unwrap_or(3_000))
@@ -490,8 +490,8 @@ pub fn obstacle_drivers(case: &Case) -> Vec<Driver> {
 /// robots believe the true partner speeds, as [`default_search`] does.
 ///
 /// ```no_run
-/// use ladder::experiments::fig5_instances;
-/// use ladder::search::compare::fig5_pairs_on;
+/// use ladder::paper::sec3::fig5_instances;
+/// use ladder::paper::sec5::fig5_pairs_on;
 /// use ladder::search::SearchConfig;
 /// let rows = fig5_pairs_on(&fig5_instances(), &SearchConfig::default()).unwrap();
 /// assert_eq!(rows.len(), 190);
@@ -534,7 +534,7 @@ fn fig5_pairs() -> Result<Vec<Fig5Pair>, SimError> {
 /// the Fig. 5 grid), in that nesting order.
 ///
 /// ```
-/// let g = ladder::search::compare::calibration_grid();
+/// let g = ladder::paper::sec5::calibration_grid();
 /// assert_eq!(g.len(), 2 * 18 * 5);
 /// assert!(g.iter().all(|f| f.alpha_deg % 5.0 == 2.5 && f.length != 200.0 && f.length != 400.0));
 /// ```
@@ -555,7 +555,7 @@ pub fn calibration_grid() -> Vec<Fig2> {
 /// the search's finish time over the lower bound (infinite if a run fails).
 ///
 /// ```
-/// use ladder::search::compare::{Fig5Pair, GridScore};
+/// use ladder::paper::sec5::{Fig5Pair, GridScore};
 /// let row = |alg1, search| Fig5Pair { length: 200.0, alpha_deg: 0.0, k: 1.0, alg1: Some(alg1),
 ///     search: Some(search), lower_bound: 200.0, bound_exact: false };
 /// let s = GridScore::of(&[row(210, 205), row(210, 220)]);
@@ -593,7 +593,7 @@ impl GridScore {
 /// and the mean number of steps ALG1 and the default search finish above it.
 ///
 /// ```
-/// use ladder::search::compare::{Fig5Pair, steps_above_exact};
+/// use ladder::paper::sec5::{Fig5Pair, steps_above_exact};
 /// let row = Fig5Pair { length: 200.0, alpha_deg: 90.0, k: 1.0, alg1: Some(201), search: Some(200),
 ///     lower_bound: 200.0, bound_exact: true };
 /// assert_eq!(steps_above_exact(&[row]), (1, 1.0, 0.0));
@@ -751,7 +751,7 @@ pub fn compare() -> Result<Comparison, SimError> {
         "search.fig8.lrta_depths",
         &format!(
             "distinct mean expansions per move of LRTA* at depths 4, 16 and 64 on fig8 (a depth-limited lookahead, capped at {} expansions: {})",
-            super::DEPTH_EXPANSION_CAP,
+            crate::search::DEPTH_EXPANSION_CAP,
             lrta.iter()
                 .map(|(d, e)| format!("depth {d}: {e:.1}"))
                 .collect::<Vec<_>>()

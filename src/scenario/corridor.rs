@@ -20,7 +20,7 @@
 //! Kochanek-Bartels spline ([`crate::policy::spline`]).
 //!
 //! ```
-//! use ladder::corridor::{Corridor, PathChoice};
+//! use ladder::scenario::corridor::{Corridor, PathChoice};
 //! let c = Corridor::default();
 //! let w = c.world();
 //! assert_eq!(w.obstacles.len(), 5);
@@ -105,7 +105,7 @@ impl std::str::FromStr for PathChoice {
     /// Parses `in`, `middle` or `out`.
     ///
     /// ```
-    /// use ladder::corridor::PathChoice;
+    /// use ladder::scenario::corridor::PathChoice;
     /// assert_eq!("middle".parse::<PathChoice>(), Ok(PathChoice::Middle));
     /// assert!("inner".parse::<PathChoice>().unwrap_err().contains("in, middle or out"));
     /// ```
@@ -155,7 +155,7 @@ impl Corridor {
     /// Checks that every length is finite and positive and the start fits.
     ///
     /// ```
-    /// use ladder::corridor::Corridor;
+    /// use ladder::scenario::corridor::Corridor;
     /// assert!(Corridor::default().validate().is_ok());
     /// assert!(Corridor { width: -1.0, ..Default::default() }.validate().is_err());
     /// ```
@@ -173,7 +173,7 @@ impl Corridor {
     /// The inner corner `(w, 0)`.
     ///
     /// ```
-    /// use ladder::corridor::Corridor;
+    /// use ladder::scenario::corridor::Corridor;
     /// assert_eq!(Corridor::default().inner_corner().x, 200.0);
     /// ```
     pub fn inner_corner(&self) -> Point {
@@ -185,7 +185,7 @@ impl Corridor {
     /// bottom cap and the right cap.
     ///
     /// ```
-    /// use ladder::corridor::{Corridor, INNER_BLOCK};
+    /// use ladder::scenario::corridor::{Corridor, INNER_BLOCK};
     /// use ladder::model::Point;
     /// let w = Corridor::default().world();
     /// let p = w.nearest_to_disk(Point::new(150.0, -50.0), 10.0, 100.0).unwrap();
@@ -211,7 +211,7 @@ impl Corridor {
     /// `x >= w + clearance`.
     ///
     /// ```
-    /// use ladder::corridor::Corridor;
+    /// use ladder::scenario::corridor::Corridor;
     /// use ladder::model::Point;
     /// let r = Corridor::default().past_corner();
     /// assert!(r.contains_point(Point::new(300.0, 100.0)));
@@ -234,7 +234,7 @@ impl Corridor {
     /// The last point is the end of the guide.
     ///
     /// ```
-    /// use ladder::corridor::{Corridor, PathChoice};
+    /// use ladder::scenario::corridor::{Corridor, PathChoice};
     /// let pts = Corridor::default().control_points(PathChoice::In, &Default::default());
     /// assert_eq!(pts[0].x, 160.0); // 40 from the inner wall x = 200
     /// assert_eq!(pts.last().unwrap().y, 40.0); // 40 from the inner wall y = 0
@@ -273,7 +273,7 @@ impl Corridor {
     /// end, on the paths' right straights, the rear `l` behind the front.
     ///
     /// ```
-    /// use ladder::corridor::{Corridor, PathChoice};
+    /// use ladder::scenario::corridor::{Corridor, PathChoice};
     /// let (s, g) = Corridor::default().start_goal(PathChoice::In, PathChoice::Out,
     ///     &Default::default(), 450.0);
     /// assert!((s.distance() - 450.0).abs() < 1e-9 && (g.distance() - 450.0).abs() < 1e-9);
@@ -299,7 +299,7 @@ impl Corridor {
     /// The instance: robot A in front on `front`, robot B behind on `rear`.
     ///
     /// ```
-    /// use ladder::corridor::{Corridor, PathChoice};
+    /// use ladder::scenario::corridor::{Corridor, PathChoice};
     /// use ladder::model::Robot;
     /// let i = Corridor::default().instance(
     ///     (Robot::with_speed(2.0).unwrap(), PathChoice::Out),
