@@ -21,7 +21,8 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use ladder::model::{PairState, Side};
 use ladder::policy::Policy;
-use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+use ladder::scenario::file;
+use ladder::search::{SearchConfig, SearchPolicy};
 use ladder::sim::{SimConfig, simulate};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -30,7 +31,7 @@ use std::time::{Duration, Instant};
 const FASTEST_OF: usize = 5;
 
 fn per_move(c: &mut Criterion) {
-    let inst = scenarios::fig8();
+    let inst = file::named("fig8").unwrap().instance;
     let config = SimConfig {
         step_limit: 3_000,
         ..SimConfig::default()
@@ -100,7 +101,7 @@ fn per_move(c: &mut Criterion) {
 }
 
 fn whole_run(c: &mut Criterion) {
-    let inst = scenarios::fig8();
+    let inst = file::named("fig8").unwrap().instance;
     let config = SimConfig {
         step_limit: 3_000,
         ..SimConfig::default()

@@ -20,10 +20,15 @@ use std::time::Instant;
 
 fn scenes() -> Vec<(String, Instance)> {
     let mut v = vec![
-        ("fig8".to_string(), ladder::search::scenarios::fig8()),
+        (
+            "fig8".to_string(),
+            ladder::scenario::file::named("fig8").unwrap().instance,
+        ),
         (
             "fig8-rotate".to_string(),
-            ladder::search::scenarios::fig8_rotate(),
+            ladder::scenario::file::named("fig8-rotate")
+                .unwrap()
+                .instance,
         ),
     ];
     for name in ["den312d-room", "den312d-passage"] {
@@ -34,7 +39,9 @@ fn scenes() -> Vec<(String, Instance)> {
     }
     for i in 0..=13 {
         let l = 400.0 + 10.0 * f64::from(i);
-        let inst = ladder::search::scenarios::corridor(l).expect("the corridor builds");
+        let inst = ladder::scenario::file::corridor(l)
+            .expect("the corridor builds")
+            .instance;
         v.push((format!("corridor-{l}"), inst));
     }
     v

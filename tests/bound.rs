@@ -5,10 +5,9 @@ use ladder::model::{Pair, PairState, Point, Robot, Side};
 use ladder::paper::sec3::alg1_pair;
 use ladder::policy::Alg1Params;
 use ladder::scenario::Fig2;
+use ladder::scenario::file;
 use ladder::search::bound::{BoundParams, PairLowerBound};
-use ladder::search::{
-    LadderModel, ModelParams, OpenLoop, PairBound, SearchConfig, SearchPolicy, scenarios,
-};
+use ladder::search::{LadderModel, ModelParams, OpenLoop, PairBound, SearchConfig, SearchPolicy};
 use ladder::sim::{Instance, Outcome, SimConfig, Trace, simulate};
 use ladder::world::{Bounds, Obstacle, World};
 use planners::{AStar, Expansions, Status};
@@ -42,7 +41,7 @@ fn fig8_detour() -> f64 {
 
 #[test]
 fn fig8_ties_the_robots_to_one_side_of_the_square() {
-    let inst = scenarios::fig8();
+    let inst = file::named("fig8").unwrap().instance;
     let exact = fig8_detour();
     assert!((exact - 472.870).abs() < 1e-3, "{exact}");
     // With exact goals the bound is the detour, less the loss of the
@@ -81,7 +80,7 @@ fn fig8_ties_the_robots_to_one_side_of_the_square() {
 fn with_a_faster_partner_the_tie_lets_the_fast_robot_detour() {
     // Speeds 1 and 2: both below costs max(400.67 / 1, 472.87 / 2), both
     // above max(472.87 / 1, 400.67 / 2); the tie takes the smaller, 400.67.
-    let mut inst = scenarios::fig8();
+    let mut inst = file::named("fig8").unwrap().instance;
     inst.pair.robots[1].max_speed = 2.0;
     let p = PairLowerBound::new(&inst, 0.0, &BoundParams::default()).parts(&inst.start);
     let alone = 2.0 * (150f64.powi(2) - 100.0).sqrt() + 100.0 + 20.0 * (10f64 / 150.0).asin();
@@ -95,7 +94,7 @@ fn with_a_faster_partner_the_tie_lets_the_fast_robot_detour() {
 
 #[test]
 fn fig8_rotate_bound_and_the_rotation_part() {
-    let inst = scenarios::fig8_rotate();
+    let inst = file::named("fig8-rotate").unwrap().instance;
     let b = PairLowerBound::new(&inst, 0.1, &BoundParams::default());
     let p = b.parts(&inst.start);
     // A quarter turn of a 100 ladder, lever arm 80 less the in-step dip
@@ -172,7 +171,7 @@ fn the_turning_part_adds_the_sweep_to_the_midpoint_path() {
     );
     // In the corridor the midpoint goes round the corner while the ladder
     // turns a quarter: that is the bound, well above each robot's path.
-    let inst = scenarios::corridor(500.0).unwrap();
+    let inst = file::corridor(500.0).unwrap().instance;
     let c = PairLowerBound::new(&inst, 0.1, &BoundParams::default()).parts(&inst.start);
     assert!((c.max() - c.midpoint_turning).abs() < 1e-9, "{c:?}");
     assert!(c.max() > c.robot_a.max(c.robot_b) + 50.0, "{c:?}");
@@ -286,7 +285,7 @@ fn the_cached_bound_is_admissible_and_close_to_the_exact_one() {
         let with_cache = PairLowerBound::new(&inst, 0.1, &cached);
         assert_below_trace(&with_cache, &trace, finish);
     }
-    let inst = scenarios::fig8();
+    let inst = file::named("fig8").unwrap().instance;
     let exact = PairLowerBound::new(&inst, 0.1, &BoundParams::default());
     let with_cache = PairLowerBound::new(&inst, 0.1, &cached);
     let mut n = 0;
@@ -313,7 +312,7 @@ fn the_cached_bound_is_admissible_and_close_to_the_exact_one() {
 #[test]
 fn the_bound_is_below_the_rest_of_the_default_search_run() {
     {
-        let inst = scenarios::fig8_rotate();
+        let inst = file::named("fig8-rotate").unwrap().instance;
         let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
         let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
         let config = SimConfig {
@@ -354,7 +353,7 @@ fn turned(inst: &Instance, quarters: u32) -> Instance {
 /// spread over the room, in fig8 and in a scene with two islands.
 #[test]
 fn the_bound_does_not_depend_on_the_direction_of_the_rays() {
-    let mut two = scenarios::fig8();
+    let mut two = file::named("fig8").unwrap().instance;
     two.world.obstacles[0] =
         Obstacle::rectangle(Point::new(250.0, 250.0), Point::new(330.0, 330.0)).unwrap();
     two.world
@@ -362,7 +361,11 @@ fn the_bound_does_not_depend_on_the_direction_of_the_rays() {
         .push(Obstacle::rectangle(Point::new(270.0, 60.0), Point::new(340.0, 140.0)).unwrap());
     two.start = PairState::new(Point::new(100.0, 250.0), Point::new(180.0, 190.0));
     two.goal = PairState::new(Point::new(500.0, 120.0), Point::new(440.0, 200.0));
-    for inst in [scenarios::fig8(), scenarios::fig8_rotate(), two] {
+    for inst in [
+        file::named("fig8").unwrap().instance,
+        file::named("fig8-rotate").unwrap().instance,
+        two,
+    ] {
         inst.validate().unwrap();
         let bounds: Vec<PairLowerBound> = (0..4)
             .map(|q| PairLowerBound::new(&turned(&inst, q), 0.1, &BoundParams::default()))

@@ -3,9 +3,9 @@
 
 use ladder::model::{Pair, PairState, Point, Vector};
 use ladder::scenario::corridor::Corridor;
+use ladder::scenario::file;
 use ladder::search::clearance::{ClearanceGrid, ClearanceParams, Geometry, StepCertificate};
 use ladder::search::ctg::{CtgField, CtgParams};
-use ladder::search::scenarios;
 use ladder::world::{Bounds, Obstacle, World};
 use proptest::prelude::*;
 use std::sync::Arc;
@@ -73,7 +73,7 @@ fn the_time_is_that_of_the_slower_robot_and_turning_costs_time() {
 
 #[test]
 fn the_field_decreases_along_its_own_lattice_path_to_the_goal() {
-    let inst = scenarios::fig8();
+    let inst = file::named("fig8").unwrap().instance;
     let f = CtgField::new(
         &inst.pair,
         &inst.world,
@@ -179,7 +179,7 @@ fn the_corridor_connects_at_530_and_not_at_545() {
 
 #[test]
 fn two_robots_with_the_same_inputs_share_one_build() {
-    let inst = scenarios::fig8_rotate();
+    let inst = file::named("fig8-rotate").unwrap().instance;
     let p = CtgParams::default();
     let a = CtgField::shared(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &p);
     let b = CtgField::shared(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &p);
@@ -379,7 +379,8 @@ fn a_certified_step_passes_the_simulators_check_and_most_free_steps_are_certifie
 }
 
 mod search_with_the_field {
-    use ladder::search::{HeuristicKind, SearchConfig, SearchPolicy, scenarios};
+    use ladder::scenario::file;
+    use ladder::search::{HeuristicKind, SearchConfig, SearchPolicy};
     use ladder::sim::{SimConfig, simulate};
 
     fn run(
@@ -401,7 +402,7 @@ mod search_with_the_field {
     fn the_default_search_uses_the_field_and_is_near_optimal_on_fig8() {
         let config = SearchConfig::default();
         assert_eq!(config.heuristic.kind, HeuristicKind::Auto);
-        let inst = scenarios::fig8();
+        let inst = file::named("fig8").unwrap().instance;
         let (sum, _) = run(&config, &inst, 3000);
         // The rigid translation round the square takes about 476.
         let t = sum.outcome.finish_time().expect("reached");
@@ -410,7 +411,7 @@ mod search_with_the_field {
 
     #[test]
     fn the_fast_accept_changes_no_plan() {
-        let inst = scenarios::fig8_rotate();
+        let inst = file::named("fig8-rotate").unwrap().instance;
         let fast = SearchConfig::default();
         let mut slow = SearchConfig::default();
         slow.model.fast_accept = false;

@@ -4,10 +4,11 @@
 use ladder::model::{PairState, Point, Side};
 use ladder::policy::{Alg1, Alg1Params, Policy};
 use ladder::scenario::Fig2;
+use ladder::scenario::file;
 use ladder::search::ctg::{CtgField, CtgParams};
 use ladder::search::partner::{OwnModel, Prediction, partner_observation};
 use ladder::search::{
-    KnownPolicy, LadderModel, ModelParams, PartnerModel, SearchConfig, SearchPolicy, scenarios,
+    KnownPolicy, LadderModel, ModelParams, PartnerModel, SearchConfig, SearchPolicy,
 };
 use ladder::sim::{Instance, RunSummary, SimConfig, Trace, simulate};
 use planners::Domain;
@@ -99,7 +100,7 @@ fn known_alg1_predicts_the_partners_velocity_at_every_step() {
 /// predicted, and offers this robot a move that keeps the ladder's length.
 #[test]
 fn own_model_successors_move_the_partner_as_predicted() {
-    let inst = scenarios::fig8();
+    let inst = file::named("fig8").unwrap().instance;
     let v = ladder::model::Vector::new(0.6, -0.8);
     let m = OwnModel {
         base: base_of(&inst),
@@ -164,7 +165,7 @@ fn stalled_share(inst: &Instance, trace: &Trace) -> f64 {
 /// `Detect` they never switch, and the run is `Plan`'s, step for step.
 #[test]
 fn detect_leaves_the_search_pair_as_plan_does() {
-    let inst = scenarios::fig8();
+    let inst = file::named("fig8").unwrap().instance;
     let detect = PartnerModel::Detect(Default::default());
     let (s1, t1) = run_pair(&inst, [Some(PartnerModel::Plan); 2], 3000);
     let (s2, t2) = run_pair(&inst, [Some(detect); 2], 3000);

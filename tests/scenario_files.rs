@@ -25,11 +25,34 @@ fn every_shipped_scenario_validates_and_is_listed() {
     }
 }
 
+/// The Fig. 8 scenes are the search comparison's only source (since the
+/// library's copies went): their files hold the scene the docs describe.
 #[test]
-fn fig8_files_equal_the_search_scenarios() {
+fn fig8_files_hold_the_documented_scenes() {
+    use ladder::model::{PairState, Point};
     let get = |n: &str| builtin(n).unwrap().unwrap().instance;
-    assert_eq!(get("fig8"), ladder::search::scenarios::fig8());
-    assert_eq!(get("fig8-rotate"), ladder::search::scenarios::fig8_rotate());
+    let p = Point::new;
+    for (name, start) in [
+        ("fig8", PairState::new(p(100.0, 150.0), p(100.0, 250.0))),
+        (
+            "fig8-rotate",
+            PairState::new(p(50.0, 200.0), p(150.0, 200.0)),
+        ),
+    ] {
+        let i = get(name);
+        assert_eq!(i.start, start, "{name}");
+        assert_eq!(
+            i.goal,
+            PairState::new(p(500.0, 150.0), p(500.0, 250.0)),
+            "{name}"
+        );
+        assert_eq!(i.pair, ladder::model::Pair::default(), "{name}");
+        let b = i.world.bounds.expect("a bounded room");
+        assert_eq!((b.min, b.max), (p(0.0, 0.0), p(600.0, 400.0)), "{name}");
+        assert_eq!(i.world.obstacles.len(), 1, "{name}");
+        let square = ladder::world::Obstacle::rectangle(p(250.0, 150.0), p(350.0, 250.0)).unwrap();
+        assert_eq!(i.world.obstacles[0], square, "{name}");
+    }
 }
 
 #[test]
@@ -37,7 +60,7 @@ fn corridor_file_equals_the_corridor_builder() {
     let s = builtin("corridor-460").unwrap().unwrap();
     assert_eq!(
         s.instance,
-        ladder::search::scenarios::corridor(460.0).unwrap()
+        ladder::scenario::file::corridor(460.0).unwrap().instance
     );
     assert_eq!(s.finish_region, None);
     let generated = ladder::scenario::file::resolve("corridor-460").unwrap();
@@ -46,7 +69,7 @@ fn corridor_file_equals_the_corridor_builder() {
     let other = ladder::scenario::file::resolve("corridor-430").unwrap();
     assert_eq!(
         other.instance,
-        ladder::search::scenarios::corridor(430.0).unwrap()
+        ladder::scenario::file::corridor(430.0).unwrap().instance
     );
 }
 
@@ -105,5 +128,8 @@ fn a_json_scenario_equals_its_toml() {
     let json = serde_json::to_string_pretty(&spec).unwrap();
     let from_json =
         ladder::scenario::file::parse_scenario(&json, std::path::Path::new("fig8.json")).unwrap();
-    assert_eq!(from_json.instance, ladder::search::scenarios::fig8());
+    assert_eq!(
+        from_json.instance,
+        ladder::scenario::file::named("fig8").unwrap().instance
+    );
 }

@@ -4,9 +4,9 @@ use ladder::model::{PairState, Point, Side, Vector};
 use ladder::paper::sec3::alg1_pair;
 use ladder::policy::{Alg1, Alg1Params};
 use ladder::scenario::Fig2;
+use ladder::scenario::file;
 use ladder::search::{
     LadderModel, ModelParams, OpenLoop, PairBound, SearchConfig, SearchPolicy, central_pair,
-    scenarios,
 };
 use ladder::sim::{Instance, Outcome, SimConfig, Trace, simulate};
 use ladder::world::CheckParams;
@@ -60,8 +60,8 @@ fn validate(inst: &Instance, trace: &Trace) {
 #[test]
 fn successors_are_replayed_by_the_simulator_step_for_step() {
     for inst in [
-        scenarios::fig8(),
-        scenarios::fig8_rotate(),
+        file::named("fig8").unwrap().instance,
+        file::named("fig8-rotate").unwrap().instance,
         Fig2::paper(30.0, 200.0, 3.0).instance().unwrap(),
     ] {
         let model = model_of(&inst);
@@ -98,7 +98,10 @@ fn successors_are_replayed_by_the_simulator_step_for_step() {
 
 #[test]
 fn alg1_collides_on_both_fig8_scenarios() {
-    for inst in [scenarios::fig8(), scenarios::fig8_rotate()] {
+    for inst in [
+        file::named("fig8").unwrap().instance,
+        file::named("fig8-rotate").unwrap().instance,
+    ] {
         let mut a = Alg1::new(Alg1Params::default(), 1.0);
         let mut b = Alg1::new(Alg1Params::default(), 1.0);
         let (sum, _) = simulate(&inst, &SimConfig::default(), [&mut a, &mut b]).unwrap();
@@ -112,7 +115,10 @@ fn alg1_collides_on_both_fig8_scenarios() {
 
 #[test]
 fn distributed_search_reaches_the_goal_on_both_fig8_scenarios_and_the_run_validates() {
-    for inst in [scenarios::fig8(), scenarios::fig8_rotate()] {
+    for inst in [
+        file::named("fig8").unwrap().instance,
+        file::named("fig8-rotate").unwrap().instance,
+    ] {
         let (sum, trace) = search_run(&inst, [1.0, 1.0]);
         let t = sum
             .outcome
@@ -134,7 +140,7 @@ fn distributed_search_reaches_the_goal_on_both_fig8_scenarios_and_the_run_valida
 
 #[test]
 fn distributed_search_is_deterministic() {
-    let inst = scenarios::fig8_rotate();
+    let inst = file::named("fig8-rotate").unwrap().instance;
     assert_eq!(search_run(&inst, [1.0, 1.0]), search_run(&inst, [1.0, 1.0]));
 }
 
@@ -401,7 +407,7 @@ fn pair_bound_never_exceeds_the_optimal_plan_around_an_obstacle() {
 
 #[test]
 fn the_midpoint_field_sees_the_fig8_obstacle() {
-    let inst = scenarios::fig8();
+    let inst = file::named("fig8").unwrap().instance;
     let bound = PairBound::new(
         &inst.pair,
         &inst.world,
@@ -427,7 +433,7 @@ fn the_midpoint_field_sees_the_fig8_obstacle() {
 /// action from the agent's state collided in this corridor at t = 663.
 #[test]
 fn tba_robots_take_the_corridor_without_a_collision() {
-    let inst = scenarios::corridor(460.0).unwrap();
+    let inst = file::corridor(460.0).unwrap().instance;
     let config = SearchConfig::with_budget(ladder::search::PlannerKind::Tba, 16);
     let mut a = SearchPolicy::new(config.clone(), 1.0);
     let mut b = SearchPolicy::new(config, 1.0);

@@ -414,7 +414,7 @@ def scenario_from_spec(spec: dict, file: Path, read_map=None) -> Scenario:
 
 def corridor_scenario(l: float) -> Scenario:
     """``corridor-L``: the corridor of paper Sec. 4 as the search comparison
-    builds it (src/search/scenarios.rs, corridor; src/scenario/corridor.rs): width
+    builds it (src/scenario/file.rs, corridor; src/scenario/corridor.rs): width
     200, walls 10, lower leg 700, right leg l + 150, both robots on the
     middle line (100 from the inner walls), A in front at y = -150, the
     goals 50 from the right leg's end."""

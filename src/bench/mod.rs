@@ -123,7 +123,7 @@ pub fn run_pair(
 ///
 /// ```
 /// use ladder::bench::bounds;
-/// let fig8 = ladder::search::scenarios::fig8();
+/// let fig8 = ladder::scenario::file::named("fig8").unwrap().instance;
 /// let (straight, pair) = bounds(&fig8, &ladder::sim::SimConfig::default());
 /// assert_eq!(straight, Some(400.0));
 /// assert!(pair.unwrap() >= 400.0 - 0.1);

@@ -29,7 +29,7 @@
 //! use ladder::model::{PairState, Point, Vector};
 //! use ladder::sim::{Trace, TraceStep};
 //! use ladder::output::validate::{validate, ValidateParams, ViolationKind};
-//! let mut inst = ladder::search::scenarios::fig8();
+//! let mut inst = ladder::scenario::file::named("fig8").unwrap().instance;
 //! inst.goal = PairState::new(Point::new(102.0, 150.0), Point::new(102.0, 250.0));
 //! let step = |t: u64, x: f64| TraceStep {
 //!     t,
@@ -473,7 +473,7 @@ mod tests {
 
     /// fig8 with the goal 3 to the right: a trace of three unit steps.
     fn short() -> (Instance, Trace) {
-        let mut inst = crate::search::scenarios::fig8();
+        let mut inst = crate::scenario::file::named("fig8").unwrap().instance;
         inst.goal = PairState::new(Point::new(103.0, 150.0), Point::new(103.0, 250.0));
         let steps = (0..=3)
             .map(|t| {

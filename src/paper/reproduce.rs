@@ -139,6 +139,9 @@ pub enum ReproduceError {
     /// An experiment could not be set up.
     #[error(transparent)]
     Sim(#[from] SimError),
+    /// A shipped scenario does not load (a defect of the build, never of input).
+    #[error("scenario {0}: {1}")]
+    Scenario(String, String),
     /// An output file could not be written.
     #[error("{path}: {source}")]
     Io {
@@ -527,11 +530,9 @@ impl Report {
                 else {
                     continue;
                 };
-                let inst = match name {
-                    "fig8" => crate::search::scenarios::fig8(),
-                    "fig8-rotate" => crate::search::scenarios::fig8_rotate(),
-                    _ => crate::search::scenarios::corridor(500.0).map_err(SimError::from)?,
-                };
+                let inst = crate::scenario::file::named(name)
+                    .map_err(|e| ReproduceError::Scenario(name.to_string(), e.to_string()))?
+                    .instance;
                 let mut fig = MotionFigure::new(
                     format!("{name}: distributed LSS-LRTA*(16), {}", run.record.detail),
                     &inst.pair,

@@ -19,11 +19,11 @@ use crate::model::Side;
 use crate::paper::sec3::{Bar, Claim, alg1_pair, fig5_instances};
 use crate::policy::{Alg1, Alg1Params, PlanningStats, PlanningSummary, Policy};
 use crate::scenario::Fig2;
+use crate::scenario::file;
 use crate::search::bound::{BoundParams, PairLowerBound};
 use crate::search::ctg::{CtgField, CtgParams};
 use crate::search::heuristic::PairBound;
 use crate::search::policy::{OfflineParams, PlannerKind, SearchConfig, SearchPolicy, central_pair};
-use crate::search::scenarios;
 use crate::search::stall::{StallParams, stalled_share};
 use crate::sim::{Instance, RunSummary, SimConfig, SimError, Trace, simulate};
 use rayon::prelude::*;
@@ -239,7 +239,7 @@ fn merged(a: Option<&PlanningStats>, b: Option<&PlanningStats>) -> Option<Planni
     any.then(|| all.summary())
 }
 
-/// How the corridor of the search comparison ([`scenarios::corridor`])
+/// How the corridor of the search comparison ([`file::corridor`])
 /// differs from the Sec. 4 study's ([`crate::paper::sec4`]), in the words the claim
 /// and the documents use.
 pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 1 (ALG3: 2 or 1), each knowing its partner's speed (ALG3: nothing of it), start and goal on the middle path (ALG3: each on its own path), a right leg of l + 150 (ALG3: 900), success = both at their goals (ALG3: both past the corner)";
@@ -375,11 +375,21 @@ pub fn default_search(case: &Case) -> Driver {
     }
 }
 
+/// The instance of a shipped scenario file (`scenarios/NAME.toml`, embedded
+/// in the binary): the one source of every scene the comparison runs.
+fn shipped(name: &str) -> Instance {
+    file::named(name)
+        .unwrap_or_else(|e| {
+            panic!("the shipped scenario {name} parses (tests/scenario_files.rs): {e}")
+        })
+        .instance
+}
+
 /// The obstacle scenarios `fig8` and `fig8-rotate`.
 pub fn obstacle_cases() -> Vec<Case> {
     vec![
-        Case::new("fig8", scenarios::fig8(), 3_000),
-        Case::new("fig8-rotate", scenarios::fig8_rotate(), 3_000),
+        Case::new("fig8", shipped("fig8"), 3_000),
+        Case::new("fig8-rotate", shipped("fig8-rotate"), 3_000),
     ]
 }
 
@@ -391,7 +401,15 @@ pub fn corridor_cases() -> Result<Vec<Case>, SimError> {
             let l = 400.0 + 10.0 * f64::from(i);
             Ok(Case::new(
                 format!("corridor-{l}"),
-                scenarios::corridor(l)?,
+                file::corridor(l)
+                    .map_err(|e| {
+                        SimError::Model(crate::model::ModelError::Invalid {
+                            field: e.to_string(),
+                            expected: "a corridor that the ladder fits",
+                            value: l,
+                        })
+                    })?
+                    .instance,
                 6_000,
             ))
         })

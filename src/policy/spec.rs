@@ -33,7 +33,7 @@
 //! use ladder::policy::spec::PolicySpec;
 //! use ladder::model::Side;
 //! let spec: PolicySpec = "lss-lrta:budget=32".parse().unwrap();
-//! let inst = ladder::search::scenarios::fig8();
+//! let inst = ladder::scenario::file::named("fig8").unwrap().instance;
 //! let robot = spec.build(&inst, Side::A);
 //! assert!(robot.name().contains("lookahead=32"), "{}", robot.name());
 //! let err = "dijkstra".parse::<PolicySpec>().unwrap_err();
@@ -687,8 +687,11 @@ mod tests {
     fn alg3_finds_the_corridor_of_any_right_leg() {
         let long = crate::scenario::corridor::Corridor::default();
         assert_eq!(corridor_of(&long.world()), Some(long));
-        let short = crate::search::scenarios::corridor(460.0).unwrap();
+        let short = crate::scenario::file::corridor(460.0).unwrap().instance;
         assert_eq!(corridor_of(&short.world).map(|c| c.right_leg), Some(610.0));
-        assert_eq!(corridor_of(&crate::search::scenarios::fig8().world), None);
+        assert_eq!(
+            corridor_of(&crate::scenario::file::named("fig8").unwrap().instance.world),
+            None
+        );
     }
 }

@@ -705,7 +705,8 @@ fn builtin_map(path: &Path) -> std::io::Result<String> {
 ///
 /// ```
 /// let s = ladder::scenario::file::builtin("fig8").unwrap().unwrap();
-/// assert_eq!(s.instance, ladder::search::scenarios::fig8());
+/// assert_eq!(s.instance.pair.ladder_length, 100.0);
+/// assert!(ladder::scenario::file::builtin("nowhere").is_none());
 /// ```
 pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
     let (n, text) = BUILTIN.iter().find(|(n, _)| *n == name)?;
@@ -714,31 +715,49 @@ pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
 }
 
 /// The corridor of paper Sec. 4 with ladder length `l` (`corridor-L` on the
-/// command line): [`crate::search::scenarios::corridor`], whose goals lie
-/// just past the corner. `corridor-460.toml` is the same for 460.
+/// command line), as the search comparison runs it: both robots of speed 1
+/// starting and ending on the middle line (A in front), and a right leg of
+/// `l + 150` (the Sec. 4 study's is 900), so that the goal lies just past
+/// the corner for both robots: the comparison is about the corner, not the
+/// straight. `corridor-460.toml` is the same for 460 (tested); the study's
+/// own corridors are [`crate::paper::sec4::corridor_setup`]'s.
 ///
 /// ```
 /// let s = ladder::scenario::file::corridor(430.0).unwrap();
 /// assert_eq!(s.name, "corridor-430");
+/// assert!(s.instance.validate().is_ok());
+/// let e = ladder::scenario::file::corridor(600.0).unwrap_err();
+/// assert!(e.to_string().starts_with("corridor-600: ladder:"), "{e}");
 /// ```
 pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {
+    use crate::model::Robot;
+    use crate::scenario::corridor::{Corridor, PathChoice};
     let name = format!("corridor-{l}");
-    let instance = crate::search::scenarios::corridor(l)
-        .and_then(|i| {
-            i.validate().map(|()| i).map_err(|e| match e {
-                crate::sim::SimError::Model(m) => m,
-                other => ModelError::Invalid {
-                    field: other.to_string(),
-                    expected: "a ladder that fits the corridor",
-                    value: l,
-                },
-            })
+    let instance = Corridor {
+        right_leg: l + 150.0,
+        ..Corridor::default()
+    }
+    .instance(
+        (Robot::default(), PathChoice::Middle),
+        (Robot::default(), PathChoice::Middle),
+        &Default::default(),
+        l,
+    )
+    .and_then(|i| {
+        i.validate().map(|()| i).map_err(|e| match e {
+            crate::sim::SimError::Model(m) => m,
+            other => ModelError::Invalid {
+                field: other.to_string(),
+                expected: "a ladder that fits the corridor",
+                value: l,
+            },
         })
-        .map_err(|e| ScenarioError::Field {
-            file: PathBuf::from(&name),
-            field: "ladder".into(),
-            message: e.to_string(),
-        })?;
+    })
+    .map_err(|e| ScenarioError::Field {
+        file: PathBuf::from(&name),
+        field: "ladder".into(),
+        message: e.to_string(),
+    })?;
     Ok(Scenario {
         name: name.clone(),
         description: Some(format!(
@@ -752,6 +771,39 @@ pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {
             ..RunDefaults::default()
         },
         finish_region: None,
+    })
+}
+
+/// A scenario by name alone, with no file read: a built-in name
+/// ([`BUILTIN`]) or `corridor-L`. The experiments load their scenes this
+/// way, so that each scene has one source, its file in `scenarios/`.
+///
+/// ```
+/// use ladder::scenario::file::named;
+/// let fig8 = named("fig8").unwrap();
+/// assert_eq!(fig8.instance.world.obstacles.len(), 1);
+/// assert_eq!(named("corridor-500").unwrap().instance.pair.ladder_length, 500.0);
+/// let e = named("fig9").unwrap_err();
+/// assert!(e.to_string().contains("unknown scenario `fig9`"), "{e}");
+/// ```
+pub fn named(name: &str) -> Result<Scenario, ScenarioError> {
+    if let Some(s) = builtin(name) {
+        return s;
+    }
+    if let Some(l) = name
+        .strip_prefix("corridor-")
+        .and_then(|l| l.parse::<f64>().ok())
+    {
+        return corridor(l);
+    }
+    let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
+    Err(ScenarioError::Field {
+        file: PathBuf::from(name),
+        field: "name".into(),
+        message: format!(
+            "unknown scenario `{name}`; expected one of {} or corridor-L",
+            names.join(", ")
+        ),
     })
 }
 

@@ -166,7 +166,7 @@ pub struct FieldStats {
 ///
 /// ```
 /// use ladder::search::bound::{BoundParams, PairLowerBound};
-/// let inst = ladder::search::scenarios::fig8();
+/// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
 /// let b = PairLowerBound::new(&inst, 0.1, &BoundParams::default());
 /// let parts = b.parts(&inst.start);
 /// assert!(parts.robot_a.max(parts.robot_b) < 401.0); // each robot on its own side

@@ -155,7 +155,7 @@ fn bounds_distance(b: &Bounds, p: Point) -> f64 {
 /// ```
 /// use ladder::search::clearance::Geometry;
 /// use ladder::model::Point;
-/// let g = Geometry::new(&ladder::search::scenarios::fig8().world);
+/// let g = Geometry::new(&ladder::scenario::file::named("fig8").unwrap().instance.world);
 /// // 50 from the square's left side, 150 from the floor.
 /// assert!((g.point(Point::new(200.0, 200.0), 1e9) - 50.0).abs() < 1e-9);
 /// assert!(g.point(Point::new(300.0, 200.0), 1e9) < 0.0); // inside the square
@@ -342,7 +342,7 @@ impl Geometry {
     /// ```
     /// use ladder::search::clearance::Geometry;
     /// use ladder::model::{PairState, Point, Vector};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let g = Geometry::new(&inst.world);
     /// let s = inst.start;
     /// let right = Vector::new(1.0, 0.0);
@@ -522,7 +522,7 @@ impl Geometry {
 ///
 /// ```
 /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
-/// let w = ladder::search::scenarios::fig8().world;
+/// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
 /// let coarse = ClearanceParams { resolution: 4.0 };
 /// assert_eq!(ClearanceGrid::new(&w, &[], &coarse).resolution(), 4.0);
 /// assert_eq!(ClearanceParams::default().resolution, 1.0);
@@ -549,7 +549,7 @@ impl Default for ClearanceParams {
 /// ```
 /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
 /// use ladder::model::Point;
-/// let w = ladder::search::scenarios::fig8().world;
+/// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
 /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
 /// let p = Point::new(200.0, 200.0); // true clearance 50
 /// assert!(g.lower(p) <= 50.0 && g.lower(p) >= 50.0 - 2f64.sqrt() - 1e-3);
@@ -648,7 +648,7 @@ impl ClearanceGrid {
     /// ```
     /// use ladder::model::Point;
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
-    /// let w = ladder::search::scenarios::fig8().world;
+    /// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
     /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
     /// assert!((g.geometry().point(Point::new(200.0, 200.0), 1e9) - 50.0).abs() < 1e-9);
     /// ```
@@ -661,7 +661,7 @@ impl ClearanceGrid {
     /// ```
     /// use ladder::model::Point;
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
-    /// let w = ladder::search::scenarios::fig8().world;
+    /// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
     /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
     /// assert_eq!(g.resolution(), 1.0);
     /// ```
@@ -678,7 +678,7 @@ impl ClearanceGrid {
     /// ```
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
     /// use ladder::model::Point;
-    /// let w = ladder::search::scenarios::fig8().world;
+    /// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
     /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
     /// let area = g.reachable(Point::new(100.0, 100.0), 0.0).len() as f64;
     /// // The room less the square, up to the grid's error at the edges.
@@ -730,7 +730,7 @@ impl ClearanceGrid {
     /// ```
     /// use ladder::model::Point;
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
-    /// let w = ladder::search::scenarios::fig8().world;
+    /// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
     /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
     /// let i = g.reachable(Point::new(100.0, 100.0), 0.0)[0];
     /// assert!((g.sample(i) - Point::new(100.0, 100.0)).norm() < 1.0);
@@ -748,7 +748,7 @@ impl ClearanceGrid {
     /// ```
     /// use ladder::model::Point;
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
-    /// let w = ladder::search::scenarios::fig8().world;
+    /// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
     /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
     /// let (lo, hi) = g.extent();
     /// // The bounds (600 x 400) plus two samples on each side.
@@ -793,7 +793,7 @@ impl ClearanceGrid {
     /// ```
     /// use ladder::model::Point;
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
-    /// let w = ladder::search::scenarios::fig8().world;
+    /// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
     /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
     /// // 50 from the square: the grid proves 10, the exact test gives 50.
     /// assert_eq!(g.exact(Point::new(200.0, 200.0), 10.0), 10.0);
@@ -815,7 +815,7 @@ impl ClearanceGrid {
     /// ```
     /// use ladder::model::Point;
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
-    /// let w = ladder::search::scenarios::fig8().world;
+    /// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
     /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
     /// // A vertical segment 50 left of the square, 150 above the floor: 50.
     /// let (a, b) = (Point::new(200.0, 160.0), Point::new(200.0, 240.0));
@@ -858,7 +858,7 @@ impl ClearanceGrid {
 /// ```
 /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams, ladder_slack};
 /// use ladder::model::Point;
-/// let w = ladder::search::scenarios::fig8().world;
+/// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
 /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
 /// // The fig8 start: A 150 above the floor, 100 from the left wall, 150 from the square.
 /// let s = ladder_slack(&g, Point::new(100.0, 150.0), Point::new(100.0, 250.0), 10.0, 1e3);
@@ -905,7 +905,7 @@ impl StepCertificate {
     ///
     /// ```
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams, StepCertificate};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let g = ClearanceGrid::new(&inst.world, &[], &ClearanceParams::default());
     /// let c = StepCertificate::new(&g, &inst.pair, &inst.start, 4.0);
     /// // Nothing moves: certified (the start is 90 from everything).
@@ -938,7 +938,7 @@ impl StepCertificate {
     /// ```
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams, StepCertificate};
     /// use ladder::model::{Pair, PairState, Point};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let g = ClearanceGrid::new(&inst.world, &[], &ClearanceParams::default());
     /// let s = inst.start;
     /// let c = StepCertificate::new(&g, &inst.pair, &s, 4.0);

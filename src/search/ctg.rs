@@ -194,7 +194,7 @@ const DONE: u8 = 8;
 ///
 /// ```
 /// use ladder::search::ctg::{CtgField, CtgParams};
-/// let inst = ladder::search::scenarios::fig8();
+/// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
 /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &CtgParams::default());
 /// let h = f.estimate(&inst.start);
 /// // The straight translation (400) hits the square; both robots pass it
@@ -355,7 +355,7 @@ impl CtgField {
     ///
     /// ```
     /// use ladder::search::ctg::{CtgField, CtgParams};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let p = CtgParams { cell: Some(8.0), ..CtgParams::default() };
     /// let a = CtgField::shared(&inst.pair, &inst.world, &inst.goal, None, &p);
     /// let b = CtgField::shared(&inst.pair, &inst.world, &inst.goal, None, &p);
@@ -813,7 +813,7 @@ impl CtgField {
     ///
     /// ```
     /// use ladder::search::ctg::{CtgField, CtgParams};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
     /// let path = f.path_from(&inst.start, 5);
     /// assert_eq!(path.len(), 5);
@@ -905,7 +905,7 @@ impl CtgField {
     ///
     /// ```
     /// use ladder::search::ctg::{CtgField, CtgParams};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
     /// let (v, s) = f.reached().min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
     /// assert!(v < 1e-6 && (s.pos[0] - inst.goal.pos[0]).norm() < 1e-6);
@@ -928,7 +928,7 @@ impl CtgField {
     /// ```
     /// use ladder::model::Point;
     /// use ladder::search::ctg::{CtgField, CtgParams};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let p = CtgParams { cell: Some(8.0), ..CtgParams::default() };
     /// let f = CtgField::shared(&inst.pair, &inst.world, &inst.goal, None, &p);
     /// // The start (vertical ladder at x = 100) is free; across the square it is not.
@@ -960,7 +960,7 @@ impl CtgField {
     /// ```
     /// use ladder::model::{PairState, Point};
     /// use ladder::search::ctg::{CtgField, CtgParams};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
     /// let mut out = Vec::new();
     /// f.descent_actions(&inst.start, [1.0, 1.0], 100.0, &mut out);
@@ -1022,7 +1022,7 @@ impl CtgField {
     ///
     /// ```
     /// use ladder::search::ctg::{CtgField, CtgParams};
-    /// let inst = ladder::search::scenarios::fig8();
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
     /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
     /// let mut out = Vec::new();
     /// f.pursuit_actions(&inst.start, [1.0, 1.0], &mut out);

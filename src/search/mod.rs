@@ -12,7 +12,6 @@ pub mod heuristic;
 pub mod model;
 pub mod partner;
 pub mod policy;
-pub mod scenarios;
 pub mod stall;
 
 pub use heuristic::{

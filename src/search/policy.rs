@@ -460,9 +460,10 @@ impl SearchPolicy {
     /// How many stalls this robot detected (see [`super::stall`]).
     ///
     /// ```
-    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::scenario::file;
+    /// use ladder::search::{SearchConfig, SearchPolicy};
     /// use ladder::sim::{SimConfig, simulate};
-    /// let inst = scenarios::fig8();
+    /// let inst = file::named("fig8").unwrap().instance;
     /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
@@ -477,9 +478,10 @@ impl SearchPolicy {
     /// How many steps this robot took on escapes from stalls.
     ///
     /// ```
-    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::scenario::file;
+    /// use ladder::search::{SearchConfig, SearchPolicy};
     /// use ladder::sim::{SimConfig, simulate};
-    /// let inst = scenarios::fig8();
+    /// let inst = file::named("fig8").unwrap().instance;
     /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
@@ -497,9 +499,10 @@ impl SearchPolicy {
     /// per-move planning times.
     ///
     /// ```
-    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::scenario::file;
+    /// use ladder::search::{SearchConfig, SearchPolicy};
     /// use ladder::sim::{SimConfig, simulate};
-    /// let inst = scenarios::fig8();
+    /// let inst = file::named("fig8").unwrap().instance;
     /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
@@ -515,9 +518,10 @@ impl SearchPolicy {
     /// step, `None` before the first step or when it planned nothing.
     ///
     /// ```
-    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::scenario::file;
+    /// use ladder::search::{SearchConfig, SearchPolicy};
     /// use ladder::sim::{SimConfig, simulate};
-    /// let inst = scenarios::fig8();
+    /// let inst = file::named("fig8").unwrap().instance;
     /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };
@@ -533,9 +537,10 @@ impl SearchPolicy {
     /// The cost-to-go field of this robot's current heuristic, if any.
     ///
     /// ```
-    /// use ladder::search::{SearchConfig, SearchPolicy, scenarios};
+    /// use ladder::scenario::file;
+    /// use ladder::search::{SearchConfig, SearchPolicy};
     /// use ladder::sim::{SimConfig, simulate};
-    /// let inst = scenarios::fig8();
+    /// let inst = file::named("fig8").unwrap().instance;
     /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
     /// let sim = SimConfig { step_limit: 20, ..SimConfig::default() };

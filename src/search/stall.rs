@@ -231,7 +231,7 @@ pub fn stalled_steps(hs: &[f64], params: &StallParams) -> Vec<bool> {
 /// use ladder::search::stall::{StallParams, stalled_share};
 /// use ladder::search::{SearchConfig, SearchPolicy};
 /// use ladder::sim::{SimConfig, simulate};
-/// let inst = ladder::search::scenarios::fig8();
+/// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
 /// let field = CtgField::new(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &CtgParams::default());
 /// let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
 /// let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
