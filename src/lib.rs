@@ -20,6 +20,7 @@
 //! ```
 
 pub mod bench;
+pub mod error;
 pub mod model;
 pub mod output;
 pub mod paper;

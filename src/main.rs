@@ -74,9 +74,9 @@ fn write(path: &std::path::Path, text: &str) -> anyhow::Result<()> {
 
 fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     let config = args.validate()?;
-    let (report, trace) = config.execute()?;
+    let (report, trace, corner) = config.execute()?;
     if let Some(path) = &args.svg {
-        write(path, &config.svg(&report, &trace)?)?;
+        write(path, &config.svg(&report, &trace, corner.as_ref()))?;
     }
     if let Some(path) = &args.html {
         let html = ladder::output::animate::motion_html(

@@ -235,13 +235,13 @@ fn known_trap_fast_low_reaction_leader_with_slow_partner() {
     // on a straight (2 (1 - 0.5 |o| / 10) = 1); in the turn the equilibrium
     // moves above 10. The offset guard of c keeps it below 10; without it
     // the pair fails by offset (docs/alg3-calibration.md, item 1).
-    use ladder::paper::sec4::{Failure, run_pair};
+    use ladder::paper::sec4::{Failure, study_run};
     use ladder::policy::alg3::Alg3Params;
     use ladder::scenario::corridor::Corridor;
     let front = "middle-high-high-low".parse().unwrap();
     let rear = "middle-low-high-high".parse().unwrap();
     let c = Corridor::default();
-    let guarded = run_pair(&c, &Alg3Params::default(), front, rear, 400.0, 6000).unwrap();
+    let guarded = study_run(&c, &Alg3Params::default(), front, rear, 400.0, 6000).unwrap();
     assert!(
         guarded.outcome.finish_time().is_some(),
         "{}",
@@ -252,7 +252,7 @@ fn known_trap_fast_low_reaction_leader_with_slow_partner() {
         offset_guard: 10.0,
         ..Alg3Params::default()
     };
-    let unguarded = run_pair(&c, &off, front, rear, 400.0, 6000).unwrap();
+    let unguarded = study_run(&c, &off, front, rear, 400.0, 6000).unwrap();
     assert_eq!(Failure::of(&unguarded.outcome), Some(Failure::Offset));
     assert!(
         unguarded.max_offset < 10.2,

@@ -22,7 +22,8 @@ use planners::{
     AgentStatus, Domain, PlannerConfig, PlannerId, Status, Successor, Unlimited, run_agent,
 };
 
-use crate::scenario::movingai::{self, MovingAiError, ScenarioRow};
+use crate::error::FileError;
+use crate::scenario::movingai::{self, ScenarioRow};
 
 /// A cell `(x, y)` of the grid.
 pub type Cell = (usize, usize);
@@ -182,7 +183,7 @@ impl GridArgs {
 pub enum GridError {
     /// A malformed or unreadable map or scenario file.
     #[error(transparent)]
-    MovingAi(#[from] MovingAiError),
+    MovingAi(#[from] FileError),
     /// A scenario row that does not fit the map.
     #[error("{}:{line}: {problem}", file.display())]
     Row {

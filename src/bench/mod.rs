@@ -19,6 +19,7 @@
 
 pub mod grid;
 
+use crate::error::FileError;
 use crate::model::Side;
 use crate::output::render::{LineChart, Series, line_chart_svg};
 use crate::policy::spec::PolicySpec;
@@ -36,7 +37,7 @@ pub const DEFAULT_STEP_LIMIT: u64 = 100_000;
 
 /// The result of one run, with what is needed for reports.
 #[derive(Debug, Clone)]
-pub struct PairRun {
+pub struct RunRecord {
     /// The simulator's summary.
     pub summary: RunSummary,
     /// The policies' names, A first.
@@ -55,7 +56,7 @@ pub struct PairRun {
     pub pair_bound: Option<f64>,
 }
 
-impl PairRun {
+impl RunRecord {
     /// Finish time over the pair bound, for a reached run.
     pub fn ratio(&self) -> Option<f64> {
         let t = self.summary.outcome.finish_time()? as f64;
@@ -86,7 +87,7 @@ pub fn run_pair(
     specs: &[PolicySpec; 2],
     sim: &SimConfig,
     observer: &mut dyn Observer,
-) -> Result<PairRun, SimError> {
+) -> Result<RunRecord, SimError> {
     let inst = &scn.instance;
     let mut a = specs[0].build(inst, Side::A);
     let mut b = specs[1].build(inst, Side::B);
@@ -105,7 +106,7 @@ pub fn run_pair(
     let searched = planning.iter().any(Option::is_some);
     let per = |x: f64| (searched && moves > 0).then(|| x / moves as f64);
     let (lower_bound, pair_bound) = bounds(inst, sim);
-    Ok(PairRun {
+    Ok(RunRecord {
         summary,
         names,
         planning,
@@ -421,24 +422,9 @@ pub struct Results {
 /// Errors of reading or merging result directories.
 #[derive(Debug, thiserror::Error)]
 pub enum MergeError {
-    /// A file cannot be read or written.
-    #[error("{}: {message}", file.display())]
-    Io {
-        /// The file.
-        file: PathBuf,
-        /// What went wrong.
-        message: String,
-    },
-    /// A line does not parse.
-    #[error("{}:{line}: {message}", file.display())]
-    Syntax {
-        /// The file.
-        file: PathBuf,
-        /// 1-based line.
-        line: usize,
-        /// What is wrong.
-        message: String,
-    },
+    /// A file cannot be read or written, or a line of it does not parse.
+    #[error(transparent)]
+    File(#[from] FileError),
     /// The shards do not make up one sweep.
     #[error("{0}")]
     Mismatch(String),
@@ -707,10 +693,8 @@ impl Results {
 
     /// Writes every file into `dir`; returns their paths.
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, MergeError> {
-        let io = |file: &Path, e: std::io::Error| MergeError::Io {
-            file: file.to_path_buf(),
-            message: e.to_string(),
-        };
+        let io =
+            |file: &Path, e: std::io::Error| MergeError::File(FileError::file(file, e.to_string()));
         std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
         let mut files = vec![
             (
@@ -738,15 +722,10 @@ impl Results {
             let p = dir.join(name);
             std::fs::read_to_string(&p)
                 .map(|t| (p.clone(), t))
-                .map_err(|e| MergeError::Io {
-                    file: p,
-                    message: format!("cannot read the file: {e}"),
-                })
+                .map_err(|e| MergeError::File(FileError::unreadable(p, e)))
         };
-        let syntax = |file: &Path, line: usize, message: String| MergeError::Syntax {
-            file: file.to_path_buf(),
-            line,
-            message,
+        let syntax = |file: &Path, line: usize, message: String| {
+            MergeError::File(FileError::line(file, line, message))
         };
         let (mp, mt) = read("manifest.json")?;
         let manifest: Manifest = serde_json::from_str(&mt)

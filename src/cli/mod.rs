@@ -9,15 +9,16 @@
 
 use clap::{Args, Parser, Subcommand};
 use ladder::bench;
+use ladder::error::FileError;
 use ladder::model::{ModelError, require_non_negative, require_positive};
 use ladder::output::render::{MotionFigure, motion_svg};
 use ladder::output::trace::SavedRun;
-use ladder::paper::sec4::{StudyParams, corner_run};
+use ladder::paper::sec4::{CornerFigure, StudyParams, corner_run};
 use ladder::policy::PlanningSummary;
 use ladder::policy::alg3::RobotType;
 use ladder::policy::spec::PolicySpec;
 use ladder::scenario::Fig2;
-use ladder::scenario::file::{Scenario, ScenarioError};
+use ladder::scenario::file::Scenario;
 use ladder::sim::{Instance, Perturbation, SimConfig, Trace};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -234,7 +235,7 @@ pub enum CliError {
     Model(#[from] ModelError),
     /// A scenario file.
     #[error(transparent)]
-    Scenario(#[from] ScenarioError),
+    Scenario(#[from] FileError),
     /// A flag or field that is not a number.
     #[error("{0}")]
     Usage(String),
@@ -338,11 +339,11 @@ impl RunArgs {
         };
         let from_file = |field: &str, spec: &str| -> Result<PolicySpec, CliError> {
             PolicySpec::parse(spec).map_err(|e| {
-                CliError::Scenario(ScenarioError::Field {
-                    file: scenario.source.clone(),
-                    field: field.into(),
-                    message: e.to_string(),
-                })
+                CliError::Scenario(FileError::field(
+                    scenario.source.clone(),
+                    field,
+                    e.to_string(),
+                ))
             })
         };
         let mut texts = [
@@ -471,8 +472,12 @@ pub struct RunReport {
 }
 
 impl RunConfig {
-    /// Runs the configured pair; returns the report and the trace.
-    pub fn execute(&self) -> Result<(RunReport, Trace), ladder::sim::SimError> {
+    /// Runs the configured pair once; returns the report and the trace
+    /// (and, for the Sec. 4 study's corridor, the study's figure, which
+    /// `svg` draws without simulating again).
+    pub fn execute(
+        &self,
+    ) -> Result<(RunReport, Trace, Option<CornerFigure>), ladder::sim::SimError> {
         if let Some(([front, rear], ladder)) = self.corridor {
             let params = StudyParams {
                 step_limit: self.sim.step_limit,
@@ -496,7 +501,8 @@ impl RunConfig {
                     clamps: s.clamps,
                     planning: [None, None],
                 },
-                run.trace,
+                run.trace.clone(),
+                Some(run),
             ));
         }
         let mut trace = Trace::default();
@@ -519,6 +525,7 @@ impl RunConfig {
                 planning: r.planning,
             },
             trace,
+            None,
         ))
     }
 
@@ -534,22 +541,14 @@ impl RunConfig {
         }
     }
 
-    /// The SVG picture of a run of this configuration.
-    pub fn svg(&self, report: &RunReport, trace: &Trace) -> Result<String, ladder::sim::SimError> {
-        if let Some(([front, rear], ladder)) = self.corridor {
-            // The study's picture, with the intended paths.
-            let params = StudyParams {
-                step_limit: self.sim.step_limit,
-                ..StudyParams::default()
-            };
-            let run = corner_run(&params, front, rear, ladder)?;
-            return Ok(ladder::paper::reproduce::corner_svg(&run));
+    /// The SVG picture of a run of this configuration: the study's
+    /// picture with the intended paths where [`RunConfig::execute`] gave
+    /// one, else the motion.
+    pub fn svg(&self, report: &RunReport, trace: &Trace, corner: Option<&CornerFigure>) -> String {
+        match corner {
+            Some(run) => ladder::paper::reproduce::corner_svg(run),
+            None => motion_picture(&self.title(report), &self.scenario.instance, trace),
         }
-        Ok(motion_picture(
-            &self.title(report),
-            &self.scenario.instance,
-            trace,
-        ))
     }
 
     /// The saved run, for `--trace`.
@@ -759,7 +758,7 @@ mod tests {
         let Command::Run(args) = Cli::parse_from(["ladder", "run", "--k", "3"]).command else {
             unreachable!()
         };
-        let (report, _) = args.validate().unwrap().execute().unwrap();
+        let (report, _, _) = args.validate().unwrap().execute().unwrap();
         assert_eq!(report.finish_time, Some(204));
     }
 }

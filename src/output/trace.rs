@@ -11,9 +11,10 @@
 //! 0,100,150,100,250,1,0,1,0,0
 //! ```
 
+use crate::error::FileError;
 use crate::model::{Point, Vector};
 use crate::sim::{Instance, Trace, TraceStep};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The first line of every trace file.
 pub const MAGIC: &str = "# ladder trace v1";
@@ -33,29 +34,6 @@ pub struct SavedRun {
     /// The steps.
     pub trace: Trace,
 }
-
-/// A trace file that does not parse.
-#[derive(Debug)]
-pub struct TraceError {
-    /// The file.
-    pub file: PathBuf,
-    /// The 1-based line (0 if the file cannot be read).
-    pub line: usize,
-    /// What is wrong.
-    pub message: String,
-}
-
-impl std::fmt::Display for TraceError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        if self.line == 0 {
-            write!(f, "{}: {}", self.file.display(), self.message)
-        } else {
-            write!(f, "{}:{}: {}", self.file.display(), self.line, self.message)
-        }
-    }
-}
-
-impl std::error::Error for TraceError {}
 
 impl SavedRun {
     /// The file's text.
@@ -93,14 +71,10 @@ impl SavedRun {
     /// let err = SavedRun::parse("t,ax\n", Path::new("x.csv")).unwrap_err();
     /// assert!(err.to_string().starts_with("x.csv:1: expected `# ladder trace v1`"), "{err}");
     /// ```
-    pub fn parse(text: &str, file: &Path) -> Result<SavedRun, TraceError> {
-        let err = |line: usize, message: String| TraceError {
-            file: file.to_path_buf(),
-            line,
-            message,
-        };
+    pub fn parse(text: &str, file: &Path) -> Result<SavedRun, FileError> {
+        let err = |line: usize, message: String| FileError::line(file, line, message);
         let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
-        let mut header = |key: &str| -> Result<(usize, String), TraceError> {
+        let mut header = |key: &str| -> Result<(usize, String), FileError> {
             let (n, l) = lines
                 .next()
                 .ok_or_else(|| err(0, format!("expected `{key}`, found the end of the file")))?;
@@ -167,12 +141,8 @@ impl SavedRun {
     }
 
     /// Reads and parses a trace file.
-    pub fn load(path: &Path) -> Result<SavedRun, TraceError> {
-        let text = std::fs::read_to_string(path).map_err(|e| TraceError {
-            file: path.to_path_buf(),
-            line: 0,
-            message: format!("cannot read the file: {e}"),
-        })?;
+    pub fn load(path: &Path) -> Result<SavedRun, FileError> {
+        let text = std::fs::read_to_string(path).map_err(|e| FileError::unreadable(path, e))?;
         SavedRun::parse(&text, path)
     }
 }

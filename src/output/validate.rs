@@ -347,12 +347,9 @@ pub struct ValidateArgs {
 /// Bad input to `ladder validate`.
 #[derive(Debug, thiserror::Error)]
 pub enum ValidateError {
-    /// The trace does not parse.
+    /// The trace does not parse, or the scenario does not load.
     #[error(transparent)]
-    Trace(#[from] crate::output::trace::TraceError),
-    /// The scenario does not load.
-    #[error(transparent)]
-    Scenario(#[from] crate::scenario::file::ScenarioError),
+    File(#[from] crate::error::FileError),
     /// A flag or the trace's instance is not acceptable.
     #[error("{0}")]
     Input(String),

@@ -9,7 +9,7 @@ use crate::paper::sec3::{
     Bar, Claim, Expected, Fig5Row, Section3, Tolerance, section3, short_number,
 };
 use crate::paper::sec4::{CornerFigure, Section4, StudyParams, SuccessRow, section4};
-use crate::paper::sec5::{Comparison, Record, compare};
+use crate::paper::sec5::{CaseRecord, Comparison, compare};
 use crate::policy::Alg1Params;
 use crate::sim::SimError;
 use serde::Serialize;
@@ -437,7 +437,7 @@ impl Report {
     }
 
     /// Every record of the search comparison, in a stable order.
-    pub fn search_records(&self) -> Vec<&Record> {
+    pub fn search_records(&self) -> Vec<&CaseRecord> {
         let Some(c) = &self.search else {
             return Vec::new();
         };

@@ -264,14 +264,14 @@ pub fn corridor_setup(
 /// Runs one pair through the corner.
 ///
 /// ```
-/// use ladder::paper::sec4::run_pair;
+/// use ladder::paper::sec4::study_run;
 /// use ladder::scenario::corridor::Corridor;
-/// let s = run_pair(&Corridor::default(), &Default::default(),
+/// let s = study_run(&Corridor::default(), &Default::default(),
 ///     "out-high-low-high".parse().unwrap(), "out-low-low-nonlinear".parse().unwrap(),
 ///     400.0, 6000).unwrap();
 /// assert!(s.outcome.finish_time().is_some(), "{}", s.outcome);
 /// ```
-pub fn run_pair(
+pub fn study_run(
     corridor: &Corridor,
     alg3: &Alg3Params,
     front: RobotType,
@@ -286,7 +286,7 @@ pub fn run_pair(
 
 /// One run of the study.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct RunRecord {
+pub struct StudyRecord {
     /// The seed of the pair draw.
     pub seed: u64,
     /// The variant.
@@ -342,7 +342,7 @@ pub struct SuccessRow {
 /// assert_eq!((table.len(), table[0].runs), (1, 3));
 /// assert!(table_markdown(&table).contains("| all | 400 |"));
 /// ```
-pub fn run_study(params: &StudyParams, variants: &[Variant]) -> Result<Vec<RunRecord>, SimError> {
+pub fn run_study(params: &StudyParams, variants: &[Variant]) -> Result<Vec<StudyRecord>, SimError> {
     let cells: Vec<(Variant, f64)> = variants
         .iter()
         .flat_map(|&v| params.lengths.iter().map(move |&l| (v, l)))
@@ -365,7 +365,7 @@ pub fn run_study(params: &StudyParams, variants: &[Variant]) -> Result<Vec<RunRe
 pub fn run_cells(
     params: &StudyParams,
     plan: &[(u64, Vec<(Variant, f64)>)],
-) -> Result<Vec<RunRecord>, SimError> {
+) -> Result<Vec<StudyRecord>, SimError> {
     let mut jobs = Vec::new();
     for (seed, cells) in plan {
         let seeded = StudyParams {
@@ -381,7 +381,7 @@ pub fn run_cells(
     }
     jobs.par_iter()
         .map(|&(seed, v, l, i, f, r)| {
-            let s = run_pair(
+            let s = study_run(
                 &params.corridor,
                 &v.params(&params.alg3),
                 f,
@@ -389,7 +389,7 @@ pub fn run_cells(
                 l,
                 params.step_limit,
             )?;
-            Ok(RunRecord {
+            Ok(StudyRecord {
                 seed,
                 variant: v,
                 ladder: l,
@@ -405,7 +405,7 @@ pub fn run_cells(
 }
 
 /// The success table of a study's records, ordered as the records.
-pub fn success_table(records: &[RunRecord]) -> Vec<SuccessRow> {
+pub fn success_table(records: &[StudyRecord]) -> Vec<SuccessRow> {
     let mut rows: Vec<SuccessRow> = Vec::new();
     for r in records {
         let row = match rows.last_mut() {
@@ -550,7 +550,7 @@ pub struct Section4 {
     /// The success table (variants x lengths) on [`Section4::table_seed`].
     pub table: Vec<SuccessRow>,
     /// Every run (the table's, then the claim cells' on the other claim seeds).
-    pub records: Vec<RunRecord>,
+    pub records: Vec<StudyRecord>,
     /// The Fig. 7-like run.
     pub figure: CornerFigure,
 }

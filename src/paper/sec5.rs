@@ -189,7 +189,7 @@ impl Case {
 
 /// The record of one run.
 #[derive(Debug, Clone, Serialize)]
-pub struct Record {
+pub struct CaseRecord {
     /// The scenario.
     pub scenario: String,
     /// Who drove.
@@ -222,7 +222,7 @@ pub struct Record {
 #[derive(Debug, Clone)]
 pub struct Run {
     /// The record.
-    pub record: Record,
+    pub record: CaseRecord,
     /// The trace.
     pub trace: Trace,
 }
@@ -347,7 +347,7 @@ pub fn run_case(case: &Case, driver: &Driver) -> Result<Run, SimError> {
         _ => None,
     };
     Ok(Run {
-        record: Record {
+        record: CaseRecord {
             scenario: case.name.clone(),
             driver: driver.label(),
             budget,

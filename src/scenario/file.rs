@@ -53,6 +53,7 @@
 //! Everything is validated before anything runs ([`ScenarioFile::load`]):
 //! each error names the file, and the line (syntax errors) or the field.
 
+use crate::error::FileError;
 use crate::model::{ModelError, Pair, PairState, Point, Robot, Side};
 use crate::sim::Instance;
 use crate::world::{Bounds, Obstacle, World};
@@ -61,39 +62,6 @@ use std::path::{Path, PathBuf};
 
 /// Default number of sides of a circle's polygon (default: `24`).
 pub const CIRCLE_SIDES: usize = 24;
-
-/// An error in a scenario file: the file, where in it, and what is wrong.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ScenarioError {
-    /// The file cannot be read.
-    #[error("{}: cannot read the file: {message}", file.display())]
-    Io {
-        /// The file.
-        file: PathBuf,
-        /// The operating system's message.
-        message: String,
-    },
-    /// The file does not parse; `line` is 1-based.
-    #[error("{}:{line}: {message}", file.display())]
-    Syntax {
-        /// The file.
-        file: PathBuf,
-        /// The line of the error.
-        line: usize,
-        /// What is wrong.
-        message: String,
-    },
-    /// A field has a wrong value.
-    #[error("{}: {field}: {message}", file.display())]
-    Field {
-        /// The file.
-        file: PathBuf,
-        /// The field, e.g. `start.a` or `workspace.obstacles[2].circle.radius`.
-        field: String,
-        /// What is wrong and what was expected.
-        message: String,
-    },
-}
 
 /// A point written `[x, y]`.
 pub type Xy = [f64; 2];
@@ -290,21 +258,20 @@ fn line_of(text: &str, offset: usize) -> usize {
 /// let err = parse_spec("ladder = 100\nstart = 3\n", Path::new("s.toml")).unwrap_err();
 /// assert!(err.to_string().starts_with("s.toml:2: "), "{err}");
 /// ```
-pub fn parse_spec(text: &str, file: &Path) -> Result<ScenarioSpec, ScenarioError> {
+pub fn parse_spec(text: &str, file: &Path) -> Result<ScenarioSpec, FileError> {
     let is_json = file
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("json"));
     if is_json {
-        serde_json::from_str(text).map_err(|e| ScenarioError::Syntax {
-            file: file.to_path_buf(),
-            line: e.line().max(1),
-            message: strip_position(&e.to_string()),
-        })
+        serde_json::from_str(text)
+            .map_err(|e| FileError::line(file, e.line().max(1), strip_position(&e.to_string())))
     } else {
-        toml::from_str(text).map_err(|e| ScenarioError::Syntax {
-            file: file.to_path_buf(),
-            line: e.span().map_or(1, |s| line_of(text, s.start)),
-            message: e.message().trim().to_string(),
+        toml::from_str(text).map_err(|e| {
+            FileError::line(
+                file,
+                e.span().map_or(1, |s| line_of(text, s.start)),
+                e.message().trim(),
+            )
         })
     }
 }
@@ -364,7 +331,7 @@ pub fn grid_rectangles(grid: &heuristics::OccupancyGrid) -> Vec<(usize, usize, u
 impl ScenarioSpec {
     /// Builds and validates the scenario; `file` names it in errors and
     /// anchors the map path, which is read from disk.
-    pub fn into_scenario(self, file: &Path) -> Result<Scenario, ScenarioError> {
+    pub fn into_scenario(self, file: &Path) -> Result<Scenario, FileError> {
         self.into_scenario_with(file, &|path: &Path| std::fs::read_to_string(path))
     }
 
@@ -376,25 +343,21 @@ impl ScenarioSpec {
         self,
         file: &Path,
         read_map: &dyn Fn(&Path) -> std::io::Result<String>,
-    ) -> Result<Scenario, ScenarioError> {
-        let field = |field: &str, message: String| ScenarioError::Field {
-            file: file.to_path_buf(),
-            field: field.to_string(),
-            message,
-        };
+    ) -> Result<Scenario, FileError> {
+        let field = |field: &str, message: String| FileError::field(file, field, message);
         let model = |field_name: &str, e: ModelError| {
             let ModelError::Invalid {
                 expected, value, ..
             } = e;
             field(field_name, format!("expected {expected}, got {value}"))
         };
-        let finite = |name: &str, p: Xy| -> Result<Point, ScenarioError> {
+        let finite = |name: &str, p: Xy| -> Result<Point, FileError> {
             for v in p {
                 crate::model::require_finite(name, v).map_err(|e| model(name, e))?;
             }
             Ok(pt(p))
         };
-        let boxed = |name: &str, b: BoxSpec| -> Result<Bounds, ScenarioError> {
+        let boxed = |name: &str, b: BoxSpec| -> Result<Bounds, FileError> {
             let (lo, hi) = (
                 finite(&format!("{name}.min"), b.min)?,
                 finite(&format!("{name}.max"), b.max)?,
@@ -618,16 +581,13 @@ fn circle_polygon(centre: Point, radius: f64, n: usize) -> Option<Obstacle> {
 /// let err = parse_scenario(&bad, Path::new("free.toml")).unwrap_err();
 /// assert!(err.to_string().starts_with("free.toml: start: "), "{err}");
 /// ```
-pub fn parse_scenario(text: &str, file: &Path) -> Result<Scenario, ScenarioError> {
+pub fn parse_scenario(text: &str, file: &Path) -> Result<Scenario, FileError> {
     parse_spec(text, file)?.into_scenario(file)
 }
 
 /// Reads, parses and validates a scenario file.
-pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-    let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
-        file: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
+pub fn load(path: &Path) -> Result<Scenario, FileError> {
+    let text = std::fs::read_to_string(path).map_err(|e| FileError::unreadable(path, e))?;
     parse_scenario(&text, path)
 }
 
@@ -708,7 +668,7 @@ fn builtin_map(path: &Path) -> std::io::Result<String> {
 /// assert_eq!(s.instance.pair.ladder_length, 100.0);
 /// assert!(ladder::scenario::file::builtin("nowhere").is_none());
 /// ```
-pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
+pub fn builtin(name: &str) -> Option<Result<Scenario, FileError>> {
     let (n, text) = BUILTIN.iter().find(|(n, _)| *n == name)?;
     let file = builtin_dir().join(format!("{n}.toml"));
     Some(parse_spec(text, &file).and_then(|spec| spec.into_scenario_with(&file, &builtin_map)))
@@ -729,7 +689,7 @@ pub fn builtin(name: &str) -> Option<Result<Scenario, ScenarioError>> {
 /// let e = ladder::scenario::file::corridor(600.0).unwrap_err();
 /// assert!(e.to_string().starts_with("corridor-600: ladder:"), "{e}");
 /// ```
-pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {
+pub fn corridor(l: f64) -> Result<Scenario, FileError> {
     use crate::model::Robot;
     use crate::scenario::corridor::{Corridor, PathChoice};
     let name = format!("corridor-{l}");
@@ -753,11 +713,7 @@ pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {
             },
         })
     })
-    .map_err(|e| ScenarioError::Field {
-        file: PathBuf::from(&name),
-        field: "ladder".into(),
-        message: e.to_string(),
-    })?;
+    .map_err(|e| FileError::field(&name, "ladder", e.to_string()))?;
     Ok(Scenario {
         name: name.clone(),
         description: Some(format!(
@@ -786,7 +742,7 @@ pub fn corridor(l: f64) -> Result<Scenario, ScenarioError> {
 /// let e = named("fig9").unwrap_err();
 /// assert!(e.to_string().contains("unknown scenario `fig9`"), "{e}");
 /// ```
-pub fn named(name: &str) -> Result<Scenario, ScenarioError> {
+pub fn named(name: &str) -> Result<Scenario, FileError> {
     if let Some(s) = builtin(name) {
         return s;
     }
@@ -797,19 +753,19 @@ pub fn named(name: &str) -> Result<Scenario, ScenarioError> {
         return corridor(l);
     }
     let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
-    Err(ScenarioError::Field {
-        file: PathBuf::from(name),
-        field: "name".into(),
-        message: format!(
+    Err(FileError::field(
+        name,
+        "name",
+        format!(
             "unknown scenario `{name}`; expected one of {} or corridor-L",
             names.join(", ")
         ),
-    })
+    ))
 }
 
 /// A scenario given on the command line: a file path, a built-in name, or
 /// `corridor-L` for the corridor with ladder length L.
-pub fn resolve(arg: &str) -> Result<Scenario, ScenarioError> {
+pub fn resolve(arg: &str) -> Result<Scenario, FileError> {
     let path = Path::new(arg);
     if !path.exists() {
         if let Some(s) = builtin(arg) {

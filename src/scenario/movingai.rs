@@ -7,43 +7,10 @@
 //! of row `y` (row 0 is the first row of the file), as in the scenario
 //! files.
 
+use crate::error::FileError;
 use std::path::{Path, PathBuf};
 
 use heuristics::OccupancyGrid;
-
-/// What went wrong reading a Moving AI file.
-///
-/// # Example
-///
-/// ```
-/// use ladder::scenario::movingai::{parse_map, MovingAiError};
-/// let err = parse_map("type octile\nheight x\n", "bad.map".as_ref()).unwrap_err();
-/// assert!(matches!(err, MovingAiError::Syntax { line: 2, .. }));
-/// assert_eq!(err.to_string(), "bad.map:2: expected `height N` with a positive integer N, found \"height x\"");
-/// ```
-#[derive(Debug, thiserror::Error)]
-pub enum MovingAiError {
-    /// The file could not be read.
-    #[error("{}: cannot read the file: {source}", file.display())]
-    Io {
-        /// The file.
-        file: PathBuf,
-        /// The underlying error.
-        source: std::io::Error,
-    },
-    /// A line is not what the format requires.
-    #[error("{}:{line}: expected {expected}, found {found:?}", file.display())]
-    Syntax {
-        /// The file.
-        file: PathBuf,
-        /// The line (1-based).
-        line: usize,
-        /// What the format requires there.
-        expected: String,
-        /// What the line holds (or `end of file`).
-        found: String,
-    },
-}
 
 /// One row of a scenario file: a start, a goal and the optimal cost.
 ///
@@ -100,20 +67,12 @@ pub fn basename(path: &str) -> &str {
     path.rsplit(['/', '\\']).next().unwrap_or(path)
 }
 
-fn syntax(file: &Path, line: usize, expected: &str, found: &str) -> MovingAiError {
-    MovingAiError::Syntax {
-        file: file.to_path_buf(),
-        line,
-        expected: expected.to_string(),
-        found: found.to_string(),
-    }
+fn syntax(file: &Path, line: usize, expected: &str, found: &str) -> FileError {
+    FileError::line(file, line, format!("expected {expected}, found {found:?}"))
 }
 
-fn read(path: &Path) -> Result<String, MovingAiError> {
-    std::fs::read_to_string(path).map_err(|source| MovingAiError::Io {
-        file: path.to_path_buf(),
-        source,
-    })
+fn read(path: &Path) -> Result<String, FileError> {
+    std::fs::read_to_string(path).map_err(|e| FileError::unreadable(path, e))
 }
 
 /// Parses the text of a `.map` file; `file` is only used in errors.
@@ -124,8 +83,12 @@ fn read(path: &Path) -> Result<String, MovingAiError> {
 /// use ladder::scenario::movingai::parse_map;
 /// let g = parse_map("type octile\nheight 2\nwidth 3\nmap\n..@\nT.G\n", "m.map".as_ref()).unwrap();
 /// assert!(g.is_free(0, 0) && !g.is_free(2, 0) && !g.is_free(0, 1) && g.is_free(2, 1));
+/// // Errors name the file and the line.
+/// let err = parse_map("type octile\nheight x\n", "bad.map".as_ref()).unwrap_err();
+/// assert_eq!(err.line_number(), Some(2));
+/// assert_eq!(err.to_string(), "bad.map:2: expected `height N` with a positive integer N, found \"height x\"");
 /// ```
-pub fn parse_map(text: &str, file: &Path) -> Result<OccupancyGrid, MovingAiError> {
+pub fn parse_map(text: &str, file: &Path) -> Result<OccupancyGrid, FileError> {
     let mut lines = text.lines().map(|l| l.trim_end_matches('\r')).enumerate();
     let mut next = |expected: &str| {
         lines
@@ -137,7 +100,7 @@ pub fn parse_map(text: &str, file: &Path) -> Result<OccupancyGrid, MovingAiError
     if l.trim() != "type octile" {
         return Err(syntax(file, n, "`type octile`", l));
     }
-    let mut dimension = |name: &str| -> Result<usize, MovingAiError> {
+    let mut dimension = |name: &str| -> Result<usize, FileError> {
         let expected = format!("`{name} N` with a positive integer N");
         let (n, l) = next(&expected)?;
         let mut words = l.split_whitespace();
@@ -197,7 +160,7 @@ pub fn parse_map(text: &str, file: &Path) -> Result<OccupancyGrid, MovingAiError
 /// let err = ladder::scenario::movingai::load_map("no/such.map".as_ref()).unwrap_err();
 /// assert!(err.to_string().starts_with("no/such.map: cannot read"));
 /// ```
-pub fn load_map(path: &Path) -> Result<OccupancyGrid, MovingAiError> {
+pub fn load_map(path: &Path) -> Result<OccupancyGrid, FileError> {
     parse_map(&read(path)?, path)
 }
 
@@ -212,7 +175,7 @@ pub fn load_map(path: &Path) -> Result<OccupancyGrid, MovingAiError> {
 /// let err = parse_scen("version 1\n0 m.map 4 4 0 0 9 z 1.0\n", "s.scen".as_ref()).unwrap_err();
 /// assert!(err.to_string().starts_with("s.scen:2: expected the goal y"));
 /// ```
-pub fn parse_scen(text: &str, file: &Path) -> Result<Vec<ScenarioRow>, MovingAiError> {
+pub fn parse_scen(text: &str, file: &Path) -> Result<Vec<ScenarioRow>, FileError> {
     let mut lines = text.lines().map(|l| l.trim_end_matches('\r')).enumerate();
     match lines.next() {
         Some((_, l)) if matches!(l.split_whitespace().collect::<Vec<_>>()[..], ["version", v] if v.parse::<f64>().is_ok()) =>
@@ -280,7 +243,7 @@ pub fn parse_scen(text: &str, file: &Path) -> Result<Vec<ScenarioRow>, MovingAiE
 /// let rows = ladder::scenario::movingai::load_scen(&dir.join("scen/arena.map.scen")).unwrap();
 /// assert_eq!(rows.len(), 160);
 /// ```
-pub fn load_scen(path: &Path) -> Result<Vec<ScenarioRow>, MovingAiError> {
+pub fn load_scen(path: &Path) -> Result<Vec<ScenarioRow>, FileError> {
     parse_scen(&read(path)?, path)
 }
 
@@ -317,19 +280,13 @@ pub fn data_dir() -> PathBuf {
 /// let pairs = ladder::scenario::movingai::benchmark_pairs(&ladder::scenario::movingai::data_dir()).unwrap();
 /// assert_eq!(pairs.len(), 5);
 /// ```
-pub fn benchmark_pairs(dir: &Path) -> Result<Vec<(PathBuf, PathBuf)>, MovingAiError> {
+pub fn benchmark_pairs(dir: &Path) -> Result<Vec<(PathBuf, PathBuf)>, FileError> {
     let scen_dir = dir.join("scen");
-    let entries = std::fs::read_dir(&scen_dir).map_err(|source| MovingAiError::Io {
-        file: scen_dir.clone(),
-        source,
-    })?;
+    let entries = std::fs::read_dir(&scen_dir).map_err(|e| FileError::unreadable(&scen_dir, e))?;
     let mut pairs = Vec::new();
     for entry in entries {
         let scen = entry
-            .map_err(|source| MovingAiError::Io {
-                file: scen_dir.clone(),
-                source,
-            })?
+            .map_err(|e| FileError::unreadable(&scen_dir, e))?
             .path();
         if scen.extension().is_none_or(|e| e != "scen") {
             continue;
