@@ -1,0 +1,318 @@
+//! The record files of a sweep: `records.csv`, `records.jsonl` (the
+//! deterministic part, the same bytes for any number of threads or shards),
+//! `timings.csv` and the manifest; writing, reading and merging them.
+
+use crate::error::FileError;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// One record of a sweep: everything deterministic about a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Record {
+    /// Index of the run in the sweep's order.
+    pub run: usize,
+    /// Scenario name.
+    pub scenario: String,
+    /// Ladder length of the scenario.
+    pub ladder: f64,
+    /// Robot A's policy string.
+    pub policy_a: String,
+    /// Robot B's policy string.
+    pub policy_b: String,
+    /// The budget swept (`None` for a pair without search).
+    pub budget: Option<u64>,
+    /// The perturbation seed.
+    pub seed: u64,
+    /// `reached`, `offset`, `collision`, `step-limit`.
+    pub outcome: String,
+    /// Finish time of a reached run.
+    pub finish_time: Option<u64>,
+    /// Steps simulated.
+    pub steps: u64,
+    /// The straight-line bound.
+    pub lower_bound: Option<f64>,
+    /// The pair bound.
+    pub pair_bound: Option<f64>,
+    /// Finish time / pair bound.
+    pub ratio: Option<f64>,
+    /// Largest offset.
+    pub max_offset: f64,
+    /// Mean expansions per planning move (both robots).
+    pub expansions_per_move: Option<f64>,
+}
+
+/// The wall-clock planning time of a run (not deterministic).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Timing {
+    /// Index of the run.
+    pub run: usize,
+    /// Mean planning milliseconds per move (both robots).
+    pub ms_per_move: Option<f64>,
+}
+
+/// What a sweep or shard is, written beside its records.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// The sweep's description ([`Sweep::description`]).
+    pub sweep: String,
+    /// Runs in the whole sweep.
+    pub runs: usize,
+    /// `I/N`.
+    pub shard: String,
+}
+
+/// The records of a sweep or a shard, in index order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Results {
+    /// What was run.
+    pub manifest: Manifest,
+    /// One per run.
+    pub records: Vec<Record>,
+    /// One per run, same order.
+    pub timings: Vec<Timing>,
+}
+
+/// Errors of reading or merging result directories.
+#[derive(Debug, thiserror::Error)]
+pub enum MergeError {
+    /// A file cannot be read or written, or a line of it does not parse.
+    #[error(transparent)]
+    File(#[from] FileError),
+    /// The shards do not make up one sweep.
+    #[error("{0}")]
+    Mismatch(String),
+}
+
+fn opt<T: std::fmt::Display>(v: &Option<T>) -> String {
+    v.as_ref().map_or(String::new(), T::to_string)
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+impl Results {
+    /// `records.csv`.
+    pub fn records_csv(&self) -> String {
+        let mut out = String::from(
+            "run,scenario,ladder,policy_a,policy_b,budget,seed,outcome,finish_time,steps,lower_bound,pair_bound,ratio,max_offset,expansions_per_move\n",
+        );
+        for r in &self.records {
+            out.push_str(&format!(
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                r.run,
+                csv_field(&r.scenario),
+                r.ladder,
+                csv_field(&r.policy_a),
+                csv_field(&r.policy_b),
+                opt(&r.budget),
+                r.seed,
+                r.outcome,
+                opt(&r.finish_time),
+                r.steps,
+                opt(&r.lower_bound),
+                opt(&r.pair_bound),
+                opt(&r.ratio),
+                r.max_offset,
+                opt(&r.expansions_per_move),
+            ));
+        }
+        out
+    }
+
+    /// `records.jsonl`.
+    pub fn records_jsonl(&self) -> String {
+        self.records
+            .iter()
+            .map(|r| serde_json::to_string(r).expect("records serialize") + "\n")
+            .collect()
+    }
+
+    /// `timings.csv`.
+    pub fn timings_csv(&self) -> String {
+        let mut out = String::from("run,ms_per_move\n");
+        for t in &self.timings {
+            out.push_str(&format!("{},{}\n", t.run, opt(&t.ms_per_move)));
+        }
+        out
+    }
+
+    /// Writes every file into `dir`; returns their paths.
+    pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, MergeError> {
+        let io =
+            |file: &Path, e: std::io::Error| MergeError::File(FileError::file(file, e.to_string()));
+        std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+        let mut files = vec![
+            (
+                "manifest.json".to_string(),
+                serde_json::to_string_pretty(&self.manifest).expect("manifest") + "\n",
+            ),
+            ("records.csv".to_string(), self.records_csv()),
+            ("records.jsonl".to_string(), self.records_jsonl()),
+            ("timings.csv".to_string(), self.timings_csv()),
+            ("summary.md".to_string(), self.summary_md()),
+        ];
+        files.extend(self.plots());
+        let mut out = Vec::new();
+        for (name, text) in files {
+            let p = dir.join(name);
+            std::fs::write(&p, text).map_err(|e| io(&p, e))?;
+            out.push(p);
+        }
+        Ok(out)
+    }
+
+    /// Reads the records, timings and manifest a [`Results::write`] wrote.
+    pub fn read(dir: &Path) -> Result<Results, MergeError> {
+        let read = |name: &str| {
+            let p = dir.join(name);
+            std::fs::read_to_string(&p)
+                .map(|t| (p.clone(), t))
+                .map_err(|e| MergeError::File(FileError::unreadable(p, e)))
+        };
+        let syntax = |file: &Path, line: usize, message: String| {
+            MergeError::File(FileError::line(file, line, message))
+        };
+        let (mp, mt) = read("manifest.json")?;
+        let manifest: Manifest = serde_json::from_str(&mt)
+            .map_err(|e| syntax(&mp, e.line().max(1), format!("expected a manifest: {e}")))?;
+        let (rp, rt) = read("records.jsonl")?;
+        let mut records = Vec::new();
+        for (i, l) in rt.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+            records.push(
+                serde_json::from_str::<Record>(l)
+                    .map_err(|e| syntax(&rp, i + 1, format!("expected a record: {e}")))?,
+            );
+        }
+        let (tp, tt) = read("timings.csv")?;
+        let mut timings = Vec::new();
+        for (i, l) in tt
+            .lines()
+            .enumerate()
+            .skip(1)
+            .filter(|(_, l)| !l.trim().is_empty())
+        {
+            let bad = || syntax(&tp, i + 1, format!("expected RUN,MS_PER_MOVE, found {l:?}"));
+            let (run, ms) = l.split_once(',').ok_or_else(bad)?;
+            timings.push(Timing {
+                run: run.parse().map_err(|_| bad())?,
+                ms_per_move: if ms.is_empty() {
+                    None
+                } else {
+                    Some(ms.parse().map_err(|_| bad())?)
+                },
+            });
+        }
+        if timings.len() != records.len() {
+            return Err(MergeError::Mismatch(format!(
+                "{}: {} records but {} timings",
+                dir.display(),
+                records.len(),
+                timings.len()
+            )));
+        }
+        Ok(Results {
+            manifest,
+            records,
+            timings,
+        })
+    }
+
+    /// Merges the shards of one sweep into the whole sweep's results; every
+    /// run must appear exactly once.
+    pub fn merge(parts: Vec<(PathBuf, Results)>) -> Result<Results, MergeError> {
+        let Some((first_dir, first)) = parts.first() else {
+            return Err(MergeError::Mismatch("no result directories given".into()));
+        };
+        let manifest = Manifest {
+            shard: "1/1".into(),
+            ..first.manifest.clone()
+        };
+        let mut seen: BTreeMap<usize, (Record, Timing, PathBuf)> = BTreeMap::new();
+        for (dir, r) in &parts {
+            if r.manifest.sweep != manifest.sweep || r.manifest.runs != manifest.runs {
+                return Err(MergeError::Mismatch(format!(
+                    "{}: manifest.json: a different sweep than {} ({} vs {})",
+                    dir.display(),
+                    first_dir.display(),
+                    r.manifest.sweep,
+                    manifest.sweep
+                )));
+            }
+            for (rec, tim) in r.records.iter().zip(&r.timings) {
+                if let Some((_, _, other)) = seen.get(&rec.run) {
+                    return Err(MergeError::Mismatch(format!(
+                        "run {} appears in both {} and {}",
+                        rec.run,
+                        other.display(),
+                        dir.display()
+                    )));
+                }
+                seen.insert(rec.run, (rec.clone(), tim.clone(), dir.clone()));
+            }
+        }
+        if let Some(missing) = (0..manifest.runs).find(|i| !seen.contains_key(i)) {
+            return Err(MergeError::Mismatch(format!(
+                "run {missing} of {} is in none of the directories (a shard is missing?)",
+                manifest.runs
+            )));
+        }
+        let (records, timings) = seen.into_values().map(|(r, t, _)| (r, t)).unzip();
+        Ok(Results {
+            manifest,
+            records,
+            timings,
+        })
+    }
+}
+
+impl Results {
+    /// Combines the results of different sweeps (say `ladder bench` and the
+    /// OMPL peer's records) into one set whose summary shows all their rows:
+    /// the records in the order of `parts`, renumbered `0, 1, ...`; the
+    /// manifest names every part's sweep. Unlike [`Results::merge`] nothing
+    /// is required of the parts' manifests.
+    ///
+    /// ```
+    /// use ladder::bench::{Manifest, Results};
+    /// let empty = |sweep: &str| Results {
+    ///     manifest: Manifest { sweep: sweep.into(), runs: 0, shard: "1/1".into() },
+    ///     records: vec![], timings: vec![],
+    /// };
+    /// let both = Results::combine(vec![("a".into(), empty("ours")), ("b".into(), empty("ompl"))]).unwrap();
+    /// assert_eq!(both.manifest.sweep, "combined: ours | ompl");
+    /// assert!(Results::combine(vec![]).is_err());
+    /// ```
+    pub fn combine(parts: Vec<(PathBuf, Results)>) -> Result<Results, MergeError> {
+        if parts.is_empty() {
+            return Err(MergeError::Mismatch("no result directories given".into()));
+        }
+        let sweeps: Vec<&str> = parts
+            .iter()
+            .map(|(_, r)| r.manifest.sweep.as_str())
+            .collect();
+        let mut out = Results {
+            manifest: Manifest {
+                sweep: format!("combined: {}", sweeps.join(" | ")),
+                runs: 0,
+                shard: "1/1".into(),
+            },
+            records: Vec::new(),
+            timings: Vec::new(),
+        };
+        for (_, r) in &parts {
+            for (rec, tim) in r.records.iter().zip(&r.timings) {
+                let run = out.records.len();
+                out.records.push(Record { run, ..rec.clone() });
+                out.timings.push(Timing { run, ..tim.clone() });
+            }
+        }
+        out.manifest.runs = out.records.len();
+        Ok(out)
+    }
+}

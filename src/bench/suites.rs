@@ -1,0 +1,100 @@
+//! The built-in suites and policy pairs `A[+B]`.
+
+use crate::policy::spec::PolicySpec;
+
+/// A built-in suite: scenario names, policy pairs, budgets, seeds, noise.
+#[derive(Debug, Clone, Copy)]
+pub struct Suite {
+    /// Its name.
+    pub name: &'static str,
+    /// One line on what it measures.
+    pub about: &'static str,
+    /// Built-in scenario names.
+    pub scenarios: &'static [&'static str],
+    /// Policy pairs, `A[+B]`.
+    pub policies: &'static [&'static str],
+    /// Budgets for the search robots.
+    pub budgets: &'static [u64],
+    /// Seeds.
+    pub seeds: u64,
+    /// Velocity noise.
+    pub noise: f64,
+}
+
+/// The built-in suites.
+pub const SUITES: &[Suite] = &[
+    Suite {
+        name: "default",
+        about: "the paper's free-space instances, Fig. 8 and a room of den312d; ALG1, ALG2, a mixed pair and two search planners",
+        scenarios: &["fig3-L200", "fig4-L200", "fig6", "fig8", "den312d-room"],
+        policies: &[
+            "alg1",
+            "alg2:estimate=3",
+            "alg1+lss-lrta",
+            "lss-lrta",
+            "rtaa",
+        ],
+        budgets: &[8, 32],
+        seeds: 1,
+        noise: 0.0,
+    },
+    Suite {
+        name: "corridor",
+        about: "paper Sec. 4: the corner of the corridor for ladder lengths 400 to 490 (slow: about a minute)",
+        scenarios: &[
+            "corridor-400",
+            "corridor-430",
+            "corridor-460",
+            "corridor-490",
+        ],
+        policies: &["alg1", "lss-lrta:budget=8", "rtaa:budget=8"],
+        budgets: &[],
+        seeds: 1,
+        noise: 0.0,
+    },
+    Suite {
+        name: "search-vs-vector",
+        about: "search against the vector algorithms: fig8, fig8-rotate, Fig. 6 and the corridor 400..520; ALG1, ALG2 and three planners at budgets 4, 16, 64 (slow: tens of minutes on 2 cores)",
+        scenarios: &[
+            "fig8",
+            "fig8-rotate",
+            "fig6",
+            "corridor-400",
+            "corridor-420",
+            "corridor-440",
+            "corridor-460",
+            "corridor-480",
+            "corridor-500",
+            "corridor-520",
+        ],
+        policies: &["alg1", "alg2:estimate=3", "lss-lrta", "rtaa", "lrta"],
+        budgets: &[4, 16, 64],
+        seeds: 1,
+        noise: 0.0,
+    },
+    Suite {
+        name: "smoke",
+        about: "a quick check: two free-space instances, ALG1 and LSS-LRTA*, two seeds with velocity noise",
+        scenarios: &["fig3-L200", "fig4-L200"],
+        policies: &["alg1", "lss-lrta"],
+        budgets: &[4, 8],
+        seeds: 2,
+        noise: 0.05,
+    },
+];
+
+/// Parses a policy pair `A[+B]` (B defaults to A).
+///
+/// ```
+/// let [a, b] = ladder::bench::parse_pair("alg1+rtaa:budget=8").unwrap();
+/// assert_eq!((a.to_string(), b.to_string()), ("alg1".into(), "rtaa:budget=8".into()));
+/// ```
+pub fn parse_pair(s: &str) -> Result<[PolicySpec; 2], crate::policy::spec::RegistryError> {
+    match s.split_once('+') {
+        Some((a, b)) => Ok([PolicySpec::parse(a)?, PolicySpec::parse(b)?]),
+        None => {
+            let a = PolicySpec::parse(s)?;
+            Ok([a.clone(), a])
+        }
+    }
+}
