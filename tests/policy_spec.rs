@@ -61,6 +61,19 @@ fn spec() -> impl Strategy<Value = PolicySpec> {
             }
         }),
         search().prop_map(PolicySpec::Search),
+        search()
+            .prop_map(|s| SearchSpec {
+                partner_speed: None,
+                partner: None,
+                adapt: None,
+                ..s
+            })
+            .prop_map(PolicySpec::Central),
+        (
+            prop::option::of((1u32..100).prop_map(|w| 1.0 + f64::from(w) / 10.0)),
+            prop::option::of(1..=ladder::policy::spec::MAX_OFFLINE_EXPANSIONS)
+        )
+            .prop_map(|(weight, expansions)| PolicySpec::Offline { weight, expansions }),
         prop::sample::select(RobotType::all()).prop_map(PolicySpec::Alg3),
         Just(PolicySpec::Greedy),
     ]
@@ -79,9 +92,11 @@ proptest! {
     fn parameters_parse_the_same_in_any_order(s in spec(), rot in 0usize..8) {
         let text = s.to_string();
         let mut parts: Vec<&str> = text.split(':').collect();
-        if parts[0] != "alg3" && parts.len() > 2 {
-            let n = parts.len() - 1;
-            parts[1..].rotate_left(rot % n);
+        // `alg3:TYPE` and `central:PLANNER` have a positional second part.
+        let fixed = if matches!(parts[0], "alg3" | "central") { 2 } else { 1 };
+        if parts.len() > fixed + 1 {
+            let n = parts.len() - fixed;
+            parts[fixed..].rotate_left(rot % n);
         }
         let shuffled = parts.join(" : ");
         prop_assert_eq!(PolicySpec::parse(&shuffled), Ok(s), "{}", shuffled);
@@ -115,4 +130,25 @@ fn setting_the_budget_sets_a_field_not_text() {
         "lrta:depth=16:expansions=300:partner=alg1"
     );
     assert_eq!(s.with_budget(16).without_budget(), s);
+}
+
+#[test]
+fn central_and_offline_drive_both_robots() {
+    let c = PolicySpec::parse("central:lrta:depth=8").unwrap();
+    assert_eq!(c.to_string(), "central:lrta:depth=8");
+    assert!(PolicySpec::check_pair(&[c.clone(), c.clone()]).is_ok());
+    assert!(PolicySpec::check_pair(&[c, PolicySpec::Greedy]).is_err());
+    let e = PolicySpec::parse("central:rtaa:partner=alg1").unwrap_err();
+    assert!(e.message.contains("do not apply"), "{e}");
+    let e = PolicySpec::parse("central:dijkstra").unwrap_err();
+    assert!(e.message.starts_with("expected central:PLANNER"), "{e}");
+    let o = PolicySpec::parse("offline:weight=1.5").unwrap();
+    assert_eq!(
+        o,
+        PolicySpec::Offline {
+            weight: Some(1.5),
+            expansions: None
+        }
+    );
+    assert!(PolicySpec::parse("offline:weight=0.5").is_err());
 }

@@ -2,9 +2,8 @@
 //! one [`RunRecord`] out. The command line's `run`, the sweeps of `bench`
 //! and the paper's sections all run pairs through it.
 
-use crate::model::Side;
 use crate::policy::spec::PolicySpec;
-use crate::policy::{PlanningSummary, Policy};
+use crate::policy::{PlanningStats, PlanningSummary, Policy};
 use crate::scenario::file::Scenario;
 use crate::search::{HeuristicParams, PairBound};
 use crate::sim::{Instance, Observer, Perturbation, RunSummary, SimConfig, SimError, run};
@@ -12,13 +11,18 @@ use crate::sim::{Instance, Observer, Perturbation, RunSummary, SimConfig, SimErr
 /// The step limit of a run when neither the command nor the scenario gives one (default: `100000`).
 pub const DEFAULT_STEP_LIMIT: u64 = 100_000;
 
-/// The result of one run, with what is needed for reports.
+/// The result of one run, with what is needed for reports: the one record
+/// the pipeline gives. The bounds are filled by [`RunRecord::with_bounds`]
+/// (the scenario runs of `ladder run` and `ladder bench` do; the paper's
+/// sections compute their own bounds once per instance).
 #[derive(Debug, Clone)]
 pub struct RunRecord {
     /// The simulator's summary.
     pub summary: RunSummary,
     /// The policies' names, A first.
     pub names: [String; 2],
+    /// Every planning move of each robot (planning robots only).
+    pub stats: [Option<PlanningStats>; 2],
     /// Planning statistics of the search robots.
     pub planning: [Option<PlanningSummary>; 2],
     /// Mean expansions per planning move over both robots (`None` without search).
@@ -26,10 +30,11 @@ pub struct RunRecord {
     /// Mean planning milliseconds per move over both robots (`None` without search).
     pub ms_per_move: Option<f64>,
     /// The straight-line bound max(|g_i - s_i| / v_i); `None` for a
-    /// scenario that finishes in a region.
+    /// scenario that finishes in a region, or before [`RunRecord::with_bounds`].
     pub lower_bound: Option<f64>,
     /// The workspace-aware pair bound ([`PairBound`]); `None` for a
-    /// scenario that finishes in a region (the bound is to the goals).
+    /// scenario that finishes in a region (the bound is to the goals), or
+    /// before [`RunRecord::with_bounds`].
     pub pair_bound: Option<f64>,
 }
 
@@ -40,6 +45,90 @@ impl RunRecord {
         let b = self.pair_bound?;
         (b > 0.0).then(|| t / b)
     }
+
+    /// The planning moves of both robots together (`None` if neither plans):
+    /// a central pair's planner is counted once, since only the robot that
+    /// plans at a step records the move.
+    ///
+    /// ```
+    /// use ladder::bench::run::run_specs;
+    /// let inst = ladder::scenario::file::named("fig3-L200").unwrap().instance;
+    /// let sim = ladder::sim::SimConfig { step_limit: 5, ..Default::default() };
+    /// let specs = ladder::bench::parse_pair("alg1+rtaa:budget=4").unwrap();
+    /// let r = run_specs(&inst, &specs, &sim, &mut ladder::sim::NoObserver).unwrap();
+    /// assert_eq!(r.planning_merged().unwrap().moves, 5);
+    /// ```
+    pub fn planning_merged(&self) -> Option<PlanningSummary> {
+        let mut all = PlanningStats::default();
+        let mut any = false;
+        for s in self.stats.iter().flatten() {
+            any = true;
+            for (e, ms) in s.expansions().iter().zip(s.millis()) {
+                all.record(*e, *ms);
+            }
+        }
+        any.then(|| all.summary())
+    }
+
+    /// The record with its bounds ([`bounds`]) for `inst` under `sim`.
+    pub fn with_bounds(self, inst: &Instance, sim: &SimConfig) -> RunRecord {
+        let (lower_bound, pair_bound) = bounds(inst, sim);
+        RunRecord {
+            lower_bound,
+            pair_bound,
+            ..self
+        }
+    }
+}
+
+/// The one pipeline: runs two built robots (A's first) on `instance` under
+/// `sim`, pushing every step to `observer`; the record has no bounds yet.
+/// [`run_specs`] builds the robots from policy specs; the Sec. 4 study
+/// builds its ALG3 robots with the study's parameters and comes here.
+pub fn run_policies(
+    instance: &Instance,
+    sim: &SimConfig,
+    robots: [&mut dyn Policy; 2],
+    observer: &mut dyn Observer,
+) -> Result<RunRecord, SimError> {
+    let names = [robots[0].name(), robots[1].name()];
+    let [a, b] = robots;
+    let summary = run(instance, sim, [&mut *a, &mut *b], observer)?;
+    let robots: [&dyn Policy; 2] = [a, b];
+    let stats = robots.map(|p| p.planning_stats().cloned());
+    let planning = stats
+        .each_ref()
+        .map(|s| s.as_ref().map(PlanningStats::summary));
+    let (mut moves, mut expansions, mut millis) = (0usize, 0u64, 0.0);
+    for s in stats.iter().flatten() {
+        moves += s.moves();
+        expansions += s.expansions().iter().sum::<u64>();
+        millis += s.millis().iter().sum::<f64>();
+    }
+    let searched = planning.iter().any(Option::is_some);
+    let per = |x: f64| (searched && moves > 0).then(|| x / moves as f64);
+    Ok(RunRecord {
+        summary,
+        names,
+        stats,
+        planning,
+        expansions_per_move: per(expansions as f64),
+        ms_per_move: per(millis),
+        lower_bound: None,
+        pair_bound: None,
+    })
+}
+
+/// Builds the pair of `specs` ([`PolicySpec::build_pair`]) and runs it
+/// through [`run_policies`].
+pub fn run_specs(
+    instance: &Instance,
+    specs: &[PolicySpec; 2],
+    sim: &SimConfig,
+    observer: &mut dyn Observer,
+) -> Result<RunRecord, SimError> {
+    let [mut a, mut b] = PolicySpec::build_pair(specs, instance);
+    run_policies(instance, sim, [a.as_mut(), b.as_mut()], observer)
 }
 
 /// The simulator settings of a scenario run.
@@ -58,40 +147,15 @@ pub fn sim_config(
     }
 }
 
-/// Runs `specs` (A's first) on `scn`, pushing every step to `observer`.
+/// Runs `specs` (A's first) on the scenario `scn`, pushing every step to
+/// `observer`: [`run_specs`] with the record's bounds.
 pub fn run_pair(
     scn: &Scenario,
     specs: &[PolicySpec; 2],
     sim: &SimConfig,
     observer: &mut dyn Observer,
 ) -> Result<RunRecord, SimError> {
-    let inst = &scn.instance;
-    let mut a = specs[0].build(inst, Side::A);
-    let mut b = specs[1].build(inst, Side::B);
-    let names = [a.name(), b.name()];
-    let summary = run(inst, sim, [&mut a, &mut b], observer)?;
-    let robots: [&dyn Policy; 2] = [&a, &b];
-    let planning = robots.map(|p| p.planning_stats().map(|s| s.summary()));
-    let (mut moves, mut expansions, mut millis) = (0usize, 0u64, 0.0);
-    for p in robots {
-        if let Some(s) = p.planning_stats() {
-            moves += s.moves();
-            expansions += s.expansions().iter().sum::<u64>();
-            millis += s.millis().iter().sum::<f64>();
-        }
-    }
-    let searched = planning.iter().any(Option::is_some);
-    let per = |x: f64| (searched && moves > 0).then(|| x / moves as f64);
-    let (lower_bound, pair_bound) = bounds(inst, sim);
-    Ok(RunRecord {
-        summary,
-        names,
-        planning,
-        expansions_per_move: per(expansions as f64),
-        ms_per_move: per(millis),
-        lower_bound,
-        pair_bound,
-    })
+    Ok(run_specs(&scn.instance, specs, sim, observer)?.with_bounds(&scn.instance, sim))
 }
 
 /// The bounds a record holds for a run of `inst` under `sim`: the

@@ -88,13 +88,17 @@ pub const SUITES: &[Suite] = &[
 /// ```
 /// let [a, b] = ladder::bench::parse_pair("alg1+rtaa:budget=8").unwrap();
 /// assert_eq!((a.to_string(), b.to_string()), ("alg1".into(), "rtaa:budget=8".into()));
+/// assert!(ladder::bench::parse_pair("central:rtaa").is_ok());
+/// assert!(ladder::bench::parse_pair("central:rtaa+alg1").is_err());
 /// ```
 pub fn parse_pair(s: &str) -> Result<[PolicySpec; 2], crate::policy::spec::RegistryError> {
-    match s.split_once('+') {
-        Some((a, b)) => Ok([PolicySpec::parse(a)?, PolicySpec::parse(b)?]),
+    let pair = match s.split_once('+') {
+        Some((a, b)) => [PolicySpec::parse(a)?, PolicySpec::parse(b)?],
         None => {
             let a = PolicySpec::parse(s)?;
-            Ok([a.clone(), a])
+            [a.clone(), a]
         }
-    }
+    };
+    PolicySpec::check_pair(&pair)?;
+    Ok(pair)
 }

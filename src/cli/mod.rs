@@ -378,6 +378,8 @@ impl RunArgs {
         for p in &mut policies {
             set_vector_flags(p, self.estimate, [self.c1, self.c2, self.s])?;
         }
+        PolicySpec::check_pair(&policies)
+            .map_err(|e| CliError::Usage(format!("--policy/--partner: {e}")))?;
         require_non_negative("--noise", self.noise)?;
         let sim = bench::sim_config(
             &scenario,

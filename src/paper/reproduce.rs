@@ -526,7 +526,7 @@ impl Report {
             ] {
                 let Some(run) = runs
                     .iter()
-                    .find(|r| r.record.scenario == name && r.record.driver == "LSS-LRTA*(16)")
+                    .find(|r| r.record.scenario == name && r.driver.is_default_search())
                 else {
                     continue;
                 };

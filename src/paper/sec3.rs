@@ -16,10 +16,11 @@
 //! | `alg2.fig6.ratio` | 1.26 ("almost 26 % greater") | 0.08 |
 //! | `fig5.trend` | 1 (every curve with alpha <= 60 where the bound is not exact falls strictly somewhere and never rises as k grows; [`trend_curves`]) | 0 |
 
+use crate::bench::run::run_policies;
 use crate::model::ModelError;
 use crate::policy::{Alg1, Alg1Params, Alg2, Policy};
 use crate::scenario::Fig2;
-use crate::sim::{NoObserver, RunSummary, SimConfig, SimError, Trace, run, simulate};
+use crate::sim::{NoObserver, RunSummary, SimConfig, SimError, Trace};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -299,12 +300,13 @@ pub fn mean_and_spread(values: &[f64]) -> (f64, [f64; 2]) {
 /// ```
 pub fn run_alg1(inst: &Fig2, params: &Alg1Params) -> Result<RunSummary, SimError> {
     let (mut a, mut b) = alg1_pair(inst, params);
-    run(
+    let run = run_policies(
         &inst.instance()?,
         &SimConfig::default(),
         [&mut a, &mut b],
         &mut NoObserver,
-    )
+    )?;
+    Ok(run.summary)
 }
 
 /// The two ALG1 robots of a Fig. 2 instance (A has speed 1, B speed k).
@@ -567,7 +569,14 @@ fn figure_run(
     mut a: impl Policy,
     mut b: impl Policy,
 ) -> Result<FigureRun, SimError> {
-    let (summary, trace) = simulate(&inst.instance()?, &SimConfig::default(), [&mut a, &mut b])?;
+    let mut trace = Trace::default();
+    let summary = run_policies(
+        &inst.instance()?,
+        &SimConfig::default(),
+        [&mut a, &mut b],
+        &mut trace,
+    )?
+    .summary;
     Ok(FigureRun {
         name: name.into(),
         title,

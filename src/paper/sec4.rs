@@ -35,12 +35,12 @@
 //! | `alg3.l490.all` | 0.00 ("the robots always fail when l = 490") | holds |
 //! | `alg3.l480.noin_gain` | 0.25 (noin minus all at 480, per seed) | known deviation ([`NOIN_GAIN_DEVIATION`]) |
 
+use crate::bench::run::run_policies;
 use crate::model::Point;
 use crate::paper::sec3::{Claim, Tolerance, mean_and_spread};
 use crate::policy::alg3::{Alg3, Alg3Params, RobotType};
 use crate::scenario::corridor::{Corridor, PathChoice};
-use crate::sim::simulate;
-use crate::sim::{Instance, NoObserver, Outcome, RunSummary, SimConfig, SimError, Trace, run};
+use crate::sim::{Instance, NoObserver, Outcome, RunSummary, SimConfig, SimError, Trace};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -281,7 +281,7 @@ pub fn study_run(
 ) -> Result<RunSummary, SimError> {
     let (inst, [mut a, mut b], config) =
         corridor_setup(corridor, alg3, front, rear, ladder, step_limit)?;
-    run(&inst, &config, [&mut a, &mut b], &mut NoObserver)
+    Ok(run_policies(&inst, &config, [&mut a, &mut b], &mut NoObserver)?.summary)
 }
 
 /// One run of the study.
@@ -507,7 +507,8 @@ pub fn corner_run(
         ladder,
         params.step_limit,
     )?;
-    let (summary, trace) = simulate(&inst, &config, [&mut a, &mut b])?;
+    let mut trace = Trace::default();
+    let summary = run_policies(&inst, &config, [&mut a, &mut b], &mut trace)?.summary;
     let paths = [front, rear].map(|t| params.corridor.control_points(t.path, &params.alg3.guide));
     Ok(CornerFigure {
         name: format!("corridor_{front}_{rear}_l{ladder}"),

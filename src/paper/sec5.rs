@@ -15,17 +15,19 @@
 //! All planners run with expansion budgets, so every outcome is
 //! deterministic; the planning *times* are measured and vary from run to run.
 
+use crate::bench::run::{run_policies, run_specs};
 use crate::model::Side;
-use crate::paper::sec3::{Bar, Claim, alg1_pair, fig5_instances};
-use crate::policy::{Alg1, Alg1Params, PlanningStats, PlanningSummary, Policy};
+use crate::paper::sec3::{Bar, Claim, fig5_instances};
+use crate::policy::PlanningSummary;
+use crate::policy::spec::{PolicySpec, SearchSpec, VectorParams};
 use crate::scenario::Fig2;
 use crate::scenario::file;
 use crate::search::bound::{BoundParams, PairLowerBound};
 use crate::search::ctg::{CtgField, CtgParams};
 use crate::search::heuristic::PairBound;
-use crate::search::policy::{OfflineParams, PlannerKind, SearchConfig, SearchPolicy, central_pair};
+use crate::search::policy::{OfflineParams, PlannerKind, SearchConfig, SearchPolicy};
 use crate::search::stall::{StallParams, stalled_share};
-use crate::sim::{Instance, RunSummary, SimConfig, SimError, Trace, simulate};
+use crate::sim::{Instance, NoObserver, SimConfig, SimError, Trace};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -65,6 +67,65 @@ pub enum Driver {
 }
 
 impl Driver {
+    /// The policy specs of the two robots (A's first), which the run
+    /// pipeline ([`crate::bench::run::run_specs`]) builds and runs.
+    ///
+    /// ```
+    /// use ladder::paper::sec5::Driver;
+    /// use ladder::search::PlannerKind;
+    /// let d = Driver::Central { planner: PlannerKind::Rtaa, budget: 8 };
+    /// assert_eq!(d.specs().map(|s| s.to_string()), ["central:rtaa:budget=8", "central:rtaa:budget=8"]);
+    /// let m = Driver::Mixed { search_side: ladder::model::Side::B };
+    /// assert_eq!(m.specs().map(|s| s.to_string()), ["alg1", "lss-lrta"]);
+    /// ```
+    pub fn specs(&self) -> [PolicySpec; 2] {
+        let search = |planner: PlannerKind, budget: Option<u64>, belief: Option<f64>| SearchSpec {
+            budget,
+            partner_speed: belief,
+            ..SearchSpec::new(planner)
+        };
+        let alg1 = PolicySpec::Alg1(VectorParams::default());
+        match self {
+            Driver::Alg1 => [alg1.clone(), alg1],
+            Driver::Alg2 { estimates } => estimates.map(|e| PolicySpec::Alg2 {
+                params: VectorParams::default(),
+                estimate: None,
+                partner_speed: Some(e),
+            }),
+            Driver::Search {
+                planner,
+                budget,
+                beliefs,
+            } => beliefs.map(|b| PolicySpec::Search(search(*planner, Some(*budget), Some(b)))),
+            Driver::Central { planner, budget } => {
+                let c = PolicySpec::Central(search(*planner, Some(*budget), None));
+                [c.clone(), c]
+            }
+            Driver::Mixed { search_side } => {
+                let d = SearchConfig::default();
+                let s = PolicySpec::Search(search(d.planner, None, None));
+                match search_side {
+                    Side::A => [s, alg1],
+                    Side::B => [alg1, s],
+                }
+            }
+        }
+    }
+
+    /// Whether this is the default search: distributed, the default planner
+    /// and budget ([`SearchConfig::default`]), whatever the beliefs.
+    ///
+    /// ```
+    /// use ladder::paper::sec5::Driver;
+    /// use ladder::search::PlannerKind;
+    /// assert!(Driver::Search { planner: PlannerKind::LssLrta, budget: 16, beliefs: [1.0, 1.0] }.is_default_search());
+    /// assert!(!Driver::Central { planner: PlannerKind::LssLrta, budget: 16 }.is_default_search());
+    /// ```
+    pub fn is_default_search(&self) -> bool {
+        let d = SearchConfig::default();
+        matches!(self, Driver::Search { planner, budget, .. } if *planner == d.planner && *budget == d.budget())
+    }
+
     /// A short label, e.g. `LSS-LRTA*(16)`.
     pub fn label(&self) -> String {
         let short = |p: PlannerKind| match p {
@@ -221,22 +282,12 @@ pub struct CaseRecord {
 /// A finished run: its record and trace.
 #[derive(Debug, Clone)]
 pub struct Run {
+    /// Who drove: the typed key results are looked up by.
+    pub driver: Driver,
     /// The record.
     pub record: CaseRecord,
     /// The trace.
     pub trace: Trace,
-}
-
-fn merged(a: Option<&PlanningStats>, b: Option<&PlanningStats>) -> Option<PlanningSummary> {
-    let mut all = PlanningStats::default();
-    let mut any = false;
-    for s in [a, b].into_iter().flatten() {
-        any = true;
-        for (e, ms) in s.expansions().iter().zip(s.millis()) {
-            all.record(*e, *ms);
-        }
-    }
-    any.then(|| all.summary())
 }
 
 /// How the corridor of the search comparison ([`file::corridor`])
@@ -282,58 +333,12 @@ pub fn offline_params() -> OfflineParams {
     }
 }
 
-/// Runs `driver` on `case`.
+/// Runs `driver` on `case` through the run pipeline.
 pub fn run_case(case: &Case, driver: &Driver) -> Result<Run, SimError> {
-    let inst = &case.instance;
-    let config = SearchConfig::with_budget;
-    let go = |a: &mut dyn Policy,
-              b: &mut dyn Policy|
-     -> Result<(RunSummary, Trace, Option<PlanningSummary>), SimError> {
-        let (s, t) = simulate(inst, &case.sim, [a, b])?;
-        Ok((s, t, None))
-    };
-    let (summary, trace, planning) = match driver {
-        Driver::Alg1 => {
-            let mut a = Alg1::new(Alg1Params::default(), case.speeds[1]);
-            let mut b = Alg1::new(Alg1Params::default(), case.speeds[0]);
-            go(&mut a, &mut b)?
-        }
-        Driver::Alg2 { estimates } => {
-            let mut a = crate::policy::Alg2::new(Alg1Params::default(), estimates[0]);
-            let mut b = crate::policy::Alg2::new(Alg1Params::default(), estimates[1]);
-            go(&mut a, &mut b)?
-        }
-        Driver::Search {
-            planner,
-            budget,
-            beliefs,
-        } => {
-            let mut a = SearchPolicy::new(config(*planner, *budget), beliefs[0]);
-            let mut b = SearchPolicy::new(config(*planner, *budget), beliefs[1]);
-            let (s, t) = simulate(inst, &case.sim, [&mut a, &mut b])?;
-            let p = merged(a.planning_stats(), b.planning_stats());
-            (s, t, p)
-        }
-        Driver::Mixed { search_side } => {
-            let side = search_side.index();
-            let mut search = SearchPolicy::new(SearchConfig::default(), case.speeds[1 - side]);
-            let mut alg1 = Alg1::new(Alg1Params::default(), case.speeds[side]);
-            let (s, t) = if side == 0 {
-                simulate(inst, &case.sim, [&mut search, &mut alg1])?
-            } else {
-                simulate(inst, &case.sim, [&mut alg1, &mut search])?
-            };
-            let p = merged(search.planning_stats(), None);
-            (s, t, p)
-        }
-        Driver::Central { planner, budget } => {
-            let (mut a, mut b) = central_pair(config(*planner, *budget), case.speeds);
-            let (s, t) = simulate(inst, &case.sim, [&mut a, &mut b])?;
-            // Both handles record the one planning call of each step.
-            let p = a.planning_stats().map(|s| s.summary());
-            (s, t, p)
-        }
-    };
+    let mut trace = Trace::default();
+    let run = run_specs(&case.instance, &driver.specs(), &case.sim, &mut trace)?;
+    let planning = run.planning_merged();
+    let summary = run.summary;
     let lb = case.lower_bound();
     let ft = summary.outcome.finish_time();
     let stalled = match driver {
@@ -347,6 +352,7 @@ pub fn run_case(case: &Case, driver: &Driver) -> Result<Run, SimError> {
         _ => None,
     };
     Ok(Run {
+        driver: driver.clone(),
         record: CaseRecord {
             scenario: case.name.clone(),
             driver: driver.label(),
@@ -518,17 +524,22 @@ pub fn fig5_pairs_on(grid: &[Fig2], search: &SearchConfig) -> Result<Vec<Fig5Pai
     grid.par_iter()
         .map(|f| {
             let case = Case::new("fig5", f.instance()?, 3_000);
-            let (mut a, mut b) = alg1_pair(f, &Alg1Params::default());
-            let alg1 = simulate(&case.instance, &case.sim, [&mut a, &mut b])?
-                .0
-                .outcome
-                .finish_time();
+            let alg1 = run_specs(
+                &case.instance,
+                &Driver::Alg1.specs(),
+                &case.sim,
+                &mut NoObserver,
+            )?
+            .summary
+            .outcome
+            .finish_time();
             let mut a = SearchPolicy::new(search.clone(), case.speeds[1]);
             let mut b = SearchPolicy::new(search.clone(), case.speeds[0]);
-            let search = simulate(&case.instance, &case.sim, [&mut a, &mut b])?
-                .0
-                .outcome
-                .finish_time();
+            let search =
+                run_policies(&case.instance, &case.sim, [&mut a, &mut b], &mut NoObserver)?
+                    .summary
+                    .outcome
+                    .finish_time();
             Ok(Fig5Pair {
                 length: f.length,
                 alpha_deg: f.alpha_deg,
@@ -722,13 +733,13 @@ pub fn compare() -> Result<Comparison, SimError> {
 
     let mut claims = Vec::new();
     for (name, bar) in [("fig8", 490.0), ("fig8-rotate", 480.0)] {
-        let find = |label: &str| {
+        let find = |which: &dyn Fn(&Driver) -> bool| {
             obstacle_runs
                 .iter()
-                .find(|r| r.record.scenario == name && r.record.driver == label)
+                .find(|r| r.record.scenario == name && which(&r.driver))
         };
-        let search = find("LSS-LRTA*(16)").expect("default search ran");
-        let alg1 = find("ALG1").expect("ALG1 ran");
+        let search = find(&Driver::is_default_search).expect("default search ran");
+        let alg1 = find(&|d| *d == Driver::Alg1).expect("ALG1 ran");
         claims.push(Claim::new(
             &format!("search.{name}.finish"),
             &format!(
@@ -781,11 +792,11 @@ pub fn compare() -> Result<Comparison, SimError> {
     ));
     let mixed: Vec<&Run> = obstacle_runs
         .iter()
-        .filter(|r| r.record.scenario == "fig8-rotate" && r.record.driver.contains('+'))
+        .filter(|r| r.record.scenario == "fig8-rotate" && matches!(r.driver, Driver::Mixed { .. }))
         .collect();
     let pair = obstacle_runs
         .iter()
-        .find(|r| r.record.scenario == "fig8-rotate" && r.record.driver == "LSS-LRTA*(16)")
+        .find(|r| r.record.scenario == "fig8-rotate" && r.driver.is_default_search())
         .and_then(|r| r.record.finish_time);
     let worst_mixed = mixed
         .iter()
@@ -849,12 +860,11 @@ pub fn compare() -> Result<Comparison, SimError> {
         worst,
         Bar::AtMost(1.25),
     ));
-    let default_label = default_search(&cases[0]).label();
     let stalled: Vec<(&Run, f64)> = obstacle_runs
         .iter()
         .chain(&corridor_runs)
         .chain(&map_runs)
-        .filter(|r| r.record.driver == default_label)
+        .filter(|r| r.driver.is_default_search())
         .filter_map(|r| r.record.stalled.map(|s| (r, s)))
         .collect();
     let (worst_stall_at, worst_stall) = stalled

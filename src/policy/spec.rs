@@ -9,6 +9,8 @@
 //! | `lrta`, `rta` | `depth` (alias `budget`, default 16), `expansions` (a cap on the expansions per move, default [`DEPTH_EXPANSION_CAP`](crate::search::DEPTH_EXPANSION_CAP)), as above | as above |
 //! | `tba` | `budget` (expansions per move of Time-Bounded A*, default 16), as `lss-lrta` | as above |
 //! | `alg3:TYPE` | the robot type `path-speed-adherence-reaction`, e.g. `alg3:out-high-low-nonlinear` | nothing (paper Sec. 4) |
+//! | `central:PLANNER` | the planner's `budget` (or `depth`), `expansions`, `deadline_ms` | both true speeds: one planner commands both robots (give it for both) |
+//! | `offline` | `weight` (of the heuristic, >= 1, default 1: A*), `expansions` (default 400000) | everything: A* on the search model plans the whole motion before the run, both robots execute it open loop (give it for both) |
 //! | `greedy` | none | nothing: straight to its goal at full speed, ignoring the ladder (a baseline) |
 //!
 //! ALG2's `estimate` is the speed ratio k* both robots assume, as in the
@@ -44,7 +46,9 @@ use crate::model::{Side, Vector};
 use crate::policy::spline::Polyline;
 use crate::policy::{Alg1, Alg1Params, Alg2, Alg3, Alg3Params, Observation, Policy, RobotType};
 use crate::scenario::corridor::Corridor;
-use crate::search::{PartnerModel, PlannerKind, SearchConfig, SearchPolicy};
+use crate::search::{
+    OfflineParams, OpenLoop, PartnerModel, PlannerKind, SearchConfig, SearchPolicy,
+};
 use crate::sim::Instance;
 
 /// The policy names [`PolicySpec::parse`] knows, for messages and `--help`.
@@ -57,8 +61,14 @@ pub const NAMES: &[&str] = &[
     "lrta",
     "rta",
     "tba",
+    "central:PLANNER",
+    "offline",
     "greedy",
 ];
+
+/// The largest expansion limit of an offline plan (`offline:expansions=N`;
+/// default limit: `10000000`): about a gigabyte of search nodes.
+pub const MAX_OFFLINE_EXPANSIONS: u64 = 10_000_000;
 
 /// The largest search budget a policy string may ask for: expansions per
 /// move, or the depth of LRTA*/RTA* (default limit: `1000000`). A larger
@@ -221,6 +231,21 @@ pub enum PolicySpec {
     Search(SearchSpec),
     /// ALG3 (paper Sec. 4) of one robot type.
     Alg3(RobotType),
+    /// One planner commanding both robots with both true speeds
+    /// (`central:PLANNER[:budget=N...]`, for comparison with the
+    /// distributed robots): given for both robots of a pair, they share it.
+    Central(SearchSpec),
+    /// A* on the search robots' model from the start, planned before the
+    /// run and executed open loop by both robots (`offline[:weight=W]
+    /// [:expansions=N]`; weight 1 is A*, larger is weighted A*; the plan's
+    /// time is not counted in the finish time). Where no plan is found
+    /// within the expansions, both robots stand still.
+    Offline {
+        /// The heuristic's weight (key `weight`, default: `1`).
+        weight: Option<f64>,
+        /// The expansion limit (key `expansions`, default: `400000`).
+        expansions: Option<u64>,
+    },
     /// Straight to the goal, ignoring the ladder.
     Greedy,
 }
@@ -278,6 +303,17 @@ impl std::fmt::Display for PolicySpec {
                 Ok(())
             }
             PolicySpec::Alg3(ty) => write!(f, "alg3:{ty}"),
+            PolicySpec::Central(s) => write!(f, "central:{}", PolicySpec::Search(s.clone())),
+            PolicySpec::Offline { weight, expansions } => {
+                f.write_str("offline")?;
+                if let Some(w) = weight {
+                    write!(f, ":weight={w}")?;
+                }
+                if let Some(e) = expansions {
+                    write!(f, ":expansions={e}")?;
+                }
+                Ok(())
+            }
             PolicySpec::Greedy => f.write_str("greedy"),
         }
     }
@@ -395,6 +431,28 @@ impl PolicySpec {
                 )),
             };
         }
+        if name == "central" {
+            let rest = text.trim().split_once(':').map_or("", |(_, r)| r);
+            let planner = rest.split(':').next().unwrap_or_default().trim();
+            if PlannerKind::parse(planner).is_none() {
+                return Err(params.err(format!(
+                    "expected central:PLANNER with PLANNER one of {}",
+                    PlannerKind::ALL.map(|k| k.cli_name()).join(", ")
+                )));
+            }
+            return match PolicySpec::parse(rest).map_err(|e| params.err(e.message))? {
+                PolicySpec::Search(inner)
+                    if inner.partner_speed.is_none()
+                        && inner.partner.is_none()
+                        && inner.adapt.is_none() =>
+                {
+                    Ok(PolicySpec::Central(inner))
+                }
+                _ => Err(params.err(
+                    "central: the central planner knows both true speeds and plans for both robots; partner_speed, partner and adapt do not apply".into(),
+                )),
+            };
+        }
         for p in parts {
             let Some((k, v)) = p.split_once('=') else {
                 return Err(params.err(format!("parameter `{}`: expected KEY=VALUE", p.trim())));
@@ -466,6 +524,22 @@ impl PolicySpec {
                 params.done(&known)?;
                 PolicySpec::Search(s)
             }
+            "offline" => {
+                let weight = params.number("weight", 1.0, false)?;
+                let expansions = match params.take("expansions") {
+                    None => None,
+                    Some(v) => match v.parse::<u64>() {
+                        Ok(n) if (1..=MAX_OFFLINE_EXPANSIONS).contains(&n) => Some(n),
+                        _ => {
+                            return Err(params.err(format!(
+                                "expansions: expected an integer from 1 to {MAX_OFFLINE_EXPANSIONS}, got `{v}`"
+                            )));
+                        }
+                    },
+                };
+                params.done(&["weight", "expansions"])?;
+                PolicySpec::Offline { weight, expansions }
+            }
             "greedy" => {
                 params.done(&[])?;
                 PolicySpec::Greedy
@@ -482,16 +556,98 @@ impl PolicySpec {
 
     /// Whether the policy plans with a search budget (so `--budgets` applies).
     pub fn has_budget(&self) -> bool {
-        matches!(self, PolicySpec::Search(_))
+        matches!(self, PolicySpec::Search(_) | PolicySpec::Central(_))
     }
 
     /// The search budget, if the policy has one (the planner's default
     /// where the string gave none).
     pub fn budget(&self) -> Option<u64> {
         match self {
-            PolicySpec::Search(s) => Some(s.config().budget()),
+            PolicySpec::Search(s) | PolicySpec::Central(s) => Some(s.config().budget()),
             _ => None,
         }
+    }
+
+    /// Whether the policy drives both robots of a pair (`central`, `offline`).
+    pub fn drives_both(&self) -> bool {
+        matches!(self, PolicySpec::Central(_) | PolicySpec::Offline { .. })
+    }
+
+    /// Checks that a pair of policies can run together: a policy that
+    /// drives both robots (`central`, `offline`) must be given for both.
+    ///
+    /// ```
+    /// use ladder::policy::spec::PolicySpec;
+    /// let c: PolicySpec = "central:rtaa:budget=8".parse().unwrap();
+    /// assert!(PolicySpec::check_pair(&[c.clone(), c.clone()]).is_ok());
+    /// let e = PolicySpec::check_pair(&[c, "alg1".parse().unwrap()]).unwrap_err();
+    /// assert!(e.message.contains("drives both robots"), "{e}");
+    /// ```
+    pub fn check_pair(pair: &[PolicySpec; 2]) -> Result<(), RegistryError> {
+        match pair.iter().find(|p| p.drives_both()) {
+            Some(p) if pair[0] != pair[1] => Err(RegistryError {
+                spec: format!("{}+{}", pair[0], pair[1]),
+                message: format!(
+                    "`{p}` drives both robots: give it for both (A+B the same) or alone"
+                ),
+            }),
+            _ => Ok(()),
+        }
+    }
+
+    /// Builds the two robots of a pair on `instance`: each by
+    /// [`PolicySpec::build`], except that a `central` pair shares one
+    /// planner ([`crate::search::central_pair`]) and an `offline` pair one
+    /// plan. A pair that fails [`PolicySpec::check_pair`] is built robot by
+    /// robot.
+    ///
+    /// ```
+    /// use ladder::policy::spec::PolicySpec;
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
+    /// let c: PolicySpec = "central:lss-lrta:budget=8".parse().unwrap();
+    /// let [a, b] = PolicySpec::build_pair(&[c.clone(), c], &inst);
+    /// assert!(a.name().starts_with("central[") && b.name().starts_with("central["));
+    /// ```
+    pub fn build_pair(pair: &[PolicySpec; 2], instance: &Instance) -> [Box<dyn Policy>; 2] {
+        if pair[0] == pair[1] {
+            match &pair[0] {
+                PolicySpec::Central(s) => {
+                    let speeds = instance.pair.robots.map(|r| r.max_speed);
+                    let (a, b) = crate::search::central_pair(s.config(), speeds);
+                    return [Box::new(a), Box::new(b)];
+                }
+                PolicySpec::Offline { .. } => {
+                    let plan = pair[0].offline_plan(instance);
+                    return [Side::A, Side::B].map(|side| -> Box<dyn Policy> {
+                        Box::new(OpenLoop {
+                            actions: plan.clone(),
+                            side,
+                        })
+                    });
+                }
+                _ => {}
+            }
+        }
+        [
+            pair[0].build(instance, Side::A),
+            pair[1].build(instance, Side::B),
+        ]
+    }
+
+    /// The plan of an `offline` spec (empty for any other policy, or when
+    /// none is found within the expansions).
+    fn offline_plan(&self, instance: &Instance) -> std::sync::Arc<Vec<crate::search::PairAction>> {
+        let PolicySpec::Offline { weight, expansions } = self else {
+            return std::sync::Arc::new(Vec::new());
+        };
+        let d = OfflineParams::default();
+        let params = OfflineParams {
+            weight: weight.unwrap_or(d.weight),
+            max_expansions: expansions.unwrap_or(d.max_expansions),
+            ..d
+        };
+        let plan = crate::search::offline_plan(instance, &SearchConfig::default(), &params);
+        std::sync::Arc::new(plan.actions.unwrap_or_default())
     }
 
     /// The same policy with the search budget replaced (no change for policies without one).
@@ -504,7 +660,7 @@ impl PolicySpec {
     /// ```
     pub fn with_budget(&self, budget: u64) -> PolicySpec {
         let mut out = self.clone();
-        if let PolicySpec::Search(s) = &mut out {
+        if let PolicySpec::Search(s) | PolicySpec::Central(s) = &mut out {
             s.budget = Some(budget);
         }
         out
@@ -521,7 +677,7 @@ impl PolicySpec {
     /// ```
     pub fn without_budget(&self) -> PolicySpec {
         let mut out = self.clone();
-        if let PolicySpec::Search(s) = &mut out {
+        if let PolicySpec::Search(s) | PolicySpec::Central(s) = &mut out {
             s.budget = None;
         }
         out
@@ -569,6 +725,15 @@ impl PolicySpec {
                     let i = side.index();
                     let path = Polyline::new(vec![instance.start.pos[i], instance.goal.pos[i]]);
                     Box::new(Alg3::new(*ty, path, params))
+                }
+            }
+            PolicySpec::Central(_) | PolicySpec::Offline { .. } => {
+                // Alone (its partner something else), a central or offline
+                // robot plans for the pair and executes its own half.
+                let [a, b] = PolicySpec::build_pair(&[self.clone(), self.clone()], instance);
+                match side {
+                    Side::A => a,
+                    Side::B => b,
                 }
             }
             PolicySpec::Greedy => Box::new(Greedy),
@@ -636,7 +801,9 @@ mod tests {
     #[test]
     fn every_listed_name_parses() {
         for n in NAMES {
-            let n = n.replace("TYPE", "out-high-low-nonlinear");
+            let n = n
+                .replace("TYPE", "out-high-low-nonlinear")
+                .replace("PLANNER", "lss-lrta");
             assert!(PolicySpec::parse(&n).is_ok(), "{n}");
         }
         assert!(PolicySpec::parse("alg3").is_err());
