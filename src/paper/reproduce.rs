@@ -332,22 +332,10 @@ impl Report {
             let table_runs: usize = sec4.table.iter().map(|r| r.runs).sum();
             let _ = writeln!(
                 s,
-                "\nSec. 4 study (ALG3) on seed {} ({table_runs} runs, 100 pairs per variant and length): success rate and failures (offset / robot-wall / ladder-wall / step-limit)",
+                "\nSec. 4 study (ALG3) on seed {} ({table_runs} runs, 100 pairs per variant and length): success rate and failures\n\n{}",
                 sec4.table_seed,
+                crate::paper::sec4::table_markdown(&sec4.table),
             );
-            for r in &sec4.table {
-                let _ = writeln!(
-                    s,
-                    "  {:<12} l = {}: {:.2}  ({} / {} / {} / {})",
-                    r.variant.id(),
-                    r.ladder,
-                    r.rate,
-                    r.offset,
-                    r.robot_wall,
-                    r.ladder_wall,
-                    r.step_limit
-                );
-            }
             let cells: Vec<String> = crate::paper::sec4::CLAIM_CELLS
                 .iter()
                 .map(|(v, l)| format!("{} {l}", v.id()))
