@@ -15,6 +15,31 @@ const EXIT_BAD_INPUT: u8 = 2;
 /// The command ran, but what it checked does not hold.
 const EXIT_FAILED: u8 = 1;
 
+/// Writes to standard output. A closed pipe (`ladder run fig8 | head -1`)
+/// ends the program quietly with exit 0, as Unix filters do, instead of
+/// the panic of `print!`; any other write error is reported with exit 2.
+fn emit(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    if let Err(e) = std::io::stdout().lock().write_fmt(args) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: writing to standard output: {e}");
+        std::process::exit(i32::from(EXIT_BAD_INPUT));
+    }
+}
+
+/// `print!` through [`emit`].
+macro_rules! out {
+    ($($t:tt)*) => { emit(format_args!($($t)*)) };
+}
+
+/// `println!` through [`emit`].
+macro_rules! outln {
+    () => { emit(format_args!("\n")) };
+    ($($t:tt)*) => { emit(format_args!("{}\n", format_args!($($t)*))) };
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
@@ -47,9 +72,9 @@ fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
         eprintln!("wrote {} files into {}", files.len(), dir.display());
     }
     if args.json {
-        println!("{}", report.json());
+        outln!("{}", report.json());
     } else {
-        print!("{}", report.table());
+        out!("{}", report.table());
     }
     // 1 when a claim expected to hold does not, or a known deviation holds.
     Ok(match report.exit_code() {
@@ -61,9 +86,9 @@ fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
 fn grid(args: &ladder::bench::grid::GridArgs) -> anyhow::Result<ExitCode> {
     let summary = ladder::bench::grid::run_grid(args)?;
     if args.json {
-        println!("{}", summary.to_json());
+        outln!("{}", summary.to_json());
     } else {
-        print!("{summary}");
+        out!("{summary}");
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -90,26 +115,33 @@ fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
         write(path, &config.saved(&report, &trace).to_csv())?;
     }
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        println!("scenario: {}", report.scenario);
-        println!("policies: {} | {}", report.policies[0], report.policies[1]);
-        println!("outcome: {}", report.detail);
+        outln!("scenario: {}", report.scenario);
+        outln!("policies: {} | {}", report.policies[0], report.policies[1]);
+        outln!("outcome: {}", report.detail);
         let bound = report
             .lower_bound
             .map_or(String::new(), |b| format!(", lower bound: {b:.3}"));
-        println!(
+        outln!(
             "steps: {}, max offset: {:.3}{bound}, clamps: {:?}",
-            report.steps, report.max_offset, report.clamps
+            report.steps,
+            report.max_offset,
+            report.clamps
         );
         if let (Some(b), Some(r)) = (report.pair_bound, report.ratio) {
-            println!("pair bound: {b:.3}, finish time / bound: {r:.4}");
+            outln!("pair bound: {b:.3}, finish time / bound: {r:.4}");
         }
         for (side, p) in ["A", "B"].iter().zip(&report.planning) {
             if let Some(p) = p {
-                println!(
+                outln!(
                     "planning {side}: {} moves, {:.1} expansions/move (max {}), median {:.3} ms, p99 {:.3} ms, max {:.3} ms",
-                    p.moves, p.mean_expansions, p.max_expansions, p.median_ms, p.p99_ms, p.max_ms
+                    p.moves,
+                    p.mean_expansions,
+                    p.max_expansions,
+                    p.median_ms,
+                    p.p99_ms,
+                    p.max_ms
                 );
             }
         }
@@ -143,6 +175,8 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     let sweep = args.sweep()?;
+    // Where the results go is checked (and staged) before the sweep runs.
+    let staging = ladder::bench::Staging::new(&args.out)?;
     let shard = args.shard.unwrap_or(Shard { index: 1, count: 1 });
     let threads = args.threads.unwrap_or_else(|| {
         std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
@@ -163,11 +197,11 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     let results = sweep.run(shard, threads, &|| bar.inc(1))?;
     bar.finish_and_clear();
     let secs = t0.elapsed().as_secs_f64();
-    let files = results.write(&args.out)?;
+    let files = staging.commit(&results)?;
     if args.json {
-        print!("{}", results.records_jsonl());
+        out!("{}", results.records_jsonl());
     } else {
-        print!("{}", results.summary_md());
+        out!("{}", results.summary_md());
     }
     eprintln!(
         "{} runs in {secs:.2} s on {threads} threads ({:.1} runs/s); wrote {} files into {}",
@@ -185,6 +219,12 @@ fn render(args: &RenderArgs) -> anyhow::Result<ExitCode> {
         .out
         .clone()
         .unwrap_or_else(|| args.trace.with_extension("svg"));
+    if out == args.trace {
+        anyhow::bail!(
+            "--out: the picture would overwrite the trace {}; give --out another file",
+            args.trace.display()
+        );
+    }
     let title = format!("{}: {}: {}", saved.scenario, saved.policies, saved.outcome);
     let is_html = out
         .extension()
@@ -202,9 +242,9 @@ fn render(args: &RenderArgs) -> anyhow::Result<ExitCode> {
 fn validate(args: &ladder::output::validate::ValidateArgs) -> anyhow::Result<ExitCode> {
     let report = args.execute()?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        outln!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        print!("{report}");
+        out!("{report}");
     }
     Ok(if report.verdict.valid {
         ExitCode::SUCCESS
@@ -221,7 +261,7 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
             "instance": s.instance,
             "finish_region": s.finish_region,
         });
-        println!("{}", serde_json::to_string(&v)?);
+        outln!("{}", serde_json::to_string(&v)?);
         return Ok(ExitCode::SUCCESS);
     }
     // List every scenario that loads; report each one that does not on its
@@ -258,7 +298,7 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
             .iter()
             .map(|s| serde_json::json!({"name": s.name, "about": s.about, "scenarios": s.scenarios, "policies": s.policies, "budgets": s.budgets, "seeds": s.seeds}))
             .collect();
-        println!(
+        outln!(
             "{}",
             serde_json::to_string_pretty(
                 &serde_json::json!({"scenarios": v, "suites": suites, "errors": broken})
@@ -269,19 +309,19 @@ fn scenarios(args: &ScenariosArgs) -> anyhow::Result<ExitCode> {
         }
         return Ok(status);
     }
-    println!("scenarios (use the name, or scenarios/NAME.toml):");
+    outln!("scenarios (use the name, or scenarios/NAME.toml):");
     for s in &list {
         let desc = s.description.as_deref().unwrap_or_default();
-        println!(
+        outln!(
             "  {:<16} l = {:<5} {:>3} obstacles  {desc}",
             s.name,
             s.instance.pair.ladder_length,
             s.instance.world.obstacles.len()
         );
     }
-    println!("suites (for ladder bench):");
+    outln!("suites (for ladder bench):");
     for s in ladder::bench::SUITES {
-        println!("  {:<16} {}", s.name, s.about);
+        outln!("  {:<16} {}", s.name, s.about);
     }
     for b in &broken {
         eprintln!("error: {b}");

@@ -86,7 +86,9 @@ fn trace_then_render_svg_and_html() {
     assert_eq!(code, 0, "{err}");
     let text = std::fs::read_to_string(&trace).unwrap();
     assert!(text.starts_with("# ladder trace v1\n# scenario: fig4-L200\n"));
-    assert_eq!(text.lines().last().unwrap().split(',').next(), Some("204"));
+    let mut last = text.lines().rev();
+    assert_eq!(last.next(), Some("# end: 205 steps"));
+    assert_eq!(last.next().unwrap().split(',').next(), Some("204"));
     let (code, _, err) = ladder(&["render", s(&trace)]);
     assert_eq!(code, 0, "{err}");
     assert!(
@@ -379,7 +381,10 @@ fn bench_records_are_the_same_bytes_for_any_thread_count_and_for_merged_shards()
         s(&merged),
     ]);
     assert_eq!(code, 2);
-    assert!(err.contains("manifest.json: cannot read the file"), "{err}");
+    assert!(
+        err.contains("no manifest.json: not a complete result directory"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -436,7 +441,19 @@ fn bench_bad_input_exits_2() {
         ),
         (
             vec!["--threads", "0"],
-            "error: --threads: expected an integer > 0, got 0",
+            "error: --threads: expected an integer from 1 to 256, got 0",
+        ),
+        (
+            vec!["--threads", "1000000"],
+            "error: --threads: expected an integer from 1 to 256, got 1000000",
+        ),
+        (
+            vec!["nosuchsuite"],
+            "error: `nosuchsuite`: not a suite, a built-in scenario or a file; suites: default,",
+        ),
+        (
+            vec!["fig8", "fig8"],
+            "error: scenario name `fig8` given twice",
         ),
         (
             vec!["nosuch.toml"],

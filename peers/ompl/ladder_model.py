@@ -602,6 +602,7 @@ def trace_text(scenario: str, policies: str, outcome: str, instance_json: str, s
         offset = abs(math.dist(a, b) - ladder) / 2.0
         row = [t, a[0], a[1], b[0], b[1], va[0], va[1], vb[0], vb[1], offset]
         lines.append(",".join(repr(float(v)) if i else str(v) for i, v in enumerate(row)))
+    lines.append(f"# end: {len(samples)} steps")  # the end marker (src/output/trace.rs, END)
     return "\n".join(lines) + "\n"
 
 

@@ -33,7 +33,7 @@ pub mod suites;
 pub mod summary;
 pub mod sweep;
 
-pub use records::{Manifest, MergeError, Record, Results, Timing};
+pub use records::{Manifest, MergeError, Record, Results, Staging, Timing};
 pub use run::{DEFAULT_STEP_LIMIT, RunRecord, bounds, run_pair, sim_config};
 pub use suites::{SUITES, Suite, parse_pair};
 pub use sweep::{Job, Shard, Sweep};

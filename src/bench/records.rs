@@ -60,6 +60,30 @@ pub struct Manifest {
     pub runs: usize,
     /// `I/N`.
     pub shard: String,
+    /// A hash of what the sweep ran: its description, every scenario's
+    /// instance and run settings, the policy specs and the program version
+    /// (FNV-1a, 64 bits, hex). Shards merge only when it agrees, so shards
+    /// made from different versions of a scenario file, or by different
+    /// versions of `ladder`, are refused. `None` in directories written
+    /// before it existed, and in the OMPL peer's (which nothing shards).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fingerprint: Option<String>,
+}
+
+/// FNV-1a over `bytes`, 64 bits, as 16 hex digits: a stable hash (the same
+/// on every machine and run), for [`Manifest::fingerprint`].
+///
+/// ```
+/// assert_eq!(ladder::bench::records::fnv1a_hex(b""), "cbf29ce484222325");
+/// assert_ne!(ladder::bench::records::fnv1a_hex(b"a"), ladder::bench::records::fnv1a_hex(b"b"));
+/// ```
+pub fn fnv1a_hex(bytes: &[u8]) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= u64::from(*b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
 }
 
 /// The records of a sweep or a shard, in index order.
@@ -142,29 +166,27 @@ impl Results {
         out
     }
 
-    /// Writes every file into `dir`; returns their paths.
+    /// Writes every file into `dir`, whole or not at all: through a
+    /// [`Staging`] directory beside it ([`Staging::commit`]); returns
+    /// their paths.
     pub fn write(&self, dir: &Path) -> Result<Vec<PathBuf>, MergeError> {
-        let io =
-            |file: &Path, e: std::io::Error| MergeError::File(FileError::file(file, e.to_string()));
-        std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+        Staging::new(dir)?.commit(self)
+    }
+
+    /// The files of [`Results::write`], manifest last, and their text.
+    fn files(&self) -> Vec<(String, String)> {
         let mut files = vec![
-            (
-                "manifest.json".to_string(),
-                serde_json::to_string_pretty(&self.manifest).expect("manifest") + "\n",
-            ),
             ("records.csv".to_string(), self.records_csv()),
             ("records.jsonl".to_string(), self.records_jsonl()),
             ("timings.csv".to_string(), self.timings_csv()),
             ("summary.md".to_string(), self.summary_md()),
         ];
         files.extend(self.plots());
-        let mut out = Vec::new();
-        for (name, text) in files {
-            let p = dir.join(name);
-            std::fs::write(&p, text).map_err(|e| io(&p, e))?;
-            out.push(p);
-        }
-        Ok(out)
+        files.push((
+            "manifest.json".to_string(),
+            serde_json::to_string_pretty(&self.manifest).expect("manifest") + "\n",
+        ));
+        files
     }
 
     /// Reads the records, timings and manifest a [`Results::write`] wrote.
@@ -178,6 +200,12 @@ impl Results {
         let syntax = |file: &Path, line: usize, message: String| {
             MergeError::File(FileError::line(file, line, message))
         };
+        if !dir.join("manifest.json").is_file() {
+            return Err(MergeError::File(FileError::file(
+                dir,
+                "no manifest.json: not a complete result directory of `ladder bench` (a run that was stopped leaves none)",
+            )));
+        }
         let (mp, mt) = read("manifest.json")?;
         let manifest: Manifest = serde_json::from_str(&mt)
             .map_err(|e| syntax(&mp, e.line().max(1), format!("expected a manifest: {e}")))?;
@@ -216,6 +244,53 @@ impl Results {
                 timings.len()
             )));
         }
+        let shard = manifest
+            .shard
+            .parse::<crate::bench::Shard>()
+            .map_err(|e| syntax(&mp, 1, format!("shard: {e}")))?;
+        for (i, (r, t)) in records.iter().zip(&timings).enumerate() {
+            if r.run != t.run {
+                return Err(MergeError::Mismatch(format!(
+                    "{}: record {} is run {} but its timing is run {}",
+                    dir.display(),
+                    i + 1,
+                    r.run,
+                    t.run
+                )));
+            }
+            if r.run >= manifest.runs || r.run % shard.count != shard.index - 1 {
+                return Err(MergeError::Mismatch(format!(
+                    "{}: run {} is not a run of shard {} of a {}-run sweep (runs i < {} with i mod {} = {})",
+                    rp.display(),
+                    r.run,
+                    manifest.shard,
+                    manifest.runs,
+                    manifest.runs,
+                    shard.count,
+                    shard.index - 1
+                )));
+            }
+            if i > 0 && records[i - 1].run >= r.run {
+                return Err(MergeError::Mismatch(format!(
+                    "{}: run {} follows run {}; expected the runs in increasing order",
+                    rp.display(),
+                    r.run,
+                    records[i - 1].run
+                )));
+            }
+        }
+        let expected = (0..manifest.runs)
+            .filter(|i| i % shard.count == shard.index - 1)
+            .count();
+        if records.len() != expected && manifest.fingerprint.is_some() {
+            return Err(MergeError::Mismatch(format!(
+                "{}: {} records, but shard {} of a {}-run sweep has {expected}",
+                rp.display(),
+                records.len(),
+                manifest.shard,
+                manifest.runs
+            )));
+        }
         Ok(Results {
             manifest,
             records,
@@ -235,6 +310,15 @@ impl Results {
         };
         let mut seen: BTreeMap<usize, (Record, Timing, PathBuf)> = BTreeMap::new();
         for (dir, r) in &parts {
+            if r.manifest.fingerprint != manifest.fingerprint {
+                return Err(MergeError::Mismatch(format!(
+                    "{}: manifest.json: made from other scenarios, policies or another version of ladder than {} (fingerprint {} vs {})",
+                    dir.display(),
+                    first_dir.display(),
+                    r.manifest.fingerprint.as_deref().unwrap_or("none"),
+                    manifest.fingerprint.as_deref().unwrap_or("none"),
+                )));
+            }
             if r.manifest.sweep != manifest.sweep || r.manifest.runs != manifest.runs {
                 return Err(MergeError::Mismatch(format!(
                     "{}: manifest.json: a different sweep than {} ({} vs {})",
@@ -281,7 +365,7 @@ impl Results {
     /// ```
     /// use ladder::bench::{Manifest, Results};
     /// let empty = |sweep: &str| Results {
-    ///     manifest: Manifest { sweep: sweep.into(), runs: 0, shard: "1/1".into() },
+    ///     manifest: Manifest { sweep: sweep.into(), runs: 0, shard: "1/1".into(), fingerprint: None },
     ///     records: vec![], timings: vec![],
     /// };
     /// let both = Results::combine(vec![("a".into(), empty("ours")), ("b".into(), empty("ompl"))]).unwrap();
@@ -301,6 +385,7 @@ impl Results {
                 sweep: format!("combined: {}", sweeps.join(" | ")),
                 runs: 0,
                 shard: "1/1".into(),
+                fingerprint: None,
             },
             records: Vec::new(),
             timings: Vec::new(),
@@ -314,5 +399,133 @@ impl Results {
         }
         out.manifest.runs = out.records.len();
         Ok(out)
+    }
+}
+
+/// Where a result directory is written before it is put in place, so that
+/// the directory a command names holds a whole result or none: a new
+/// directory beside the target (`.NAME.partial-PID` in the same parent, so
+/// that renames stay on one file system), created when the staging begins
+/// (before a sweep runs, so that an unwritable `--out` fails first), filled
+/// with the manifest last, then renamed into place. A previous result in
+/// the target is moved aside (`.NAME.previous-PID`) for the instant of the
+/// swap and removed after it. A staging that is dropped without
+/// [`Staging::commit`] (an error, or a panic) removes its directory; one
+/// killed by a signal leaves it beside the target, where nothing reads it.
+///
+/// ```
+/// use ladder::bench::records::{Manifest, Results, Staging};
+/// let dir = std::env::temp_dir().join(format!("ladder-staging-doc-{}", std::process::id()));
+/// let r = Results {
+///     manifest: Manifest { sweep: "doc".into(), runs: 0, shard: "1/1".into(), fingerprint: None },
+///     records: vec![], timings: vec![],
+/// };
+/// let files = Staging::new(&dir).unwrap().commit(&r).unwrap();
+/// assert!(files.iter().any(|f| f.ends_with("manifest.json")));
+/// assert_eq!(Results::read(&dir).unwrap().manifest.sweep, "doc");
+/// std::fs::remove_dir_all(&dir).unwrap();
+/// ```
+#[derive(Debug)]
+pub struct Staging {
+    target: PathBuf,
+    partial: PathBuf,
+    done: bool,
+}
+
+impl Staging {
+    /// Begins writing the result directory `target`.
+    pub fn new(target: &Path) -> Result<Staging, MergeError> {
+        let io =
+            |file: &Path, e: std::io::Error| MergeError::File(FileError::file(file, e.to_string()));
+        if target.exists() && !target.is_dir() {
+            return Err(MergeError::File(FileError::file(
+                target,
+                "exists and is not a directory; expected a directory for the results",
+            )));
+        }
+        let name = target
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .ok_or_else(|| {
+                MergeError::File(FileError::file(
+                    target,
+                    "expected a directory name, not a root",
+                ))
+            })?;
+        let parent = match target.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        std::fs::create_dir_all(&parent).map_err(|e| io(&parent, e))?;
+        let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        if partial.exists() {
+            std::fs::remove_dir_all(&partial).map_err(|e| io(&partial, e))?;
+        }
+        std::fs::create_dir(&partial).map_err(|e| {
+            MergeError::File(FileError::file(
+                target,
+                format!(
+                    "cannot write the results there: {e} (creating {})",
+                    partial.display()
+                ),
+            ))
+        })?;
+        Ok(Staging {
+            target: target.to_path_buf(),
+            partial,
+            done: false,
+        })
+    }
+
+    /// Writes `results` (manifest last) and puts the directory in place;
+    /// returns the paths of the files in the target.
+    pub fn commit(mut self, results: &Results) -> Result<Vec<PathBuf>, MergeError> {
+        let io =
+            |file: &Path, e: std::io::Error| MergeError::File(FileError::file(file, e.to_string()));
+        // For the kill test (tests/cli_commands.rs): a pause before each file.
+        let pause = std::env::var("LADDER_TEST_WRITE_PAUSE_MS")
+            .ok()
+            .and_then(|v| v.parse::<u64>().ok());
+        let mut names = Vec::new();
+        for (name, text) in results.files() {
+            if let Some(ms) = pause {
+                std::thread::sleep(std::time::Duration::from_millis(ms));
+            }
+            let p = self.partial.join(&name);
+            std::fs::write(&p, text).map_err(|e| io(&p, e))?;
+            names.push(name);
+        }
+        let aside = self.partial.with_file_name(format!(
+            ".{}.previous-{}",
+            self.target
+                .file_name()
+                .map(|n| n.to_string_lossy())
+                .unwrap_or_default(),
+            std::process::id()
+        ));
+        let had_previous = self.target.exists();
+        if had_previous {
+            std::fs::rename(&self.target, &aside).map_err(|e| io(&self.target, e))?;
+        }
+        if let Err(e) = std::fs::rename(&self.partial, &self.target) {
+            if had_previous {
+                // Put the previous result back; the new one stays aside.
+                let _ = std::fs::rename(&aside, &self.target);
+            }
+            return Err(io(&self.target, e));
+        }
+        self.done = true;
+        if had_previous {
+            std::fs::remove_dir_all(&aside).map_err(|e| io(&aside, e))?;
+        }
+        Ok(names.into_iter().map(|n| self.target.join(n)).collect())
+    }
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        if !self.done {
+            let _ = std::fs::remove_dir_all(&self.partial);
+        }
     }
 }

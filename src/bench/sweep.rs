@@ -189,6 +189,7 @@ impl Sweep {
                 sweep: self.description(),
                 runs: self.jobs().len(),
                 shard: format!("{}/{}", shard.index, shard.count),
+                fingerprint: Some(self.fingerprint()),
             },
             records: Vec::new(),
             timings: Vec::new(),
@@ -199,6 +200,22 @@ impl Sweep {
             results.timings.push(tim);
         }
         Ok(results)
+    }
+
+    /// [`Manifest::fingerprint`]: a hash of the description, every
+    /// scenario's instance, finish region and run defaults, the policy
+    /// specs and the program's version.
+    pub fn fingerprint(&self) -> String {
+        let mut text = format!(
+            "ladder {}\n{}\n",
+            env!("CARGO_PKG_VERSION"),
+            self.description()
+        );
+        for s in &self.scenarios {
+            text.push_str(&serde_json::to_string(&s.instance).expect("an instance serializes"));
+            text.push_str(&format!("\n{:?}\n{:?}\n", s.finish_region, s.run));
+        }
+        super::records::fnv1a_hex(text.as_bytes())
     }
 
     /// The number of jobs in `shard`.

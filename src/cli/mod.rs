@@ -18,6 +18,7 @@ use ladder::policy::PlanningSummary;
 use ladder::policy::alg3::RobotType;
 use ladder::policy::spec::PolicySpec;
 use ladder::scenario::Fig2;
+use ladder::scenario::file::MAX_COORDINATE;
 use ladder::scenario::file::Scenario;
 use ladder::sim::{Instance, Perturbation, SimConfig, Trace};
 use serde::Serialize;
@@ -264,10 +265,39 @@ fn flag(e: ModelError) -> ModelError {
             expected,
             value,
         } => ModelError::Invalid {
-            field: format!("--{}", field.to_lowercase().replace(' ', "-")),
+            // Fig. 2's fields are named as in the paper; the flags are longer.
+            field: match field.as_str() {
+                "L" => "--length".to_string(),
+                f => format!("--{}", f.to_lowercase().replace(' ', "-")),
+            },
             expected,
             value,
         },
+    }
+}
+
+/// Fails when no motion of the pair reaches the goal of `scn` (its pair
+/// bound is infinite: the workspace separates a robot's start from its
+/// goal), before anything runs.
+fn check_reachable(scn: &Scenario, sim: &ladder::sim::SimConfig) -> Result<(), CliError> {
+    match bench::bounds(&scn.instance, sim).1 {
+        Some(b) if b.is_infinite() => Err(CliError::Scenario(FileError::field(
+            scn.source.clone(),
+            "goal",
+            "unreachable: no path of the robots' disks joins the start to the goal in this workspace",
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// Fails unless `v <= max`, naming the flag.
+fn require_at_most(flag: &str, v: f64, max: f64) -> Result<(), CliError> {
+    if v <= max {
+        Ok(())
+    } else {
+        Err(CliError::Usage(format!(
+            "{flag}: expected at most {max:e}, got {v:e}"
+        )))
     }
 }
 
@@ -308,6 +338,11 @@ fn set_vector_flags(
     Ok(())
 }
 
+/// The most worker threads `ladder bench --threads` takes (default limit:
+/// `256`): more threads than that only add memory and scheduling on any
+/// machine this runs on (each run is single-threaded).
+pub const MAX_THREADS: usize = 256;
+
 impl RunArgs {
     /// Validates the flags and the scenario; errors name the flag, or the
     /// file and the field or line, and what was expected.
@@ -325,7 +360,14 @@ impl RunArgs {
                     ladder: self.ladder,
                 };
                 f.validate().map_err(flag)?;
+                require_at_most("--ladder", self.ladder, MAX_COORDINATE)?;
+                require_at_most("--length", self.length, MAX_COORDINATE)?;
                 let instance = f.instance().map_err(flag)?;
+                instance.validate().map_err(|e| {
+                    CliError::Usage(format!(
+                        "--alpha/--length/--k/--ladder: the instance is not feasible: {e}"
+                    ))
+                })?;
                 let scn = Scenario {
                     name: "fig2".into(),
                     description: None,
@@ -391,6 +433,7 @@ impl RunArgs {
             },
         );
         sim.validate().map_err(flag)?;
+        check_reachable(&scenario, &sim)?;
         Ok(RunConfig {
             scenario,
             fig2,
@@ -420,6 +463,12 @@ impl RunArgs {
             step_limit,
         )
         .map_err(|e| CliError::Usage(format!("--ladder: {e}")))?;
+        instance.validate().map_err(|e| {
+            CliError::Usage(format!(
+                "--ladder: a ladder of {} does not fit the corridor: {e}",
+                self.ladder
+            ))
+        })?;
         let policies = [front, rear].map(|t| {
             PolicySpec::parse(&format!("alg3:{t}")).expect("a parsed type is a valid alg3 policy")
         });
@@ -658,8 +707,38 @@ impl BenchArgs {
                 for n in s.scenarios {
                     scenarios.push(ladder::scenario::file::resolve(n)?);
                 }
-            } else {
+            } else if std::path::Path::new(item).exists()
+                || item.contains(['/', '\\'])
+                || item.ends_with(".toml")
+                || item.ends_with(".json")
+                || ladder::scenario::file::named(item).is_ok()
+            {
                 scenarios.push(ladder::scenario::file::resolve(item)?);
+            } else {
+                let suites: Vec<&str> = bench::SUITES.iter().map(|s| s.name).collect();
+                let builtins: Vec<&str> = ladder::scenario::file::BUILTIN
+                    .iter()
+                    .map(|(n, _)| *n)
+                    .collect();
+                return Err(CliError::Usage(format!(
+                    "`{item}`: not a suite, a built-in scenario or a file; suites: {}; scenarios: {}, corridor-L, or a path to a scenario file",
+                    suites.join(", "),
+                    builtins.join(", ")
+                )));
+            }
+        }
+        let mut seen = std::collections::BTreeSet::new();
+        for s in &scenarios {
+            check_reachable(
+                s,
+                &bench::sim_config(s, self.step_limit, Default::default()),
+            )?;
+            if !seen.insert(s.name.clone()) {
+                return Err(CliError::Usage(format!(
+                    "scenario name `{}` given twice ({}): the summary's rows are keyed by name; give each scenario once, or rename one (its `name` field)",
+                    s.name,
+                    s.source.display()
+                )));
             }
         }
         let policies_text = match (&self.policies, suite) {
@@ -697,10 +776,12 @@ impl BenchArgs {
         }
         let noise = self.noise.or(suite.map(|s| s.noise)).unwrap_or(0.0);
         require_non_negative("--noise", noise)?;
-        if self.threads == Some(0) {
-            return Err(CliError::Usage(
-                "--threads: expected an integer > 0, got 0".into(),
-            ));
+        if let Some(t) = self.threads
+            && !(1..=MAX_THREADS).contains(&t)
+        {
+            return Err(CliError::Usage(format!(
+                "--threads: expected an integer from 1 to {MAX_THREADS}, got {t}"
+            )));
         }
         Ok(bench::Sweep {
             scenarios,

@@ -9,7 +9,15 @@
 //! # instance: {"pair":...,"world":...,"start":...,"goal":...}
 //! t,ax,ay,bx,by,vax,vay,vbx,vby,offset
 //! 0,100,150,100,250,1,0,1,0,0
+//! ...
+//! # end: 421 steps
 //! ```
+//!
+//! A trace is checked when it is read: its instance as a scenario's is
+//! (known fields only, a valid pair and start, coordinates within
+//! [`crate::scenario::file::MAX_COORDINATE`]), its times are `0, 1, 2,
+//! ...`, and its last line is the end marker with the number of rows, so
+//! that a trace cut short (even at a row boundary) is refused.
 
 use crate::error::FileError;
 use crate::model::{Point, Vector};
@@ -19,6 +27,9 @@ use std::path::Path;
 /// The first line of every trace file.
 pub const MAGIC: &str = "# ladder trace v1";
 const COLUMNS: &str = "t,ax,ay,bx,by,vax,vay,vbx,vby,offset";
+/// The last line of a trace, `# end: N steps`: a trace cut anywhere (at a
+/// row boundary too) lacks it or disagrees with it, and is refused.
+pub const END: &str = "# end:";
 
 /// A saved run.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,6 +71,7 @@ impl SavedRun {
                 s.offset
             ));
         }
+        out.push_str(&format!("{END} {} steps\n", self.trace.steps.len()));
         out
     }
 
@@ -90,9 +102,24 @@ impl SavedRun {
         let instance: Instance = serde_json::from_str(&json)
             .map_err(|e| err(n, format!("expected the instance as JSON: {e}")))?;
         header(COLUMNS)?;
+        check_instance(&instance, &json).map_err(|m| err(n, m))?;
         let mut trace = Trace::default();
+        let mut end: Option<(usize, &str)> = None;
         for (n, l) in lines {
             if l.trim().is_empty() {
+                continue;
+            }
+            if let Some((at, _)) = end {
+                return Err(err(
+                    n,
+                    format!(
+                        "expected nothing after the end line (line {at}), found {:?}",
+                        truncate(l)
+                    ),
+                ));
+            }
+            if let Some(rest) = l.strip_prefix(END) {
+                end = Some((n, rest));
                 continue;
             }
             let v: Vec<&str> = l.split(',').collect();
@@ -105,16 +132,29 @@ impl SavedRun {
             let t = v[0]
                 .parse::<u64>()
                 .map_err(|_| err(n, format!("t: expected an integer >= 0, found {:?}", v[0])))?;
+            let expected_t = trace.steps.len() as u64;
+            if t != expected_t {
+                return Err(err(
+                    n,
+                    format!(
+                        "t: expected {expected_t} (the times of a trace are 0, 1, 2, ...), found {t}"
+                    ),
+                ));
+            }
             let mut x = [0.0; 9];
             for (i, s) in v[1..].iter().enumerate() {
                 x[i] = s
                     .parse::<f64>()
                     .ok()
-                    .filter(|x| x.is_finite())
+                    .filter(|x| x.is_finite() && x.abs() <= crate::scenario::file::MAX_COORDINATE)
                     .ok_or_else(|| {
                         err(
                             n,
-                            format!("column {}: expected a finite number, found {s:?}", i + 2),
+                            format!(
+                                "column {}: expected a finite number within +-{:e}, found {s:?}",
+                                i + 2,
+                                crate::scenario::file::MAX_COORDINATE
+                            ),
                         )
                     })?;
             }
@@ -130,6 +170,33 @@ impl SavedRun {
                 text.lines().count(),
                 "expected at least one step".into(),
             ));
+        }
+        let count = trace.steps.len();
+        match end {
+            None => {
+                return Err(err(
+                    text.lines().count(),
+                    format!(
+                        "expected `{END} {count} steps` as the last line: the trace is cut short"
+                    ),
+                ));
+            }
+            Some((n, rest)) => {
+                let told = rest
+                    .trim()
+                    .strip_suffix("steps")
+                    .map(str::trim)
+                    .and_then(|c| c.parse::<usize>().ok());
+                if told != Some(count) {
+                    return Err(err(
+                        n,
+                        format!(
+                            "expected `{END} {count} steps` (the rows above), found {:?}",
+                            truncate(&format!("{END}{rest}"))
+                        ),
+                    ));
+                }
+            }
         }
         Ok(SavedRun {
             scenario,
@@ -153,4 +220,78 @@ fn one_line(s: &str) -> String {
 
 fn truncate(s: &str) -> String {
     s.chars().take(60).collect()
+}
+
+/// Checks a trace's instance as a scenario file's is checked: known fields
+/// only (the JSON must be exactly what the instance serializes to), a
+/// valid pair and start ([`Instance::validate`]), bounds with min below
+/// max, and every coordinate within the scenario files' limit.
+fn check_instance(instance: &Instance, json: &str) -> Result<(), String> {
+    let given: serde_json::Value =
+        serde_json::from_str(json).map_err(|e| format!("expected the instance as JSON: {e}"))?;
+    let known = serde_json::to_value(instance).map_err(|e| e.to_string())?;
+    if let Some(path) = first_difference(&given, &known, "instance") {
+        return Err(format!(
+            "{path}: unknown or malformed field; expected the instance as `ladder run --trace` writes it"
+        ));
+    }
+    let limit = crate::scenario::file::MAX_COORDINATE;
+    let mut points: Vec<(&str, crate::model::Point)> = vec![
+        ("start.a", instance.start.pos[0]),
+        ("start.b", instance.start.pos[1]),
+        ("goal.a", instance.goal.pos[0]),
+        ("goal.b", instance.goal.pos[1]),
+    ];
+    if let Some(b) = instance.world.bounds {
+        if !(b.min.x < b.max.x && b.min.y < b.max.y) {
+            return Err("instance.world.bounds: expected min below max on both axes".into());
+        }
+        points.push(("world.bounds.min", b.min));
+        points.push(("world.bounds.max", b.max));
+    }
+    for outline in instance.world.obstacle_outlines() {
+        for p in outline {
+            points.push(("world.obstacles", p));
+        }
+    }
+    for (what, p) in points {
+        if !(p.x.abs() <= limit && p.y.abs() <= limit) {
+            return Err(format!(
+                "instance.{what}: expected coordinates within +-{limit:e}"
+            ));
+        }
+    }
+    if instance.pair.ladder_length > limit {
+        return Err(format!(
+            "instance.pair.ladder_length: expected at most {limit:e}"
+        ));
+    }
+    instance.validate().map_err(|e| format!("instance: {e}"))
+}
+
+/// The first place where `given` is not `known` (a JSON path), if any.
+fn first_difference(
+    given: &serde_json::Value,
+    known: &serde_json::Value,
+    at: &str,
+) -> Option<String> {
+    use serde_json::Value;
+    match (given, known) {
+        (Value::Object(g), Value::Object(k)) => {
+            if let Some(extra) = g.keys().find(|key| !k.contains_key(*key)) {
+                return Some(format!("{at}.{extra}"));
+            }
+            k.iter().find_map(|(key, kv)| match g.get(key) {
+                Some(gv) => first_difference(gv, kv, &format!("{at}.{key}")),
+                None => Some(format!("{at}.{key}")),
+            })
+        }
+        (Value::Array(g), Value::Array(k)) if g.len() == k.len() => g
+            .iter()
+            .zip(k)
+            .enumerate()
+            .find_map(|(i, (gv, kv))| first_difference(gv, kv, &format!("{at}[{i}]"))),
+        (Value::Number(g), Value::Number(k)) => (g.as_f64() != k.as_f64()).then(|| at.to_string()),
+        (g, k) => (g != k).then(|| at.to_string()),
+    }
 }

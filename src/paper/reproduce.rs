@@ -143,12 +143,13 @@ pub enum ReproduceError {
     #[error("scenario {0}: {1}")]
     Scenario(String, String),
     /// An output file could not be written.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file or directory.
         path: PathBuf,
-        /// The underlying error.
-        source: std::io::Error,
+        /// The operating system's error (shown in the message, not chained
+        /// as a source, so that it is printed once).
+        error: std::io::Error,
     },
 }
 
@@ -544,15 +545,15 @@ impl Report {
                 corner_svg(&sec4.figure),
             ));
         }
-        std::fs::create_dir_all(dir).map_err(|source| ReproduceError::Io {
+        std::fs::create_dir_all(dir).map_err(|error| ReproduceError::Io {
             path: dir.to_path_buf(),
-            source,
+            error,
         })?;
         let mut written = Vec::new();
         for (path, content) in files {
-            std::fs::write(&path, content).map_err(|source| ReproduceError::Io {
+            std::fs::write(&path, content).map_err(|error| ReproduceError::Io {
                 path: path.clone(),
-                source,
+                error,
             })?;
             written.push(path);
         }

@@ -60,11 +60,40 @@ use crate::world::{Bounds, Obstacle, World};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
+/// The largest magnitude of a coordinate or length in a scenario file
+/// (default limit: `1e9`): beyond it the geometry's arithmetic loses the
+/// precision the collision checks need (a unit step of 1 beside 1e16 is
+/// lost), so such a file is refused with the field named.
+pub const MAX_COORDINATE: f64 = 1e9;
+
 /// Default number of sides of a circle's polygon (default: `24`).
 pub const CIRCLE_SIDES: usize = 24;
 
-/// A point written `[x, y]`.
-pub type Xy = [f64; 2];
+/// A point written `[x, y]`: exactly two numbers (a third or a missing
+/// one is an error naming the field, in TOML as in JSON).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[serde(transparent)]
+pub struct Xy(pub [f64; 2]);
+
+impl std::ops::Deref for Xy {
+    type Target = [f64; 2];
+    fn deref(&self) -> &[f64; 2] {
+        &self.0
+    }
+}
+
+impl<'de> Deserialize<'de> for Xy {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Xy, D::Error> {
+        let v = Vec::<f64>::deserialize(d)?;
+        match v[..] {
+            [x, y] => Ok(Xy([x, y])),
+            _ => Err(serde::de::Error::invalid_length(
+                v.len(),
+                &"a point [x, y] of two numbers",
+            )),
+        }
+    }
+}
 
 fn pt(p: Xy) -> Point {
     Point::new(p[0], p[1])
@@ -352,10 +381,26 @@ impl ScenarioSpec {
             field(field_name, format!("expected {expected}, got {value}"))
         };
         let finite = |name: &str, p: Xy| -> Result<Point, FileError> {
-            for v in p {
+            for v in p.0 {
                 crate::model::require_finite(name, v).map_err(|e| model(name, e))?;
+                if v.abs() > MAX_COORDINATE {
+                    return Err(field(
+                        name,
+                        format!("expected coordinates within +-{MAX_COORDINATE:e}, got {v:e}"),
+                    ));
+                }
             }
             Ok(pt(p))
+        };
+        let length = |name: &str, v: f64| -> Result<(), FileError> {
+            crate::model::require_positive(name, v).map_err(|e| model(name, e))?;
+            if v > MAX_COORDINATE {
+                return Err(field(
+                    name,
+                    format!("expected a length of at most {MAX_COORDINATE:e}, got {v:e}"),
+                ));
+            }
+            Ok(())
         };
         let boxed = |name: &str, b: BoxSpec| -> Result<Bounds, FileError> {
             let (lo, hi) = (
@@ -373,14 +418,12 @@ impl ScenarioSpec {
             })
         };
 
-        crate::model::require_positive("ladder", self.ladder).map_err(|e| model("ladder", e))?;
+        length("ladder", self.ladder)?;
         let robots = [("a", self.robots.a), ("b", self.robots.b)].map(|(n, r)| (n, r));
         let mut pair_robots = [Robot::default(); 2];
         for (i, (n, r)) in robots.iter().enumerate() {
-            crate::model::require_positive("", r.radius)
-                .map_err(|e| model(&format!("robots.{n}.radius"), e))?;
-            crate::model::require_positive("", r.max_speed)
-                .map_err(|e| model(&format!("robots.{n}.max_speed"), e))?;
+            length(&format!("robots.{n}.radius"), r.radius)?;
+            length(&format!("robots.{n}.max_speed"), r.max_speed)?;
             pair_robots[i] = Robot {
                 radius: r.radius,
                 max_speed: r.max_speed,
@@ -390,11 +433,20 @@ impl ScenarioSpec {
             robots: pair_robots,
             ladder_length: self.ladder,
         };
+        let radii = pair_robots[0].radius + pair_robots[1].radius;
+        if self.ladder < radii {
+            return Err(field(
+                "ladder",
+                format!(
+                    "a ladder of {} between robots of radii {} and {} puts them inside each other; expected a length of at least {radii}",
+                    self.ladder, pair_robots[0].radius, pair_robots[1].radius
+                ),
+            ));
+        }
 
         let mut world = World::free();
         if let Some(map) = &self.workspace.map {
-            crate::model::require_positive("", map.cell)
-                .map_err(|e| model("workspace.map.cell", e))?;
+            length("workspace.map.cell", map.cell)?;
             let origin = finite("workspace.map.origin", map.origin)?;
             let base = file.parent().unwrap_or(Path::new(""));
             let path = base.join(&map.file);
@@ -407,6 +459,15 @@ impl ScenarioSpec {
             let grid = crate::scenario::movingai::parse_map(&text, &path)
                 .map_err(|e| field("workspace.map.file", e.to_string()))?;
             let (c, h) = (map.cell, grid.height());
+            let extent = c * grid.width().max(grid.height()) as f64;
+            if extent > MAX_COORDINATE {
+                return Err(field(
+                    "workspace.map.cell",
+                    format!(
+                        "a cell of {c} makes the map {extent:e} wide; expected at most {MAX_COORDINATE:e}"
+                    ),
+                ));
+            }
             for (x0, x1, y0, y1) in grid_rectangles(&grid) {
                 let lo = Point::new(origin.x + x0 as f64 * c, origin.y + (h - y1) as f64 * c);
                 let hi = Point::new(origin.x + x1 as f64 * c, origin.y + (h - y0) as f64 * c);
@@ -441,8 +502,7 @@ impl ScenarioSpec {
                 }
                 ObstacleSpec::Circle(c) => {
                     let centre = finite(&format!("{name}.circle.center"), c.center)?;
-                    crate::model::require_positive("", c.radius)
-                        .map_err(|e| model(&format!("{name}.circle.radius"), e))?;
+                    length(&format!("{name}.circle.radius"), c.radius)?;
                     let n = c.sides.unwrap_or(CIRCLE_SIDES);
                     if !(3..=1024).contains(&n) {
                         return Err(field(
@@ -495,6 +555,15 @@ impl ScenarioSpec {
         );
         let radius = pair.robots[0].radius.min(pair.robots[1].radius);
         for (name, s) in [("start", &start), ("goal", &goal)] {
+            if s.distance() < radii {
+                return Err(field(
+                    name,
+                    format!(
+                        "the robots' centres are {:.3} apart, so the robots overlap; expected at least the sum of the radii, {radii}",
+                        s.distance()
+                    ),
+                ));
+            }
             let offset = s.offset(pair.ladder_length);
             if offset > radius {
                 return Err(field(
@@ -521,9 +590,29 @@ impl ScenarioSpec {
             }
         }
         let finish_region = match self.run.finish_region {
-            Some(b) => Some(boxed("run.finish_region", b)?),
+            Some(b) => {
+                let r = boxed("run.finish_region", b)?;
+                if let Some(w) = world.bounds
+                    && (r.max.x < w.min.x
+                        || r.min.x > w.max.x
+                        || r.max.y < w.min.y
+                        || r.min.y > w.max.y)
+                {
+                    return Err(field(
+                        "run.finish_region",
+                        "the region lies outside the workspace bounds, so no run can finish; expected a region that meets them".into(),
+                    ));
+                }
+                Some(r)
+            }
             None => None,
         };
+        if self.run.step_limit == Some(0) {
+            return Err(field(
+                "run.step_limit",
+                "expected an integer >= 1 (the number of unit steps a run may take), got 0".into(),
+            ));
+        }
         let instance = Instance {
             pair,
             world,

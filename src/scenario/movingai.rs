@@ -119,6 +119,27 @@ pub fn parse_map(text: &str, file: &Path) -> Result<OccupancyGrid, FileError> {
     if l.trim() != "map" {
         return Err(syntax(file, n, "`map`", l));
     }
+    // Check the header against the rows actually present before allocating
+    // anything of its size (a header may claim 10^9 rows).
+    let present = text.lines().count() - n;
+    if height > present {
+        return Err(syntax(
+            file,
+            text.lines().count() + 1,
+            &format!("map row {} of {height} (the header's height)", present + 1),
+            "end of file",
+        ));
+    }
+    if let Some(first) = text.lines().nth(n)
+        && first.trim_end_matches('\r').chars().count() != width
+    {
+        return Err(syntax(
+            file,
+            n + 1,
+            &format!("map row 1 of {height}: {width} characters of .GS@OTW (the header's width)"),
+            first,
+        ));
+    }
     let mut grid = OccupancyGrid::new(width, height);
     for y in 0..height {
         let expected = format!(
@@ -178,7 +199,7 @@ pub fn load_map(path: &Path) -> Result<OccupancyGrid, FileError> {
 pub fn parse_scen(text: &str, file: &Path) -> Result<Vec<ScenarioRow>, FileError> {
     let mut lines = text.lines().map(|l| l.trim_end_matches('\r')).enumerate();
     match lines.next() {
-        Some((_, l)) if matches!(l.split_whitespace().collect::<Vec<_>>()[..], ["version", v] if v.parse::<f64>().is_ok()) =>
+        Some((_, l)) if matches!(l.split_whitespace().collect::<Vec<_>>()[..], ["version", v] if v.parse::<f64>() == Ok(1.0)) =>
             {}
         Some((_, l)) => return Err(syntax(file, 1, "`version 1`", l)),
         None => return Err(syntax(file, 1, "`version 1`", "end of file")),
@@ -221,7 +242,8 @@ pub fn parse_scen(text: &str, file: &Path) -> Result<Vec<ScenarioRow>, FileError
                 )
             })?;
         rows.push(ScenarioRow {
-            bucket: int(0, "bucket")? as u32,
+            bucket: u32::try_from(int(0, "bucket")?)
+                .map_err(|_| syntax(file, n, "the bucket (an integer below 2^32) in field 1", l))?,
             map: f[1].to_string(),
             width: int(2, "map width")?,
             height: int(3, "map height")?,
