@@ -1,66 +1,85 @@
 //! Grid search on the bundled Moving AI maps (`data/movingai`).
 //!
-//! * `astar/ours` vs `astar/pathfinding`: the same problems (every 4th row
-//!   of every bundled scenario file), the same semantics (8-connected, no
-//!   corner cutting, diagonal sqrt(2), octile heuristic, `f64` costs; the
-//!   `pathfinding` crate needs `Ord` costs, so it gets `OrderedFloat<f64>`),
-//!   and inside the timed loop every answer is checked against the
-//!   scenario's optimal length. The ratio of the two times is the figure of
-//!   merit (ours / theirs; below 1 means ours is faster).
+//! * `astar/dense`, `astar/generic`, `astar/pathfinding`: the same problems
+//!   (every 4th row of every bundled scenario file, 356 problems), the same
+//!   semantics (8-connected, no corner cutting, diagonal sqrt(2), octile
+//!   heuristic, `f64` costs; the `pathfinding` crate needs `Ord` costs, so
+//!   it gets `OrderedFloat<f64>`), solved by `planners::DenseAStar` (the
+//!   dense path, over `GridDomain`'s cell numbering), `planners::AStar`
+//!   (the generic hash-map path) and the `pathfinding` crate. Inside the
+//!   timed loop every answer is checked: the cost must match the
+//!   scenario's optimal length and equal the `pathfinding` crate's cost on
+//!   the same problem (computed before the timing). Criterion reports the
+//!   time of one pass over the 356 and, as throughput, expansions per
+//!   second (each solver's own expansions in a pass).
+//! * `astar_map/<map>/<solver>`: the same, one map at a time.
+//! * (`benches/grid_scale.rs` runs `ladder grid` on the two large maps.)
 //! * `first_move/<planner>/<lookahead>`: the planning time of one move
 //!   (the first move of a row, nothing learned yet), averaged over 40 rows
-//!   of den312d, for LRTA* (depth), LSS-LRTA* and RTAA* (expansions) at
-//!   lookahead 1, 16 and 256.
+//!   of den312d, for every real-time planner of the registry at lookahead
+//!   1, 16 and 256.
 //!
 //! Run: `cargo bench --bench grid_search -- --warm-up-time 1 --measurement-time 3`.
-//! Before the `astar` group it prints the number of problems and the nodes
-//! each A* expands in one pass over them (counted outside the timing), from
-//! which `docs/rths-benchmarks.md` derives expansions per second, and the
-//! ratio of the two times measured problem by problem in alternation (each
-//! problem's fastest of 21 passes, summed), which other jobs on the machine
-//! skew far less than they skew the two criterion benchmarks run one after
-//! the other.
+//! Before the `astar` group it prints the number of problems, the nodes each
+//! solver expands in one pass over them (counted outside the timing), and
+//! the ratios of the three solvers' times measured problem by problem in
+//! alternation (each problem's fastest of 21 passes, summed; the order of
+//! the three rotates from problem to problem), which other jobs on the
+//! machine skew far less than they skew criterion benchmarks run one after
+//! the other, with the expansions per second at those times, map by map.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use heuristics::{Connectivity, OccupancyGrid};
 use ladder::bench::grid::{Cell, GridDomain, matches_optimal};
 use ladder::scenario::movingai::{ScenarioRow, benchmark_pairs, data_dir, load_map, load_scen};
 use ordered_float::OrderedFloat;
-use planners::{AStar, PLANNERS, PlannerConfig, Status, Unlimited};
+use planners::{AStar, DenseAStar, PLANNERS, PlannerConfig, Status, Unlimited};
 
-struct Problems {
-    maps: Vec<(OccupancyGrid, Vec<ScenarioRow>)>,
+/// One map with the rows of its scenario file that the bench solves, and
+/// the `pathfinding` crate's cost of each row.
+struct MapSet {
+    name: String,
+    domain: GridDomain,
+    rows: Vec<ScenarioRow>,
+    reference: Vec<f64>,
 }
 
-fn problems(every: usize) -> Problems {
+fn problems(every: usize) -> Vec<MapSet> {
     let dir = data_dir();
     let pairs = benchmark_pairs(&dir)
         .unwrap_or_else(|e| panic!("the Moving AI data must be at {}: {e}", dir.display()));
-    let maps = pairs
+    pairs
         .iter()
         .map(|(map, scen)| {
-            let rows = load_scen(scen)
+            let rows: Vec<ScenarioRow> = load_scen(scen)
                 .unwrap()
                 .into_iter()
                 .step_by(every)
                 .collect();
-            (load_map(map).unwrap(), rows)
+            let domain = GridDomain::new(load_map(map).unwrap(), (0, 0));
+            let reference = rows
+                .iter()
+                .map(|r| pathfinding_cost(&domain, r.start, r.goal, &mut 0).expect("reachable"))
+                .collect();
+            let name = map.file_stem().unwrap().to_string_lossy().into_owned();
+            MapSet {
+                name,
+                domain,
+                rows,
+                reference,
+            }
         })
-        .collect();
-    Problems { maps }
+        .collect()
 }
 
 /// The `pathfinding` crate's A* on one problem, counting in `expanded` the
-/// calls of its successor function (one per expanded node).
-fn pathfinding_cost(
-    grid: &OccupancyGrid,
-    start: Cell,
-    goal: Cell,
-    expanded: &mut u64,
-) -> Option<f64> {
+/// calls of its successor function (one per expanded node). It gets the
+/// moves the way its API wants them, an iterator, and the fastest one the
+/// domain has: `GridDomain::neighbours`, the same precomputed moves the
+/// two engines of `planners` read, without allocating.
+fn pathfinding_cost(d: &GridDomain, start: Cell, goal: Cell, expanded: &mut u64) -> Option<f64> {
     let h = |c: &Cell| {
         OrderedFloat(heuristics::octile(
             [c.0 as f64, c.1 as f64],
@@ -69,115 +88,231 @@ fn pathfinding_cost(
     };
     let succ = |c: &Cell| {
         *expanded += 1;
-        let mut v = Vec::with_capacity(8);
-        grid.for_each_neighbour(c.0, c.1, Connectivity::Eight, |x, y, cost| {
-            v.push(((x, y), OrderedFloat(cost)));
-        });
-        v
+        d.neighbours(*c).map(|(n, cost)| (n, OrderedFloat(cost)))
     };
     pathfinding::directed::astar::astar(&start, succ, h, |c| *c == goal).map(|(_, c)| c.0)
+}
+
+/// The same answer: the cost of an optimal path, up to the rounding of
+/// sums taken in another order.
+fn same_cost(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * b.max(1.0)
+}
+
+/// The three solvers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Solver {
+    Dense,
+    Generic,
+    Pathfinding,
+}
+
+const SOLVERS: [Solver; 3] = [Solver::Dense, Solver::Generic, Solver::Pathfinding];
+
+impl Solver {
+    fn name(self) -> &'static str {
+        match self {
+            Solver::Dense => "dense",
+            Solver::Generic => "generic",
+            Solver::Pathfinding => "pathfinding",
+        }
+    }
+}
+
+/// Reused engines, so that a pass measures searching, not allocating.
+struct Engines {
+    dense: DenseAStar<GridDomain>,
+    generic: AStar<GridDomain>,
+}
+
+impl Engines {
+    fn new() -> Self {
+        Engines {
+            dense: DenseAStar::new(),
+            generic: AStar::new(),
+        }
+    }
+
+    /// Solves row `k` of `set` with `who`: the cost and the expansions.
+    fn solve(&mut self, who: Solver, set: &mut MapSet, k: usize) -> (f64, u64) {
+        let row = &set.rows[k];
+        let d = &mut set.domain;
+        d.goal = row.goal;
+        let d = &*d;
+        let h = |c: &Cell| d.octile(c);
+        match who {
+            Solver::Dense => {
+                let out = self.dense.solve(d, row.start, &h, &mut Unlimited);
+                assert_eq!(out.status, Status::Reached);
+                (out.cost, out.stats.expanded)
+            }
+            Solver::Generic => {
+                let out = self.generic.solve(d, row.start, &h, &mut Unlimited);
+                assert_eq!(out.status, Status::Reached);
+                (out.cost, out.stats.expanded)
+            }
+            Solver::Pathfinding => {
+                let mut expanded = 0;
+                let cost =
+                    pathfinding_cost(d, row.start, row.goal, &mut expanded).expect("reachable");
+                (cost, expanded)
+            }
+        }
+    }
+
+    /// Solves every row of `sets` with `who`, checking every answer; the
+    /// expansions.
+    fn pass(&mut self, who: Solver, sets: &mut [MapSet]) -> u64 {
+        let mut expanded = 0;
+        for set in sets.iter_mut() {
+            for k in 0..set.rows.len() {
+                let (cost, e) = self.solve(who, set, k);
+                let row = &set.rows[k];
+                assert!(
+                    matches_optimal(cost, row.optimal),
+                    "{}: line {}",
+                    set.name,
+                    row.line
+                );
+                assert!(same_cost(cost, set.reference[k]), "line {}", row.line);
+                expanded += e;
+            }
+        }
+        black_box(expanded)
+    }
 }
 
 /// Passes of the interleaved ratio measurement.
 const RATIO_PASSES: usize = 21;
 
-fn bench_astar(c: &mut Criterion) {
-    let p = problems(4);
-    let count: usize = p.maps.iter().map(|(_, r)| r.len()).sum();
-    let mut group = c.benchmark_group("astar");
-    group.throughput(Throughput::Elements(count as u64));
-    let domains: Vec<(GridDomain, &Vec<ScenarioRow>)> = p
-        .maps
+/// The interleaved measurement: each problem solved by the three in
+/// turn (rotating who goes first), RATIO_PASSES times; a problem's time
+/// is its fastest pass (a preemption only slows a pass down). Prints the
+/// sums, the ratios and the expansions per second at those times.
+fn interleaved(sets: &mut [MapSet], engines: &mut Engines) {
+    let mut best: Vec<Vec<[Duration; 3]>> = sets
         .iter()
-        .map(|(g, rows)| (GridDomain::new(g.clone(), (0, 0)), rows))
+        .map(|s| vec![[Duration::MAX; 3]; s.rows.len()])
         .collect();
-    // The work of one pass over the set, counted once outside the timing:
-    // expansions per second = these counts / the median time of a pass.
-    let mut ours_expanded = 0;
-    let mut engine = AStar::new();
-    for (d, rows) in &domains {
-        let mut d = d.clone();
-        for row in rows.iter() {
-            d.goal = row.goal;
-            let h = |c: &Cell| d.octile(c);
-            ours_expanded += engine
-                .solve(&d, row.start, &h, &mut Unlimited)
-                .stats
-                .expanded;
-        }
-    }
-    let mut theirs_expanded = 0;
-    for (g, rows) in &p.maps {
-        for row in rows {
-            pathfinding_cost(g, row.start, row.goal, &mut theirs_expanded);
-        }
-    }
-    eprintln!(
-        "astar: {count} problems per pass; expansions per pass: ours {ours_expanded}, \
-         pathfinding {theirs_expanded}"
-    );
-    // The ratio in one run, robust to other jobs on the machine: both solve
-    // each problem in turn (alternating who goes first), RATIO_PASSES times;
-    // each problem's time is its fastest pass (a preemption only slows a
-    // pass down), and the ratio is of the sums of those times.
-    let mut best = vec![[Duration::MAX; 2]; count];
+    let mut expanded = vec![[0_u64; 3]; sets.len()];
+    let mut j = 0;
     for pass in 0..RATIO_PASSES {
-        let mut j = 0;
-        for ((d, rows), (g, _)) in domains.iter().zip(&p.maps) {
-            let mut d = d.clone();
-            for row in rows.iter() {
-                d.goal = row.goal;
-                let h = |c: &Cell| d.octile(c);
-                let order = if (pass + j) % 2 == 0 { [0, 1] } else { [1, 0] };
-                for who in order {
+        for (m, set) in sets.iter_mut().enumerate() {
+            for (k, fastest) in best[m].iter_mut().enumerate() {
+                let mut costs = [0.0; 3];
+                for r in 0..3 {
+                    let who = (pass + j + r) % 3;
                     let t0 = Instant::now();
-                    if who == 0 {
-                        black_box(engine.solve(&d, row.start, &h, &mut Unlimited).cost);
-                    } else {
-                        black_box(pathfinding_cost(g, row.start, row.goal, &mut 0));
+                    let (cost, e) = engines.solve(SOLVERS[who], set, k);
+                    fastest[who] = fastest[who].min(t0.elapsed());
+                    costs[who] = cost;
+                    if pass == 0 {
+                        expanded[m][who] += e;
                     }
-                    best[j][who] = best[j][who].min(t0.elapsed());
                 }
+                // The same answers from the three.
+                assert!(
+                    costs.iter().all(|&c| same_cost(c, costs[2])),
+                    "{}: line {}: costs {costs:?}",
+                    set.name,
+                    set.rows[k].line
+                );
                 j += 1;
             }
         }
     }
-    let sum = |who: usize| best.iter().map(|b| b[who].as_secs_f64()).sum::<f64>();
+    let secs = |m: usize, who: usize| best[m].iter().map(|b| b[who].as_secs_f64()).sum::<f64>();
+    let mut total = [0.0; 3];
+    let mut total_expanded = [0; 3];
+    for (m, set) in sets.iter().enumerate() {
+        let t: Vec<f64> = (0..3).map(|w| secs(m, w)).collect();
+        eprintln!(
+            "astar: {:>16} ({:>3} problems): {}; dense / pathfinding {:.3}, generic / pathfinding {:.3}",
+            set.name,
+            set.rows.len(),
+            (0..3)
+                .map(|w| format!(
+                    "{} {:.2} ms, {} exp, {:.2} M exp/s",
+                    SOLVERS[w].name(),
+                    t[w] * 1e3,
+                    expanded[m][w],
+                    expanded[m][w] as f64 / t[w] / 1e6
+                ))
+                .collect::<Vec<_>>()
+                .join("; "),
+            t[0] / t[2],
+            t[1] / t[2],
+        );
+        for w in 0..3 {
+            total[w] += t[w];
+            total_expanded[w] += expanded[m][w];
+        }
+    }
     eprintln!(
-        "astar: fastest of {RATIO_PASSES} interleaved passes per problem, summed: ours {:.2} ms, \
-         pathfinding {:.2} ms, ratio {:.3}",
-        sum(0) * 1e3,
-        sum(1) * 1e3,
-        sum(0) / sum(1)
+        "astar: all maps, fastest of {RATIO_PASSES} interleaved passes per problem, summed: {}",
+        (0..3)
+            .map(|w| format!(
+                "{} {:.2} ms ({:.2} M exp/s)",
+                SOLVERS[w].name(),
+                total[w] * 1e3,
+                total_expanded[w] as f64 / total[w] / 1e6
+            ))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
-    group.bench_function("ours", |b| {
-        let mut engine = AStar::new();
-        let mut domains: Vec<(GridDomain, &Vec<ScenarioRow>)> =
-            domains.iter().map(|(d, r)| (d.clone(), *r)).collect();
-        b.iter(|| {
-            for (d, rows) in &mut domains {
-                for row in rows.iter() {
-                    d.goal = row.goal;
-                    let h = |c: &Cell| d.octile(c);
-                    let out = engine.solve(d, row.start, &h, &mut Unlimited);
-                    assert_eq!(out.status, Status::Reached);
-                    assert!(matches_optimal(out.cost, row.optimal), "line {}", row.line);
-                    black_box(out.cost);
-                }
-            }
+    eprintln!(
+        "astar: ratios: dense / pathfinding {:.3} (pathfinding / dense {:.2}x), \
+         generic / pathfinding {:.3}, dense / generic {:.3}",
+        total[0] / total[2],
+        total[2] / total[0],
+        total[1] / total[2],
+        total[0] / total[1],
+    );
+}
+
+fn bench_astar(c: &mut Criterion) {
+    let mut sets = problems(4);
+    let count: usize = sets.iter().map(|s| s.rows.len()).sum();
+    let mut engines = Engines::new();
+    // The work of one pass over the set, counted once outside the timing.
+    let expanded: Vec<u64> = SOLVERS
+        .iter()
+        .map(|&who| engines.pass(who, &mut sets))
+        .collect();
+    eprintln!(
+        "astar: {count} problems per pass; expansions per pass: dense {}, generic {}, \
+         pathfinding {}",
+        expanded[0], expanded[1], expanded[2]
+    );
+    // Criterion calls a closure only for a benchmark its filter selects:
+    // the interleaved measurement runs before the first selected one.
+    let mut ratios_done = false;
+    let mut ratios = |sets: &mut [MapSet], engines: &mut Engines| {
+        if !std::mem::replace(&mut ratios_done, true) {
+            interleaved(sets, engines);
+        }
+    };
+    let mut group = c.benchmark_group("astar");
+    for (w, &who) in SOLVERS.iter().enumerate() {
+        group.throughput(Throughput::Elements(expanded[w]));
+        group.bench_function(who.name(), |b| {
+            ratios(&mut sets, &mut engines);
+            b.iter(|| engines.pass(who, &mut sets));
         });
-    });
-    group.bench_function("pathfinding", |b| {
-        b.iter(|| {
-            for (g, rows) in &p.maps {
-                for row in rows {
-                    let cost = pathfinding_cost(g, row.start, row.goal, &mut 0).expect("reachable");
-                    assert!(matches_optimal(cost, row.optimal), "line {}", row.line);
-                    black_box(cost);
-                }
-            }
-        });
-    });
+    }
+    group.finish();
+    let mut group = c.benchmark_group("astar_map");
+    for m in 0..sets.len() {
+        for &who in &SOLVERS {
+            let e = engines.pass(who, &mut sets[m..=m]);
+            group.throughput(Throughput::Elements(e));
+            let id = format!("{}/{}", sets[m].name, who.name());
+            group.bench_function(id, |b| {
+                ratios(&mut sets, &mut engines);
+                b.iter(|| engines.pass(who, &mut sets[m..=m]));
+            });
+        }
+    }
     group.finish();
 }
 

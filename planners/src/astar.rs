@@ -228,6 +228,11 @@ impl<D: Domain, H: Heuristic<D::State> + ?Sized> Eval<D> for Plain<'_, H> {
 /// is optimal for admissible but inconsistent heuristics too, such as the
 /// learned values of RTA*.
 ///
+/// For domains whose states can be numbered densely (grids, lattices),
+/// [`DenseAStar`](crate::DenseAStar) gives the same answers from array
+/// tables, about twice as fast (`docs/performance.md`); this engine serves
+/// every domain, continuous states included.
+///
 /// Drive it with [`init`](AStar::init) then [`step`](AStar::step) or
 /// [`run`](AStar::run); read the lists with [`open`](AStar::open),
 /// [`closed`](AStar::closed), [`best_open`](AStar::best_open) and

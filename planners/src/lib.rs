@@ -9,7 +9,9 @@
 //!
 //! The offline search is one stepping engine, [`AStar`] (init, step, read
 //! the open and closed lists), with the one-call functions [`astar`] and
-//! [`weighted_astar`]. The real-time planners implement
+//! [`weighted_astar`]. Domains whose states can be numbered densely (a
+//! [`DenseDomain`]: grids, lattices) have a fast path, [`DenseAStar`]: the
+//! same answers from array tables reused across searches. The real-time planners implement
 //! [`RealTimePlanner`] and all drive that engine; [`run_agent`] moves an
 //! agent with any of them.
 //!
@@ -93,6 +95,7 @@
 mod agent;
 mod astar;
 mod budget;
+mod dense;
 mod domain;
 mod hash;
 mod heuristic;
@@ -110,6 +113,7 @@ mod tba;
 pub use agent::{AgentRun, AgentStatus, MoveRecord, run_agent};
 pub use astar::{AStar, Node, NodeId, Step, Stop, astar, weighted_astar};
 pub use budget::{Budget, Deadline, Either, Expansions, SearchStats, Unlimited};
+pub use dense::{DenseAStar, DenseDomain};
 pub use domain::{Domain, Successor};
 pub use heuristic::{Heuristic, Max, Weighted, Zero};
 pub use learner::{Frontier, LearnedValues, Learner, Minimin};
@@ -133,9 +137,9 @@ pub use tba::Tba;
 /// ```
 pub mod prelude {
     pub use crate::{
-        AStar, AgentRun, AgentStatus, Budget, Deadline, Domain, Either, Expansions, Heuristic,
-        Learner, LearningRule, LocalSearch, Lrta, LssLrta, Max, Offline, Plan, PlannerConfig,
-        PlannerId, RealTimePlanner, Rta, Rtaa, SearchStats, Status, Successor, Tba, Unlimited,
-        Weighted, Zero, astar, run_agent, weighted_astar,
+        AStar, AgentRun, AgentStatus, Budget, Deadline, DenseAStar, DenseDomain, Domain, Either,
+        Expansions, Heuristic, Learner, LearningRule, LocalSearch, Lrta, LssLrta, Max, Offline,
+        Plan, PlannerConfig, PlannerId, RealTimePlanner, Rta, Rtaa, SearchStats, Status, Successor,
+        Tba, Unlimited, Weighted, Zero, astar, run_agent, weighted_astar,
     };
 }

@@ -10,6 +10,7 @@
 //! expansions per move are what the lookahead bounds. For the offline
 //! planners (A*, weighted A*) a problem is one move.
 
+use std::f64::consts::SQRT_2;
 use std::fmt;
 
 #[cfg(feature = "cli")]
@@ -19,7 +20,8 @@ use std::time::Instant;
 
 use heuristics::{Connectivity, OccupancyGrid, octile};
 use planners::{
-    AgentStatus, Domain, PlannerConfig, PlannerId, Status, Successor, Unlimited, run_agent,
+    AgentStatus, DenseAStar, DenseDomain, Domain, PlannerConfig, PlannerId, RealTimePlanner,
+    Status, Successor, Unlimited, run_agent,
 };
 
 use crate::error::FileError;
@@ -30,6 +32,12 @@ pub type Cell = (usize, usize);
 
 /// An 8-connected [`OccupancyGrid`] as a [`planners::Domain`] with one goal
 /// cell. Actions are the cells moved to.
+///
+/// The moves out of every cell are computed once, when the domain is built
+/// (one byte per cell, from [`OccupancyGrid::for_each_neighbour`], in its
+/// order), so that generating successors reads one byte instead of
+/// testing up to 16 cells; the grid is therefore fixed once the domain
+/// exists ([`GridDomain::grid`] reads it).
 ///
 /// # Example
 ///
@@ -43,11 +51,55 @@ pub type Cell = (usize, usize);
 /// ```
 #[derive(Clone, Debug)]
 pub struct GridDomain {
-    /// The grid.
-    pub grid: OccupancyGrid,
+    grid: OccupancyGrid,
     /// The goal cell.
     pub goal: Cell,
+    /// Per cell (row by row), bit `k` set if move [`MOVES`]`[k]` is allowed.
+    moves: Vec<u8>,
 }
+
+/// The moves out of one cell of a [`GridDomain`]
+/// ([`GridDomain::neighbours`]).
+///
+/// # Example
+///
+/// See [`GridDomain::neighbours`].
+#[derive(Clone, Copy, Debug)]
+pub struct Neighbours {
+    from: Cell,
+    /// The moves not yet returned.
+    mask: u8,
+}
+
+impl Iterator for Neighbours {
+    type Item = (Cell, f64);
+    #[inline]
+    fn next(&mut self) -> Option<(Cell, f64)> {
+        if self.mask == 0 {
+            return None;
+        }
+        let (dx, dy, cost) = MOVES[self.mask.trailing_zeros() as usize];
+        self.mask &= self.mask - 1;
+        let c = (
+            self.from.0.wrapping_add_signed(dx),
+            self.from.1.wrapping_add_signed(dy),
+        );
+        Some((c, cost))
+    }
+}
+
+/// The moves of [`OccupancyGrid::for_each_neighbour`], in its order (four
+/// straight, then four diagonal), with their costs.
+const MOVES: [(isize, isize, f64); 8] = [
+    (1, 0, 1.0),
+    (-1, 0, 1.0),
+    (0, 1, 1.0),
+    (0, -1, 1.0),
+    (1, 1, SQRT_2),
+    (-1, 1, SQRT_2),
+    (1, -1, SQRT_2),
+    (-1, -1, SQRT_2),
+];
 
 impl GridDomain {
     /// A domain with this grid and goal.
@@ -56,7 +108,63 @@ impl GridDomain {
     ///
     /// See [`GridDomain`].
     pub fn new(grid: OccupancyGrid, goal: Cell) -> Self {
-        GridDomain { grid, goal }
+        let (w, h) = (grid.width(), grid.height());
+        let mut moves = vec![0_u8; w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let mask = &mut moves[y * w + x];
+                grid.for_each_neighbour(x, y, Connectivity::Eight, |nx, ny, cost| {
+                    let (dx, dy) = (nx as isize - x as isize, ny as isize - y as isize);
+                    let k = MOVES
+                        .iter()
+                        .position(|&(mx, my, c)| (mx, my) == (dx, dy) && c == cost)
+                        .expect("a move of the 8-connected grid");
+                    *mask |= 1 << k;
+                });
+            }
+        }
+        GridDomain { grid, goal, moves }
+    }
+
+    /// The grid.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use heuristics::OccupancyGrid;
+    /// let d = ladder::bench::grid::GridDomain::new(OccupancyGrid::new(4, 2), (0, 0));
+    /// assert_eq!(d.grid().width(), 4);
+    /// ```
+    pub fn grid(&self) -> &OccupancyGrid {
+        &self.grid
+    }
+
+    /// The moves out of cell `c` (none if `c` is outside the grid): the
+    /// cells reached and the costs, those of
+    /// [`OccupancyGrid::for_each_neighbour`] (8-connected, no corner
+    /// cutting) in its order, read from the byte of `c` without
+    /// allocating.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use heuristics::OccupancyGrid;
+    /// use ladder::bench::grid::GridDomain;
+    /// let d = GridDomain::new(OccupancyGrid::from_rows(&["..", "#."]).unwrap(), (1, 1));
+    /// let n: Vec<_> = d.neighbours((0, 0)).collect();
+    /// // (1, 1) is not reachable diagonally: (0, 1) is blocked.
+    /// assert_eq!(n, vec![((1, 0), 1.0)]);
+    /// assert_eq!(d.neighbours((5, 0)).count(), 0);
+    /// ```
+    #[inline]
+    pub fn neighbours(&self, c: Cell) -> Neighbours {
+        let w = self.grid.width();
+        let mask = if c.0 < w {
+            self.moves.get(c.1 * w + c.0).copied().unwrap_or(0)
+        } else {
+            0
+        };
+        Neighbours { from: c, mask }
     }
 
     /// The octile distance from `c` to the goal.
@@ -81,20 +189,48 @@ impl Domain for GridDomain {
     fn key(&self, s: &Cell) -> Cell {
         *s
     }
+    /// [`GridDomain::neighbours`].
     #[inline]
     fn successors(&self, s: &Cell, out: &mut Vec<Successor<Cell, Cell>>) {
-        self.grid
-            .for_each_neighbour(s.0, s.1, Connectivity::Eight, |x, y, cost| {
-                out.push(Successor {
-                    state: (x, y),
-                    action: (x, y),
-                    cost,
-                });
+        for (c, cost) in self.neighbours(*s) {
+            out.push(Successor {
+                state: c,
+                action: c,
+                cost,
             });
+        }
     }
     #[inline]
     fn is_goal(&self, s: &Cell) -> bool {
         *s == self.goal
+    }
+}
+
+/// Cells are numbered row by row, `y * width + x`, for
+/// [`planners::DenseAStar`].
+///
+/// # Example
+///
+/// ```
+/// use heuristics::OccupancyGrid;
+/// use ladder::bench::grid::GridDomain;
+/// use planners::DenseDomain;
+/// let d = GridDomain::new(OccupancyGrid::new(5, 3), (0, 0));
+/// assert_eq!((d.index_bound(), d.index(&(2, 1)), d.state(7)), (15, 7, (2, 1)));
+/// ```
+impl DenseDomain for GridDomain {
+    #[inline]
+    fn index_bound(&self) -> usize {
+        self.grid.width() * self.grid.height()
+    }
+    #[inline]
+    fn index(&self, s: &Cell) -> usize {
+        s.1 * self.grid.width() + s.0
+    }
+    #[inline]
+    fn state(&self, index: usize) -> Cell {
+        let w = self.grid.width();
+        (index % w, index / w)
     }
 }
 
@@ -144,6 +280,32 @@ pub struct GridArgs {
     /// Print the summary as one JSON object.
     #[cfg_attr(feature = "cli", arg(long))]
     pub json: bool,
+    /// The A* engine of the offline planners (`astar`, `wastar`): `dense`,
+    /// array tables over the numbered cells, or `generic`, the hash-map
+    /// engine every domain can use; both give the same answers and
+    /// expansions, only the time differs. The real-time planners always
+    /// use the generic engine.
+    #[cfg_attr(feature = "cli", arg(long, value_enum, default_value_t = GridEngine::Dense))]
+    pub engine: GridEngine,
+}
+
+/// Which A* engine `ladder grid` runs for the offline planners.
+///
+/// # Example
+///
+/// ```
+/// use ladder::bench::grid::GridEngine;
+/// assert_eq!(GridEngine::default(), GridEngine::Dense);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+pub enum GridEngine {
+    /// Array tables over the numbered cells: `planners::DenseAStar`
+    /// (default).
+    #[default]
+    Dense,
+    /// Hash-map tables: `planners::AStar`, the engine every domain can use.
+    Generic,
 }
 
 impl GridArgs {
@@ -152,9 +314,9 @@ impl GridArgs {
     /// # Example
     ///
     /// ```
-    /// use ladder::bench::grid::GridArgs;
+    /// use ladder::bench::grid::{GridArgs, GridEngine};
     /// let a = GridArgs::new("a.map".into(), "a.scen".into(), planners::PlannerId::AStar);
-    /// assert_eq!((a.lookahead, a.weight, a.json), (32, 1.5, false));
+    /// assert_eq!((a.lookahead, a.weight, a.json, a.engine), (32, 1.5, false, GridEngine::Dense));
     /// ```
     pub fn new(map: PathBuf, scen: PathBuf, planner: PlannerId) -> Self {
         GridArgs {
@@ -165,6 +327,7 @@ impl GridArgs {
             weight: 1.5,
             move_limit: 100_000,
             json: false,
+            engine: GridEngine::Dense,
         }
     }
 }
@@ -351,6 +514,14 @@ fn check_row(
 ///
 /// See [`GridSummary`].
 pub fn run_grid(args: &GridArgs) -> Result<GridSummary, GridError> {
+    check_args(args)?;
+    let grid = movingai::load_map(&args.map)?;
+    let rows = movingai::load_scen(&args.scen)?;
+    run_rows(args, &grid, &rows)
+}
+
+/// Checks the arguments that have a range.
+fn check_args(args: &GridArgs) -> Result<(), GridError> {
     let real_time = args.planner.entry().capabilities.real_time;
     if real_time && args.lookahead == 0 {
         return Err(GridError::InvalidArgument(
@@ -368,54 +539,219 @@ pub fn run_grid(args: &GridArgs) -> Result<GridSummary, GridError> {
             "--move-limit must be at least 1".into(),
         ));
     }
-    let grid = movingai::load_map(&args.map)?;
-    let rows = movingai::load_scen(&args.scen)?;
-    for row in &rows {
-        check_row(row, &grid, &args.map, &args.scen)?;
+    Ok(())
+}
+
+/// [`run_grid`] on a map and rows already loaded (`args.map` and
+/// `args.scen` name them in the summary and in errors), without the
+/// parsing of the files. The time reported is that of the rows' planning
+/// (the domain and the planner are built before the clock starts).
+///
+/// # Errors
+///
+/// A row that does not fit `grid` or the map's name, or an argument out of
+/// range, as [`run_grid`].
+///
+/// # Example
+///
+/// ```
+/// use ladder::bench::grid::{run_rows, GridArgs, GridEngine};
+/// use ladder::scenario::movingai::{data_dir, load_map, load_scen};
+/// let dir = data_dir();
+/// let mut args = GridArgs::new(dir.join("maps/arena.map"), dir.join("scen/arena.map.scen"), planners::PlannerId::AStar);
+/// let (grid, rows) = (load_map(&args.map).unwrap(), load_scen(&args.scen).unwrap());
+/// let dense = run_rows(&args, &grid, &rows[..20]).unwrap();
+/// args.engine = GridEngine::Generic;
+/// let generic = run_rows(&args, &grid, &rows[..20]).unwrap();
+/// assert_eq!((dense.optimal_matches, dense.moves), (20, 20));
+/// // Same answers, same expansions; only the time differs.
+/// assert_eq!(dense.mean_expansions_per_move, generic.mean_expansions_per_move);
+/// assert_eq!(dense.mean_suboptimality, generic.mean_suboptimality);
+/// ```
+pub fn run_rows(
+    args: &GridArgs,
+    grid: &OccupancyGrid,
+    rows: &[ScenarioRow],
+) -> Result<GridSummary, GridError> {
+    let mut runner = GridRunner::new(args, grid)?;
+    for row in rows {
+        runner.check(row)?;
     }
-    let mut domain = GridDomain::new(grid, (0, 0));
-    let mut planner = args.planner.build::<GridDomain>(&PlannerConfig {
-        lookahead: args.lookahead,
-        weight: args.weight,
-        keep_first_path: false,
-    });
-    let name = planner.name();
     let mut tally = Tally::default();
     let t0 = Instant::now();
-    for row in &rows {
-        domain.goal = row.goal;
-        let h = |c: &Cell| domain.octile(c);
-        match real_time {
-            false => {
-                // An offline planner plans to the goal in one call.
-                let out = planner.next_action(&domain, &row.start, &h, &mut Unlimited);
-                let solved = out.status == Status::Reached;
-                tally.problem(
-                    solved,
-                    out.cost,
-                    row.optimal,
-                    &[out.stats.expanded],
-                    out.actions.len(),
-                );
-            }
-            true => {
-                planner.reset();
-                let run = run_agent(
-                    &domain,
-                    planner.as_mut(),
-                    row.start,
-                    &h,
-                    || Unlimited,
-                    args.move_limit,
-                );
-                let per_move: Vec<u64> = run.moves.iter().map(|m| m.stats.expanded).collect();
-                let solved = run.status == AgentStatus::Reached;
-                tally.problem(solved, run.cost, row.optimal, &per_move, run.actions.len());
-            }
-        }
+    for row in rows {
+        let run = runner.run_checked(row);
+        tally.problem(
+            run.solved,
+            run.cost,
+            row.optimal,
+            &run.expansions_per_move,
+            run.actions,
+        );
     }
     let total_ms = t0.elapsed().as_secs_f64() * 1e3;
-    Ok(tally.summary(name, args.map.display().to_string(), rows.len(), total_ms))
+    Ok(tally.summary(
+        runner.name(),
+        args.map.display().to_string(),
+        rows.len(),
+        total_ms,
+    ))
+}
+
+/// What `ladder grid` did on one row ([`GridRunner::run`]).
+///
+/// # Example
+///
+/// See [`GridRunner`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct RowRun {
+    /// Whether the goal was reached.
+    pub solved: bool,
+    /// The cost of the actions executed (of the plan, for the offline
+    /// planners).
+    pub cost: f64,
+    /// The expansions of each move (planning call); one move for the
+    /// offline planners.
+    pub expansions_per_move: Vec<u64>,
+    /// The actions executed.
+    pub actions: usize,
+}
+
+/// The planner of a [`GridArgs`] on one map, row by row: what
+/// [`run_rows`] runs for each row, for callers that time rows one at a
+/// time (the domain, the planner and the engines are built once).
+///
+/// # Example
+///
+/// ```
+/// use ladder::bench::grid::{GridArgs, GridRunner};
+/// use ladder::scenario::movingai::{data_dir, load_map, load_scen};
+/// let dir = data_dir();
+/// let args = GridArgs::new(dir.join("maps/arena.map"), dir.join("scen/arena.map.scen"), planners::PlannerId::AStar);
+/// let (grid, rows) = (load_map(&args.map).unwrap(), load_scen(&args.scen).unwrap());
+/// let mut runner = GridRunner::new(&args, &grid).unwrap();
+/// assert_eq!(runner.name(), "A*");
+/// let run = runner.run(&rows[3]).unwrap();
+/// assert!(run.solved && ladder::bench::grid::matches_optimal(run.cost, rows[3].optimal));
+/// assert_eq!(run.expansions_per_move.len(), 1);
+/// ```
+pub struct GridRunner {
+    map: PathBuf,
+    scen: PathBuf,
+    domain: GridDomain,
+    planner: Box<dyn RealTimePlanner<GridDomain> + Send>,
+    /// The dense engine, for the offline planners when
+    /// [`GridEngine::Dense`] is chosen.
+    dense: Option<DenseAStar<GridDomain>>,
+    real_time: bool,
+    move_limit: usize,
+}
+
+impl GridRunner {
+    /// The planner of `args` on `grid` (`args.map` and `args.scen` name
+    /// the files in errors).
+    ///
+    /// # Errors
+    ///
+    /// An argument out of range, as [`run_grid`].
+    ///
+    /// # Example
+    ///
+    /// See [`GridRunner`].
+    pub fn new(args: &GridArgs, grid: &OccupancyGrid) -> Result<Self, GridError> {
+        check_args(args)?;
+        let real_time = args.planner.entry().capabilities.real_time;
+        let planner = args.planner.build::<GridDomain>(&PlannerConfig {
+            lookahead: args.lookahead,
+            weight: args.weight,
+            keep_first_path: false,
+        });
+        // The offline planners of the registry are A* (weight 1) and
+        // weighted A*; the dense engine runs them with the same weight.
+        let dense = (!real_time && args.engine == GridEngine::Dense).then(|| {
+            DenseAStar::with_weight(match args.planner {
+                PlannerId::WeightedAStar => args.weight,
+                _ => 1.0,
+            })
+        });
+        Ok(GridRunner {
+            map: args.map.clone(),
+            scen: args.scen.clone(),
+            domain: GridDomain::new(grid.clone(), (0, 0)),
+            planner,
+            dense,
+            real_time,
+            move_limit: args.move_limit,
+        })
+    }
+
+    /// The planner with its parameters, e.g. `LSS-LRTA*(lookahead=32)`.
+    ///
+    /// # Example
+    ///
+    /// See [`GridRunner`].
+    pub fn name(&self) -> String {
+        self.planner.name()
+    }
+
+    /// Checks that `row` fits the map (its name, its size, free start and
+    /// goal cells).
+    fn check(&self, row: &ScenarioRow) -> Result<(), GridError> {
+        check_row(row, &self.domain.grid, &self.map, &self.scen)
+    }
+
+    /// Runs the planner on `row`: an offline planner plans once, a
+    /// real-time planner moves from nothing learned until the goal or the
+    /// move limit.
+    ///
+    /// # Errors
+    ///
+    /// A row that does not fit the map, as [`run_grid`].
+    ///
+    /// # Example
+    ///
+    /// See [`GridRunner`].
+    pub fn run(&mut self, row: &ScenarioRow) -> Result<RowRun, GridError> {
+        self.check(row)?;
+        Ok(self.run_checked(row))
+    }
+
+    /// [`GridRunner::run`] on a row already checked.
+    fn run_checked(&mut self, row: &ScenarioRow) -> RowRun {
+        self.domain.goal = row.goal;
+        let domain = &self.domain;
+        let h = |c: &Cell| domain.octile(c);
+        if !self.real_time {
+            // An offline planner plans to the goal in one call.
+            let out = match &mut self.dense {
+                Some(dense) => dense.solve(domain, row.start, &h, &mut Unlimited),
+                None => self
+                    .planner
+                    .next_action(domain, &row.start, &h, &mut Unlimited),
+            };
+            return RowRun {
+                solved: out.status == Status::Reached,
+                cost: out.cost,
+                expansions_per_move: vec![out.stats.expanded],
+                actions: out.actions.len(),
+            };
+        }
+        self.planner.reset();
+        let run = run_agent(
+            domain,
+            self.planner.as_mut(),
+            row.start,
+            &h,
+            || Unlimited,
+            self.move_limit,
+        );
+        RowRun {
+            solved: run.status == AgentStatus::Reached,
+            cost: run.cost,
+            expansions_per_move: run.moves.iter().map(|m| m.stats.expanded).collect(),
+            actions: run.actions.len(),
+        }
+    }
 }
 
 /// Running sums over the rows.
@@ -468,6 +804,78 @@ impl Tally {
             moves: self.moves,
             actions: self.actions,
             total_ms,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::movingai::{benchmark_pairs, data_dir, load_map, load_scen};
+
+    /// The bundled maps with their scenario files, and the two large maps
+    /// of `data/movingai-large` (this test reads them: every 25th row).
+    fn cases() -> Vec<(PathBuf, PathBuf, usize)> {
+        let mut cases: Vec<(PathBuf, PathBuf, usize)> = benchmark_pairs(&data_dir())
+            .unwrap()
+            .into_iter()
+            .map(|(m, s)| (m, s, 1))
+            .collect();
+        let large = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/movingai-large");
+        for m in ["den520d", "brc202d"] {
+            cases.push((
+                large.join(format!("maps/{m}.map")),
+                large.join(format!("scen/{m}.map.scen")),
+                25,
+            ));
+        }
+        cases
+    }
+
+    #[test]
+    fn the_precomputed_moves_are_those_of_the_grid() {
+        for (map, _, _) in cases() {
+            let grid = load_map(&map).unwrap();
+            let d = GridDomain::new(grid.clone(), (0, 0));
+            for y in 0..grid.height() {
+                for x in 0..grid.width() {
+                    let mut expected = Vec::new();
+                    grid.for_each_neighbour(x, y, Connectivity::Eight, |nx, ny, c| {
+                        expected.push(((nx, ny), c));
+                    });
+                    let got: Vec<(Cell, f64)> = d.neighbours((x, y)).collect();
+                    assert_eq!(got, expected, "{}: cell ({x}, {y})", map.display());
+                }
+            }
+            assert_eq!(d.neighbours((grid.width(), 0)).count(), 0);
+            assert_eq!(d.neighbours((0, grid.height())).count(), 0);
+        }
+    }
+
+    #[test]
+    fn dense_and_generic_engines_report_the_same_summary() {
+        // Everything but the time: the same costs, optimal matches and
+        // expansions, row for row summed, for A* and weighted A*.
+        for (map, scen, every) in cases() {
+            let grid = load_map(&map).unwrap();
+            let rows: Vec<ScenarioRow> = load_scen(&scen)
+                .unwrap()
+                .into_iter()
+                .step_by(every)
+                .collect();
+            for planner in [PlannerId::AStar, PlannerId::WeightedAStar] {
+                let mut args = GridArgs::new(map.clone(), scen.clone(), planner);
+                let mut dense = run_rows(&args, &grid, &rows).unwrap();
+                args.engine = GridEngine::Generic;
+                let mut generic = run_rows(&args, &grid, &rows).unwrap();
+                dense.total_ms = 0.0;
+                generic.total_ms = 0.0;
+                assert_eq!(dense, generic, "{} {planner}", map.display());
+                assert_eq!(dense.solved, rows.len());
+                if planner == PlannerId::AStar {
+                    assert_eq!(dense.optimal_matches, rows.len(), "{}", map.display());
+                }
+            }
         }
     }
 }
