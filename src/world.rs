@@ -9,13 +9,26 @@
 //! steps with swept shapes, and [`World::nearest_to_disk`] /
 //! [`World::nearest_to_segment`] give policies the gap and direction to the
 //! nearest wall.
+//!
+//! Every query first asks which obstacles' bounding boxes come near the
+//! queried shape's box: a scan of the list for a few obstacles, and for
+//! [`INDEX_MIN_OBSTACLES`] or more a bounding-volume hierarchy over the
+//! boxes (`parry2d-f64`'s [`Bvh`], built on the first query and rebuilt
+//! after any change of [`World::obstacles`]), so that a query costs
+//! O(log n) plus the obstacles it comes near. Either way the candidates
+//! are then tested in the order of the list, exactly as a scan of every
+//! obstacle would test them: the answers (which obstacle, which distance)
+//! are the same, only found sooner.
 
 use crate::model::{Pair, PairState, Point, Side, Vector};
 use nalgebra::Isometry2;
-use parry2d_f64::bounding_volume::Aabb;
+use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use parry2d_f64::query;
 use parry2d_f64::shape::{Ball, Capsule, ConvexPolygon, Segment, Shape};
 use serde::{Deserialize, Serialize};
+use smallvec::SmallVec;
+use std::sync::OnceLock;
 
 /// An axis-aligned rectangle `[min.x, max.x] x [min.y, max.y]`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -306,6 +319,175 @@ impl<'de> Deserialize<'de> for Obstacle {
     }
 }
 
+/// Worlds with at least this many obstacles answer queries through a
+/// bounding-volume hierarchy over the obstacles' boxes; below it a scan of
+/// the list is as fast. Both give the same answers.
+///
+/// ```
+/// assert_eq!(ladder::world::INDEX_MIN_OBSTACLES, 8);
+/// ```
+pub const INDEX_MIN_OBSTACLES: usize = 8;
+
+/// The obstacles of a [`World`]: a list (read it as a slice, change it with
+/// [`Obstacles::push`], [`Extend`] or by index) and, built on the first
+/// query and dropped by any change, a bounding-volume hierarchy over the
+/// obstacles' boxes ([`INDEX_MIN_OBSTACLES`]). Serialized as the list.
+///
+/// ```
+/// use ladder::world::{Obstacle, Obstacles};
+/// use ladder::model::Point;
+/// let mut o = Obstacles::default();
+/// o.push(Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(1.0, 1.0)).unwrap());
+/// o[0] = Obstacle::rectangle(Point::new(5.0, 0.0), Point::new(6.0, 1.0)).unwrap();
+/// assert_eq!(o.len(), 1);
+/// assert_eq!(o[0].vertices()[0].x, 5.0);
+/// ```
+#[derive(Clone)]
+pub struct Obstacles {
+    list: Vec<Obstacle>,
+    index: OnceLock<Bvh>,
+    /// From how many obstacles on the hierarchy answers (the tests set it
+    /// to compare the hierarchy with the scan).
+    index_min: usize,
+}
+
+impl Default for Obstacles {
+    fn default() -> Obstacles {
+        Obstacles::from(Vec::new())
+    }
+}
+
+impl Obstacles {
+    /// Appends an obstacle (its index is the old length).
+    pub fn push(&mut self, o: Obstacle) {
+        self.index = OnceLock::new();
+        self.list.push(o);
+    }
+
+    /// The obstacles as a list.
+    pub fn as_slice(&self) -> &[Obstacle] {
+        &self.list
+    }
+
+    /// The hierarchy over the boxes, built on first use.
+    fn index(&self) -> &Bvh {
+        self.index.get_or_init(|| {
+            Bvh::from_iter(
+                BvhBuildStrategy::Binned,
+                self.list.iter().map(|o| o.aabb).enumerate(),
+            )
+        })
+    }
+
+    /// The indices, in increasing order, of the obstacles whose bounding
+    /// box comes within `margin` of the box `[lo, hi]` (the test of
+    /// [`Obstacle::near_box`]).
+    fn near(&self, lo: Point, hi: Point, margin: f64) -> Candidates {
+        let mut out = Candidates::new();
+        if self.list.len() < self.index_min {
+            out.extend(
+                (0..self.list.len() as u32)
+                    .filter(|&i| self.list[i as usize].near_box(lo, hi, margin)),
+            );
+            return out;
+        }
+        // The leaves' boxes are the obstacles' own and an inner node's box
+        // holds its leaves' (minima and maxima, exact), so the hierarchy
+        // yields every obstacle that `near_box` accepts; `near_box` then
+        // decides with the very same comparisons as a scan.
+        let query = Aabb::new(
+            Point::new(lo.x - margin, lo.y - margin),
+            Point::new(hi.x + margin, hi.y + margin),
+        );
+        out.extend(
+            self.index()
+                .leaves(|node| node.aabb().intersects(&query))
+                .filter(|&i| self.list[i as usize].near_box(lo, hi, margin)),
+        );
+        out.sort_unstable();
+        out
+    }
+}
+
+/// Obstacle indices of one query.
+type Candidates = SmallVec<[u32; 16]>;
+
+impl std::ops::Deref for Obstacles {
+    type Target = [Obstacle];
+    fn deref(&self) -> &[Obstacle] {
+        &self.list
+    }
+}
+
+impl std::ops::Index<usize> for Obstacles {
+    type Output = Obstacle;
+    fn index(&self, i: usize) -> &Obstacle {
+        &self.list[i]
+    }
+}
+
+impl std::ops::IndexMut<usize> for Obstacles {
+    fn index_mut(&mut self, i: usize) -> &mut Obstacle {
+        self.index = OnceLock::new();
+        &mut self.list[i]
+    }
+}
+
+impl<'a> IntoIterator for &'a Obstacles {
+    type Item = &'a Obstacle;
+    type IntoIter = std::slice::Iter<'a, Obstacle>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.list.iter()
+    }
+}
+
+impl From<Vec<Obstacle>> for Obstacles {
+    fn from(list: Vec<Obstacle>) -> Obstacles {
+        Obstacles {
+            list,
+            index: OnceLock::new(),
+            index_min: INDEX_MIN_OBSTACLES,
+        }
+    }
+}
+
+impl FromIterator<Obstacle> for Obstacles {
+    fn from_iter<I: IntoIterator<Item = Obstacle>>(iter: I) -> Obstacles {
+        Obstacles::from(iter.into_iter().collect::<Vec<_>>())
+    }
+}
+
+impl Extend<Obstacle> for Obstacles {
+    fn extend<I: IntoIterator<Item = Obstacle>>(&mut self, iter: I) {
+        self.index = OnceLock::new();
+        self.list.extend(iter);
+    }
+}
+
+impl PartialEq for Obstacles {
+    fn eq(&self, other: &Self) -> bool {
+        self.list == other.list
+    }
+}
+
+impl std::fmt::Debug for Obstacles {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.list.fmt(f)
+    }
+}
+
+impl Serialize for Obstacles {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.list.serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Obstacles {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        Vec::<Obstacle>::deserialize(d).map(Obstacles::from)
+    }
+}
+
 /// The nearest obstacle to a robot disk or to the ladder (see
 /// [`World::nearest_to_disk`] and [`World::nearest_to_segment`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -356,7 +538,7 @@ pub struct World {
     pub check: CheckParams,
     /// Convex obstacles; robot disks and the ladder must not touch them.
     #[serde(default)]
-    pub obstacles: Vec<Obstacle>,
+    pub obstacles: Obstacles,
 }
 
 fn at(p: Point) -> Isometry2<f64> {
@@ -392,7 +574,7 @@ impl World {
     /// ```
     pub fn with_obstacles(obstacles: Vec<Obstacle>) -> World {
         World {
-            obstacles,
+            obstacles: obstacles.into(),
             ..World::default()
         }
     }
@@ -474,8 +656,10 @@ impl World {
     ) -> Option<Proximity> {
         let id = Isometry2::identity();
         let mut best: Option<Proximity> = None;
-        for (i, o) in self.obstacles.iter().enumerate() {
-            if !o.near_box(bbox.0, bbox.1, max_gap) || o.clearly_apart(hull.0, hull.1, max_gap) {
+        for i in self.obstacles.near(bbox.0, bbox.1, max_gap) {
+            let i = i as usize;
+            let o = &self.obstacles[i];
+            if o.clearly_apart(hull.0, hull.1, max_gap) {
                 continue;
             }
             let Ok(Some(c)) = query::contact(&id, &o.shape, pose, shape, max_gap) else {
@@ -494,11 +678,21 @@ impl World {
         best
     }
 
-    fn disk_hits(&self, o: &Obstacle, from: Point, to: Point, radius: f64) -> bool {
+    /// The first obstacle (in order) that the disk of `radius` touches
+    /// while its centre moves from `from` to `to`.
+    fn disk_hit(&self, from: Point, to: Point, radius: f64) -> Option<usize> {
         let r = Vector::new(radius, radius);
         let lo = Point::new(from.x.min(to.x), from.y.min(to.y)) - r;
         let hi = Point::new(from.x.max(to.x), from.y.max(to.y)) + r;
-        if !o.near_box(lo, hi, 0.0) || o.clearly_apart(&[from, to], radius, 0.0) {
+        self.obstacles
+            .near(lo, hi, 0.0)
+            .into_iter()
+            .map(|i| i as usize)
+            .find(|&i| Self::disk_hits(&self.obstacles[i], from, to, radius))
+    }
+
+    fn disk_hits(o: &Obstacle, from: Point, to: Point, radius: f64) -> bool {
+        if o.clearly_apart(&[from, to], radius, 0.0) {
             return false;
         }
         let id = Isometry2::identity();
@@ -524,10 +718,9 @@ impl World {
             .fold(ends[0], |m, p| Point::new(m.x.max(p.x), m.y.max(p.y)));
         let id = Isometry2::identity();
         let mut sweep: Option<Result<ConvexPolygon, Segment>> = None;
-        self.obstacles.iter().position(|o| {
-            if !o.near_box(lo, hi, 0.0) {
-                return false;
-            }
+        let near = self.obstacles.near(lo, hi, 0.0);
+        near.into_iter().map(|i| i as usize).find(|&i| {
+            let o = &self.obstacles[i];
             if o.clearly_apart(ends, 0.0, 0.0) {
                 return false;
             }
@@ -587,11 +780,7 @@ impl World {
         for side in Side::BOTH {
             let i = side.index();
             let r = pair.robot(side).radius;
-            if let Some(k) = self
-                .obstacles
-                .iter()
-                .position(|o| self.disk_hits(o, from.pos[i], to.pos[i], r))
-            {
+            if let Some(k) = self.disk_hit(from.pos[i], to.pos[i], r) {
                 return Some(Contact::RobotObstacle { side, obstacle: k });
             }
         }
@@ -741,5 +930,119 @@ mod tests {
             skipped * 2 > far,
             "the filter skipped {skipped} of {far} far pairs"
         );
+    }
+    /// A random world of `n` convex obstacles (rectangles and slanted
+    /// hulls of 3 to 6 points) in a 600 x 600 square, and its twin that
+    /// answers every query by scanning the whole list.
+    fn random_worlds(rng: &mut ChaCha8Rng, n: usize) -> (World, World) {
+        let mut obstacles = Vec::new();
+        while obstacles.len() < n {
+            let c = Point::new(rng.random_range(0.0..600.0), rng.random_range(0.0..600.0));
+            let o = if rng.random_range(0..3) == 0 {
+                let pts: Vec<Point> = (0..rng.random_range(3..7))
+                    .map(|_| c + point(rng, 25.0).coords)
+                    .collect();
+                Obstacle::convex_hull(&pts)
+            } else {
+                let d = Vector::new(rng.random_range(1.0..50.0), rng.random_range(1.0..50.0));
+                Obstacle::rectangle(c, c + d)
+            };
+            obstacles.extend(o);
+        }
+        let mut indexed = World::with_obstacles(obstacles);
+        indexed.bounds = Bounds::new(Point::new(-20.0, -20.0), Point::new(620.0, 620.0));
+        indexed.obstacles.index_min = 0;
+        let mut scan = indexed.clone();
+        scan.obstacles.index_min = usize::MAX;
+        (indexed, scan)
+    }
+
+    /// Counts of queries that found something, over all the cases of
+    /// [`answers_equal_the_scan`]'s generator for one seed.
+    fn compare_queries(seed: u64, n: usize) -> [usize; 4] {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let (indexed, scan) = random_worlds(&mut rng, n);
+        let mut found = [0; 4];
+        for q in 0..200 {
+            let pair = Pair::new(1.0, 1.0, rng.random_range(20.0..200.0)).unwrap();
+            let a = Point::new(rng.random_range(0.0..600.0), rng.random_range(0.0..600.0));
+            let dir = rng.random_range(0.0..std::f64::consts::TAU);
+            let d = pair.ladder_length + rng.random_range(-5.0..5.0);
+            let b = a + Vector::new(dir.cos(), dir.sin()) * d;
+            let from = PairState::new(a, b);
+            let to = match q % 3 {
+                0 => from,
+                k => {
+                    let step = [2.0, 30.0][k - 1];
+                    PairState::new(
+                        a + point(&mut rng, step).coords,
+                        b + point(&mut rng, step).coords,
+                    )
+                }
+            };
+            let step_hit = indexed.check_step(&pair, &from, &to);
+            assert_eq!(
+                step_hit,
+                scan.check_step(&pair, &from, &to),
+                "seed {seed} n {n} query {q}"
+            );
+            assert_eq!(
+                indexed.check_state(&pair, &to),
+                scan.check_state(&pair, &to)
+            );
+            let (r, gap) = (rng.random_range(0.0..15.0), rng.random_range(0.0..40.0));
+            let disk = indexed.nearest_to_disk(a, r, gap);
+            assert_eq!(
+                disk,
+                scan.nearest_to_disk(a, r, gap),
+                "seed {seed} n {n} query {q}"
+            );
+            let seg = indexed.nearest_to_segment(a, b, gap);
+            assert_eq!(
+                seg,
+                scan.nearest_to_segment(a, b, gap),
+                "seed {seed} n {n} query {q}"
+            );
+            let (lo, hi) = (a.inf(&b), a.sup(&b));
+            let near = indexed.obstacles.near(lo, hi, gap);
+            assert_eq!(
+                near,
+                scan.obstacles.near(lo, hi, gap),
+                "seed {seed} n {n} query {q}"
+            );
+            for (k, hit) in [
+                matches!(step_hit, Some(Contact::RobotObstacle { .. })),
+                matches!(step_hit, Some(Contact::LadderObstacle { .. })),
+                disk.is_some(),
+                seg.is_some(),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                found[k] += usize::from(hit);
+            }
+        }
+        found
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+        /// The hierarchy changes no answer: on random worlds of up to 400
+        /// obstacles, every query (the step check, the state check, the
+        /// nearest obstacle to a disk and to a segment, and the candidate
+        /// list itself) gives exactly what the scan of every obstacle gives.
+        #[test]
+        fn answers_equal_the_scan(seed in proptest::prelude::any::<u64>(), n in 0usize..400) {
+            compare_queries(seed, n);
+        }
+    }
+
+    /// The generator of [`answers_equal_the_scan`] makes queries that hit
+    /// robots, ladders and nearby obstacles as well as queries that miss:
+    /// the comparison covers both.
+    #[test]
+    fn the_comparison_sees_hits_and_misses() {
+        let found = compare_queries(5, 150);
+        assert!(found.iter().all(|&f| f > 5 && f < 195), "{found:?}");
     }
 }
