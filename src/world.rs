@@ -678,17 +678,14 @@ impl World {
         best
     }
 
-    /// The first obstacle (in order) that the disk of `radius` touches
-    /// while its centre moves from `from` to `to`.
-    fn disk_hit(&self, from: Point, to: Point, radius: f64) -> Option<usize> {
-        let r = Vector::new(radius, radius);
-        let lo = Point::new(from.x.min(to.x), from.y.min(to.y)) - r;
-        let hi = Point::new(from.x.max(to.x), from.y.max(to.y)) + r;
-        self.obstacles
-            .near(lo, hi, 0.0)
-            .into_iter()
-            .map(|i| i as usize)
-            .find(|&i| Self::disk_hits(&self.obstacles[i], from, to, radius))
+    /// The first obstacle (in order, among `near`) that the disk of
+    /// `radius` touches while its centre moves from `from` to `to`.
+    fn disk_hit(&self, near: &[u32], from: Point, to: Point, radius: f64) -> Option<usize> {
+        let (lo, hi) = disk_box(from, to, radius);
+        near.iter().map(|&i| i as usize).find(|&i| {
+            let o = &self.obstacles[i];
+            o.near_box(lo, hi, 0.0) && Self::disk_hits(o, from, to, radius)
+        })
     }
 
     fn disk_hits(o: &Obstacle, from: Point, to: Point, radius: f64) -> bool {
@@ -705,23 +702,17 @@ impl World {
         hit.unwrap_or(true)
     }
 
-    /// The first obstacle (in order) that the ladder's sweep over one
-    /// sub-step, the convex hull of `ends`, touches. Obstacles whose box
-    /// misses the sweep's box, or that a separating axis proves apart, are
-    /// skipped; the hull is built once, for the first that is not.
-    fn ladder_hit(&self, ends: &[Point; 4]) -> Option<usize> {
-        let lo = ends
-            .iter()
-            .fold(ends[0], |m, p| Point::new(m.x.min(p.x), m.y.min(p.y)));
-        let hi = ends
-            .iter()
-            .fold(ends[0], |m, p| Point::new(m.x.max(p.x), m.y.max(p.y)));
+    /// The first obstacle (in order, among `near`) that the ladder's sweep
+    /// over one sub-step, the convex hull of `ends`, touches. Obstacles whose
+    /// box misses the sweep's box, or that a separating axis proves apart,
+    /// are skipped; the hull is built once, for the first that is not.
+    fn ladder_hit(&self, near: &[u32], ends: &[Point; 4]) -> Option<usize> {
+        let (lo, hi) = points_box(ends);
         let id = Isometry2::identity();
         let mut sweep: Option<Result<ConvexPolygon, Segment>> = None;
-        let near = self.obstacles.near(lo, hi, 0.0);
-        near.into_iter().map(|i| i as usize).find(|&i| {
+        near.iter().map(|&i| i as usize).find(|&i| {
             let o = &self.obstacles[i];
-            if o.clearly_apart(ends, 0.0, 0.0) {
+            if !o.near_box(lo, hi, 0.0) || o.clearly_apart(ends, 0.0, 0.0) {
                 return false;
             }
             let sweep = sweep.get_or_insert_with(|| {
@@ -773,16 +764,13 @@ impl World {
 
     /// Swept test of the motion `from` -> `to` against the obstacles: exact
     /// capsules for the disks, hulls per sub-step for the ladder.
+    ///
+    /// The obstacles near the whole step (the box of every shape tested)
+    /// are looked up once; each shape's test then keeps those near its own
+    /// box, in order, as a scan of every obstacle would.
     fn check_obstacles(&self, pair: &Pair, from: &PairState, to: &PairState) -> Option<Contact> {
         if self.obstacles.is_empty() {
             return None;
-        }
-        for side in Side::BOTH {
-            let i = side.index();
-            let r = pair.robot(side).radius;
-            if let Some(k) = self.disk_hit(from.pos[i], to.pos[i], r) {
-                return Some(Contact::RobotObstacle { side, obstacle: k });
-            }
         }
         let l = pair.ladder_length;
         let n = if from == to {
@@ -797,14 +785,31 @@ impl World {
             )
             .ladder_ends(l)
         };
-        let mut prev = lerp(0.0);
-        for j in 1..=n {
-            let next = lerp(f64::from(j) / f64::from(n));
-            let ends = [prev[0], prev[1], next[1], next[0]];
-            if let Some(k) = self.ladder_hit(&ends) {
+        let ends: SmallVec<[[Point; 2]; 8]> =
+            (0..=n).map(|j| lerp(f64::from(j) / f64::from(n))).collect();
+        let disks = Side::BOTH.map(|side| {
+            let i = side.index();
+            disk_box(from.pos[i], to.pos[i], pair.robot(side).radius)
+        });
+        let (lo, hi) = ends
+            .iter()
+            .flatten()
+            .fold(disks[0], |(lo, hi), p| (lo.inf(p), hi.sup(p)));
+        let (lo, hi) = (lo.inf(&disks[1].0), hi.sup(&disks[1].1));
+        let near = self.obstacles.near(lo, hi, 0.0);
+        for side in Side::BOTH {
+            let i = side.index();
+            let r = pair.robot(side).radius;
+            if let Some(k) = self.disk_hit(&near, from.pos[i], to.pos[i], r) {
+                return Some(Contact::RobotObstacle { side, obstacle: k });
+            }
+        }
+        for w in ends.windows(2) {
+            let (prev, next) = (w[0], w[1]);
+            let quad = [prev[0], prev[1], next[1], next[0]];
+            if let Some(k) = self.ladder_hit(&near, &quad) {
                 return Some(Contact::LadderObstacle { obstacle: k });
             }
-            prev = next;
         }
         None
     }
@@ -846,6 +851,26 @@ impl World {
         }
         self.check_obstacles(pair, from, to)
     }
+}
+
+/// The box swept by a disk of radius `radius` whose centre moves from `from` to `to`.
+fn disk_box(from: Point, to: Point, radius: f64) -> (Point, Point) {
+    let r = Vector::new(radius, radius);
+    (
+        Point::new(from.x.min(to.x), from.y.min(to.y)) - r,
+        Point::new(from.x.max(to.x), from.y.max(to.y)) + r,
+    )
+}
+
+/// The bounding box of `pts` (not empty).
+fn points_box(pts: &[Point]) -> (Point, Point) {
+    let lo = pts
+        .iter()
+        .fold(pts[0], |m, p| Point::new(m.x.min(p.x), m.y.min(p.y)));
+    let hi = pts
+        .iter()
+        .fold(pts[0], |m, p| Point::new(m.x.max(p.x), m.y.max(p.y)));
+    (lo, hi)
 }
 
 fn farthest_pair(p: &[Point; 4]) -> (Point, Point) {
