@@ -46,7 +46,7 @@ fn world(n: usize, seed: u64) -> (World, f64) {
 /// Seeded steps of the default pair in the square: (from, to).
 fn steps(side: f64, seed: u64) -> Vec<(PairState, PairState)> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut unit = |rng: &mut ChaCha8Rng| {
+    let unit = |rng: &mut ChaCha8Rng| {
         let a = rng.random_range(0.0..std::f64::consts::TAU);
         Vector::new(a.cos(), a.sin())
     };
