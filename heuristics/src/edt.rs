@@ -1,7 +1,9 @@
 //! The exact Euclidean distance transform of a binary grid
 //! (Felzenszwalb and Huttenlocher, "Distance Transforms of Sampled
-//! Functions", Theory of Computing 8, 2012): two passes of the
-//! one-dimensional lower-envelope transform, linear in the number of cells.
+//! Functions", Theory of Computing 8, 2012): the distance to the nearest
+//! seed of each column (for a binary grid, what the first pass of their
+//! one-dimensional lower-envelope transform gives), then the
+//! lower-envelope transform of each row; linear in the number of cells.
 
 /// The squared distance transform of one row or column, in place:
 /// `f[q] := min_p ((q - p)^2 + f[p])` (the lower envelope of parabolas
@@ -65,13 +67,69 @@ fn transform_1d(f: &mut [f64], v: &mut [usize], z: &mut [f64], out: &mut [f64]) 
     f.copy_from_slice(out);
 }
 
+/// Per cell, the distance in rows to the nearest seed of its column
+/// (`u32::MAX` if the column has none): one sweep down and one up, row by
+/// row (the first pass of the transform for a binary grid, in the order
+/// the grid is stored).
+fn column_distances(width: usize, height: usize, seeds: &[bool]) -> Vec<u32> {
+    const NONE: u32 = u32::MAX;
+    let mut g = vec![NONE; width * height];
+    for y in 0..height {
+        let (done, rest) = g.split_at_mut(y * width);
+        let row = &mut rest[..width];
+        let above = (y > 0).then(|| &done[(y - 1) * width..]);
+        for x in 0..width {
+            row[x] = if seeds[y * width + x] {
+                0
+            } else {
+                above.map_or(NONE, |a| a[x].saturating_add(1))
+            };
+        }
+    }
+    for y in (0..height.saturating_sub(1)).rev() {
+        let (head, below) = g.split_at_mut((y + 1) * width);
+        let row = &mut head[y * width..];
+        for x in 0..width {
+            row[x] = row[x].min(below[x].saturating_add(1));
+        }
+    }
+    g
+}
+
+/// The transform, row by row: `emit(index, squared distance)` for every
+/// cell, in order.
+fn transform(width: usize, height: usize, seeds: &[bool], mut emit: impl FnMut(usize, f64)) {
+    assert_eq!(seeds.len(), width * height, "one seed flag per cell");
+    let g = column_distances(width, height, seeds);
+    let mut v = vec![0usize; width];
+    let mut z = vec![0.0; width + 1];
+    let mut out = vec![0.0; width];
+    let mut line = vec![0.0; width];
+    for y in 0..height {
+        for (l, &c) in line.iter_mut().zip(&g[y * width..(y + 1) * width]) {
+            *l = if c == u32::MAX {
+                f64::INFINITY
+            } else {
+                let c = f64::from(c);
+                c * c
+            };
+        }
+        transform_1d(&mut line, &mut v, &mut z, &mut out);
+        for (x, &d2) in line.iter().enumerate() {
+            emit(y * width + x, d2);
+        }
+    }
+}
+
 /// The exact Euclidean distance from every cell centre of a
 /// `width x height` grid to the nearest *seed* cell centre, in cell units
 /// (`INFINITY` everywhere if there is no seed). Row-major: cell `(x, y)` is
 /// entry `y * width + x`.
 ///
-/// Runs in `O(width * height)` (two passes of the one-dimensional
-/// transform), exact up to floating-point rounding.
+/// Runs in `O(width * height)` (a pass along the columns, done row by row
+/// in storage order, then the one-dimensional lower-envelope transform of
+/// every row), exact: the squared distances are integers, computed exactly
+/// in `f64` below `2^53`, and each result is their correctly rounded root.
 ///
 /// # Panics
 ///
@@ -91,33 +149,39 @@ fn transform_1d(f: &mut [f64], v: &mut [usize], z: &mut [f64], out: &mut [f64]) 
 /// assert!(distance_transform(2, 1, &[false, false]).iter().all(|v| v.is_infinite()));
 /// ```
 pub fn distance_transform(width: usize, height: usize, seeds: &[bool]) -> Vec<f64> {
-    assert_eq!(seeds.len(), width * height, "one seed flag per cell");
-    let mut d: Vec<f64> = seeds
-        .iter()
-        .map(|&s| if s { 0.0 } else { f64::INFINITY })
-        .collect();
-    let n = width.max(height);
-    let mut v = vec![0usize; n];
-    let mut z = vec![0.0; n + 1];
-    let mut out = vec![0.0; n];
-    let mut line = vec![0.0; n];
-    // Columns first, then rows.
-    for x in 0..width {
-        for y in 0..height {
-            line[y] = d[y * width + x];
-        }
-        transform_1d(&mut line[..height], &mut v, &mut z, &mut out[..height]);
-        for y in 0..height {
-            d[y * width + x] = line[y];
-        }
-    }
-    for y in 0..height {
-        let row = &mut d[y * width..(y + 1) * width];
-        transform_1d(row, &mut v, &mut z, &mut out[..width]);
-    }
-    for e in &mut d {
-        *e = e.sqrt();
-    }
+    let mut d = vec![0.0; width * height];
+    transform(width, height, seeds, |i, d2| d[i] = d2.sqrt());
+    d
+}
+
+/// [`distance_transform`] times `scale`, stored as `f32`: entry `i` is
+/// `(distance_transform(..)[i] * scale) as f32`, bit for bit, without the
+/// `f64` grid in between (half the memory of a large grid).
+///
+/// # Panics
+///
+/// If `seeds.len() != width * height`.
+///
+/// # Example
+///
+/// ```
+/// use heuristics::{distance_transform, distance_transform_scaled};
+/// let seeds = [true, false, false, false, false, true];
+/// let d = distance_transform_scaled(3, 2, &seeds, 0.5);
+/// let e: Vec<f32> = distance_transform(3, 2, &seeds).iter().map(|v| (v * 0.5) as f32).collect();
+/// assert_eq!(d, e);
+/// assert_eq!(d[2], 0.5); // (2, 0): one cell from the seed at (2, 1)
+/// ```
+pub fn distance_transform_scaled(
+    width: usize,
+    height: usize,
+    seeds: &[bool],
+    scale: f64,
+) -> Vec<f32> {
+    let mut d = vec![0.0f32; width * height];
+    transform(width, height, seeds, |i, d2| {
+        d[i] = (d2.sqrt() * scale) as f32
+    });
     d
 }
 
@@ -145,9 +209,10 @@ mod tests {
     #[test]
     fn matches_brute_force_on_random_grids() {
         let mut rng = ChaCha8Rng::seed_from_u64(7);
-        for _ in 0..200 {
-            let w = rng.random_range(1..14);
-            let h = rng.random_range(1..14);
+        for case in 0..300 {
+            let big = case % 3 == 0;
+            let w = rng.random_range(1..if big { 70 } else { 14 });
+            let h = rng.random_range(1..if big { 50 } else { 14 });
             let density = rng.random_range(0.0..0.3);
             let seeds: Vec<bool> = (0..w * h).map(|_| rng.random_bool(density)).collect();
             let fast = distance_transform(w, h, &seeds);
@@ -157,6 +222,10 @@ mod tests {
                     (a.is_infinite() && b.is_infinite()) || (a - b).abs() < 1e-9,
                     "{a} vs {b} on {w} x {h}"
                 );
+            }
+            let scaled = distance_transform_scaled(w, h, &seeds, 0.7);
+            for (a, b) in fast.iter().zip(&scaled) {
+                assert_eq!((a * 0.7) as f32, *b);
             }
         }
     }

@@ -51,7 +51,7 @@ mod pair;
 
 pub use disk::DiskField;
 pub use distance::{OCTILE_STRETCH, euclidean, manhattan, octile};
-pub use edt::distance_transform;
+pub use edt::{distance_transform, distance_transform_scaled};
 pub use field::DistanceField;
 pub use grid::{Connectivity, OccupancyGrid};
 pub use homotopy::{

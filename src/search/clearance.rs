@@ -20,15 +20,23 @@
 
 use crate::model::{Point, Vector};
 use crate::world::{Bounds, World};
+use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use serde::{Deserialize, Serialize};
+use smallvec::SmallVec;
 
 /// One convex obstacle as vertices, outward edge normals and a bounding box.
 #[derive(Debug, Clone)]
 struct Poly {
     verts: Vec<Point>,
     normals: Vec<Vector>,
+    /// Per edge `i` (from vertex `i` to the next): its vector and squared
+    /// length, as [`point_segment2`] computes them.
+    edges: Vec<(Vector, f64)>,
     lo: Point,
     hi: Point,
+    /// Whether it is an axis-aligned rectangle (its box).
+    is_box: bool,
 }
 
 impl Poly {
@@ -44,7 +52,7 @@ impl Poly {
         if area2 < 0.0 {
             verts.reverse();
         }
-        let normals = (0..n)
+        let normals: Vec<Vector> = (0..n)
             .map(|i| {
                 let e = verts[(i + 1) % n] - verts[i];
                 Vector::new(e.y, -e.x) / e.norm().max(1e-300)
@@ -52,11 +60,23 @@ impl Poly {
             .collect();
         let lo = verts.iter().fold(verts[0], |m, p| m.inf(p));
         let hi = verts.iter().fold(verts[0], |m, p| m.sup(p));
+        let is_box = n == 4
+            && normals
+                .iter()
+                .all(|v| (v.x == 0.0 && v.y.abs() == 1.0) || (v.y == 0.0 && v.x.abs() == 1.0));
+        let edges = (0..n)
+            .map(|i| {
+                let d = verts[(i + 1) % n] - verts[i];
+                (d, d.norm_squared())
+            })
+            .collect();
         Poly {
             verts,
             normals,
+            edges,
             lo,
             hi,
+            is_box,
         }
     }
 
@@ -68,18 +88,18 @@ impl Poly {
     }
 
     /// Signed distance of `p`: positive outside, negative inside.
+    #[inline]
     fn signed_distance(&self, p: Point) -> f64 {
-        let n = self.verts.len();
         let mut inside = f64::NEG_INFINITY;
-        for i in 0..n {
-            inside = inside.max(self.normals[i].dot(&(p - self.verts[i])));
+        for (v, nrm) in self.verts.iter().zip(&self.normals) {
+            inside = inside.max(nrm.dot(&(p - v)));
         }
         if inside <= 0.0 {
             return inside;
         }
         let mut best = f64::INFINITY;
-        for i in 0..n {
-            best = best.min(point_segment2(p, self.verts[i], self.verts[(i + 1) % n]));
+        for (a, &(d, len2)) in self.verts.iter().zip(&self.edges) {
+            best = best.min(point_segment2_along(p, *a, d, len2));
         }
         best.sqrt()
     }
@@ -127,7 +147,12 @@ impl Poly {
 #[inline]
 fn point_segment2(p: Point, a: Point, b: Point) -> f64 {
     let d = b - a;
-    let len2 = d.norm_squared();
+    point_segment2_along(p, a, d, d.norm_squared())
+}
+
+/// [`point_segment2`] for the segment from `a` along `d` (`len2 = |d|^2`).
+#[inline]
+fn point_segment2_along(p: Point, a: Point, d: Vector, len2: f64) -> f64 {
     let t = if len2 > 0.0 {
         ((p - a).dot(&d) / len2).clamp(0.0, 1.0)
     } else {
@@ -166,11 +191,48 @@ pub struct Geometry {
     polys: Vec<Poly>,
     bounds: Option<Bounds>,
     buckets: Option<Buckets>,
+    /// The point queries' buckets, one per reach of [`POINT_REACHES`],
+    /// each built when first asked for.
+    point_buckets: [std::sync::OnceLock<Buckets>; POINT_REACHES.len()],
+    /// The polygons' boxes `[lo.x, lo.y, hi.x, hi.y]`, side by side for
+    /// the point queries' box test.
+    boxes: Vec<[f64; 4]>,
+    /// A bounding-volume hierarchy over the polygons' boxes, for the
+    /// queries no buckets answer (a larger cap, a point outside them, a
+    /// segment or hull): with either those look at the polygons near the
+    /// query instead of all, in the same order, so the answers are the same.
+    index: Option<Bvh>,
 }
 
-/// A uniform grid of buckets, each listing the obstacles whose box comes
-/// within `reach` of it: point queries with a cap up to `reach` look at one
-/// bucket only.
+/// The reaches of the buckets for point queries: 12.5 times powers of
+/// 1.25, so that a query's bucket lists the polygons within at most 1.25
+/// times its cap (beyond the last, the hierarchy answers).
+const POINT_REACHES: [f64; 17] = [
+    12.5,
+    15.625,
+    19.53125,
+    24.4140625,
+    30.517578125,
+    38.14697265625,
+    47.6837158203125,
+    59.604644775390625,
+    74.50580596923828,
+    93.13225746154785,
+    116.41532182693481,
+    145.51915228366852,
+    181.89894035458565,
+    227.37367544323206,
+    284.2170943040401,
+    355.2713678800501,
+    444.0892098500626,
+];
+
+/// Polygon indices of one query, in increasing order.
+type Near = SmallVec<[u32; 32]>;
+
+/// A uniform grid of buckets, each listing (in increasing order) the
+/// polygons whose box comes within `reach` of it: point queries with a cap
+/// up to `reach` look at one bucket only.
 #[derive(Debug, Clone)]
 struct Buckets {
     origin: Point,
@@ -178,11 +240,114 @@ struct Buckets {
     nx: usize,
     ny: usize,
     reach: f64,
-    lists: Vec<Vec<u32>>,
+    /// Bucket `b` lists `items[starts[b]..starts[b + 1]]`.
+    starts: Vec<u32>,
+    items: Vec<u32>,
 }
 
 /// Worlds with more obstacles than this get a bucket index.
 const BUCKET_MIN_OBSTACLES: usize = 16;
+
+/// The box of all polygons (not empty).
+fn polys_box(polys: &[Poly]) -> (Point, Point) {
+    let mut lo = polys[0].lo;
+    let mut hi = polys[0].hi;
+    for p in polys {
+        lo = lo.inf(&p.lo);
+        hi = hi.sup(&p.hi);
+    }
+    (lo, hi)
+}
+
+impl Buckets {
+    /// The segment queries' buckets: about 64 x 64 over the polygons' box
+    /// (at least 8 units a side), reaching 50 units.
+    fn for_segments(polys: &[Poly]) -> Buckets {
+        let (lo, hi) = polys_box(polys);
+        let size = ((hi - lo).max() / 64.0).max(8.0);
+        Buckets::new(polys, 50.0, size, 0.0)
+    }
+
+    /// The point queries' buckets of reach `reach`: half the reach a side,
+    /// or larger for at most 512 buckets along the longer side. Each range
+    /// is widened by a rounding allowance, so that a bucket lists every
+    /// polygon within `reach` of every point in it.
+    fn for_points(polys: &[Poly], reach: f64) -> Buckets {
+        let (lo, hi) = polys_box(polys);
+        let extent = (hi - lo).max();
+        let size = (reach / 2.0).max(extent / 512.0).max(1.0);
+        let scale = lo.x.abs().max(lo.y.abs()).max(hi.x.abs()).max(hi.y.abs());
+        Buckets::new(polys, reach, size, 1e-9 * (1.0 + reach + scale))
+    }
+
+    /// Buckets of side `size` over the polygons' box, each listing the
+    /// polygons whose box comes within `reach + pad` of it.
+    fn new(polys: &[Poly], reach: f64, size: f64, pad: f64) -> Buckets {
+        let (lo, hi) = polys_box(polys);
+        let nx = ((hi.x - lo.x) / size).ceil() as usize + 1;
+        let ny = ((hi.y - lo.y) / size).ceil() as usize + 1;
+        let r = reach + pad;
+        let range = |p: &Poly| {
+            let i0 = (((p.lo.x - r - lo.x) / size).floor().max(0.0)) as usize;
+            let j0 = (((p.lo.y - r - lo.y) / size).floor().max(0.0)) as usize;
+            let i1 = ((((p.hi.x + r - lo.x) / size).floor()) as usize).min(nx - 1);
+            let j1 = ((((p.hi.y + r - lo.y) / size).floor()) as usize).min(ny - 1);
+            (i0, i1, j0, j1)
+        };
+        // Two passes (count, then fill) into one flat list per bucket.
+        let mut starts = vec![0u32; nx * ny + 1];
+        for p in polys {
+            let (i0, i1, j0, j1) = range(p);
+            for j in j0..=j1 {
+                for i in i0..=i1 {
+                    starts[j * nx + i + 1] += 1;
+                }
+            }
+        }
+        for b in 0..nx * ny {
+            starts[b + 1] += starts[b];
+        }
+        let mut fill = starts.clone();
+        let mut items = vec![0u32; starts[nx * ny] as usize];
+        for (k, p) in polys.iter().enumerate() {
+            let (i0, i1, j0, j1) = range(p);
+            for j in j0..=j1 {
+                for i in i0..=i1 {
+                    let b = j * nx + i;
+                    items[fill[b] as usize] = k as u32;
+                    fill[b] += 1;
+                }
+            }
+        }
+        Buckets {
+            origin: lo,
+            size,
+            nx,
+            ny,
+            reach,
+            starts,
+            items,
+        }
+    }
+
+    /// The polygons that may come within `cap` of `p`, if this grid can
+    /// say (`cap` within its reach and `p` inside it).
+    #[inline]
+    fn near(&self, p: Point, cap: f64) -> Option<&[u32]> {
+        if cap > self.reach {
+            return None;
+        }
+        let fx = (p.x - self.origin.x) / self.size;
+        let fy = (p.y - self.origin.y) / self.size;
+        if fx < 0.0 || fy < 0.0 || fx >= self.nx as f64 || fy >= self.ny as f64 {
+            // Outside the obstacles' box (plus a bucket): none is within
+            // `reach` unless the box is nearer than that; fall back.
+            return None;
+        }
+        let b = fy as usize * self.nx + fx as usize;
+        Some(&self.items[self.starts[b] as usize..self.starts[b + 1] as usize])
+    }
+}
 
 impl Geometry {
     /// The geometry of `world`.
@@ -192,61 +357,66 @@ impl Geometry {
             .iter()
             .map(|o| Poly::new(o.vertices()))
             .collect();
-        let buckets = (polys.len() > BUCKET_MIN_OBSTACLES).then(|| {
-            let mut lo = polys[0].lo;
-            let mut hi = polys[0].hi;
-            for p in &polys {
-                lo = lo.inf(&p.lo);
-                hi = hi.sup(&p.hi);
-            }
-            // About 64 x 64 buckets over the obstacles, each reaching 50 units.
-            let size = ((hi - lo).max() / 64.0).max(8.0);
-            let reach = 50.0;
-            let nx = ((hi.x - lo.x) / size).ceil() as usize + 1;
-            let ny = ((hi.y - lo.y) / size).ceil() as usize + 1;
-            let mut lists = vec![Vec::new(); nx * ny];
-            for (k, p) in polys.iter().enumerate() {
-                let i0 = (((p.lo.x - reach - lo.x) / size).floor().max(0.0)) as usize;
-                let j0 = (((p.lo.y - reach - lo.y) / size).floor().max(0.0)) as usize;
-                let i1 = ((((p.hi.x + reach - lo.x) / size).floor()) as usize).min(nx - 1);
-                let j1 = ((((p.hi.y + reach - lo.y) / size).floor()) as usize).min(ny - 1);
-                for j in j0..=j1 {
-                    for i in i0..=i1 {
-                        lists[j * nx + i].push(k as u32);
-                    }
-                }
-            }
-            Buckets {
-                origin: lo,
-                size,
-                nx,
-                ny,
-                reach,
-                lists,
-            }
+        let buckets = (polys.len() > BUCKET_MIN_OBSTACLES).then(|| Buckets::for_segments(&polys));
+        let index = (polys.len() > BUCKET_MIN_OBSTACLES).then(|| {
+            Bvh::from_iter(
+                BvhBuildStrategy::Binned,
+                polys.iter().map(|p| Aabb::new(p.lo, p.hi)).enumerate(),
+            )
         });
         Geometry {
-            polys,
             bounds: world.bounds,
             buckets,
+            point_buckets: Default::default(),
+            boxes: polys
+                .iter()
+                .map(|p| [p.lo.x, p.lo.y, p.hi.x, p.hi.y])
+                .collect(),
+            polys,
+            index,
         }
+    }
+
+    /// The buckets for point queries with a cap up to `cap`: the first of
+    /// [`POINT_REACHES`] that covers it, built on first use (none for a
+    /// world with few obstacles, or a larger cap).
+    fn point_buckets(&self, cap: f64) -> Option<&Buckets> {
+        self.buckets.as_ref()?;
+        let k = POINT_REACHES.iter().position(|&r| cap <= r)?;
+        Some(
+            self.point_buckets[k]
+                .get_or_init(|| Buckets::for_points(&self.polys, POINT_REACHES[k])),
+        )
+    }
+
+    /// The polygons whose box may come within `margin` of the box `[lo,
+    /// hi]`, in increasing order: every polygon with `box_gap(lo, hi) <=
+    /// margin` is among them (the query box is widened by a rounding
+    /// allowance), so a loop over them that skips the others by that test
+    /// does what a loop over all polygons does. All polygons without the
+    /// hierarchy or with an infinite margin.
+    fn around(&self, lo: Point, hi: Point, margin: f64) -> Near {
+        let all = || (0..self.polys.len() as u32).collect();
+        let Some(index) = &self.index else {
+            return all();
+        };
+        let scale = lo.x.abs().max(lo.y.abs()).max(hi.x.abs()).max(hi.y.abs());
+        let m = margin + 1e-9 * (1.0 + margin.abs() + scale);
+        if !m.is_finite() {
+            return all();
+        }
+        let query = Aabb::new(lo - Vector::repeat(m), hi + Vector::repeat(m));
+        let mut out: Near = index
+            .leaves(|node| node.aabb().intersects(&query))
+            .collect();
+        out.sort_unstable();
+        out
     }
 
     /// The obstacles that may come within `cap` of `p`, if the index can say.
     #[inline]
     fn near(&self, p: Point, cap: f64) -> Option<&[u32]> {
-        let b = self.buckets.as_ref()?;
-        if cap > b.reach {
-            return None;
-        }
-        let fx = (p.x - b.origin.x) / b.size;
-        let fy = (p.y - b.origin.y) / b.size;
-        if fx < 0.0 || fy < 0.0 || fx >= b.nx as f64 || fy >= b.ny as f64 {
-            // Outside the obstacles' box (plus a bucket): none is within
-            // `reach` unless the box is nearer than that; fall back.
-            return None;
-        }
-        Some(&b.lists[fy as usize * b.nx + fx as usize])
+        self.buckets.as_ref()?.near(p, cap)
     }
 
     /// The clearance of `p`, exact where it is below `cap` (else at least `cap`).
@@ -255,16 +425,20 @@ impl Geometry {
         if let Some(b) = &self.bounds {
             c = c.min(bounds_distance(b, p));
         }
-        if let Some(list) = self.near(p, cap) {
+        if let Some(list) = self.point_buckets(cap).and_then(|b| b.near(p, cap)) {
             for &k in list {
-                let poly = &self.polys[k as usize];
-                if poly.box_gap(p, p) < c {
-                    c = c.min(poly.signed_distance(p));
+                // `Poly::box_gap(p, p)`, from the side-by-side boxes.
+                let [lx, ly, hx, hy] = self.boxes[k as usize];
+                let dx = (lx - p.x).max(p.x - hx).max(0.0);
+                let dy = (ly - p.y).max(p.y - hy).max(0.0);
+                if (dx * dx + dy * dy).sqrt() < c {
+                    c = c.min(self.polys[k as usize].signed_distance(p));
                 }
             }
             return c;
         }
-        for poly in &self.polys {
+        for k in self.around(p, p, c) {
+            let poly = &self.polys[k as usize];
             if poly.box_gap(p, p) < c {
                 c = c.min(poly.signed_distance(p));
             }
@@ -315,7 +489,8 @@ impl Geometry {
 
     fn segment_all(&self, a: Point, b: Point, lo: Point, hi: Point, cap: f64) -> f64 {
         let mut c = cap;
-        for poly in &self.polys {
+        for k in self.around(lo, hi, cap) {
+            let poly = &self.polys[k as usize];
             if poly.box_gap(lo, hi) < c {
                 c = c.min(poly.segment_distance(a, b));
             }
@@ -470,12 +645,12 @@ impl Geometry {
             }
         }
         let mut unsure = false;
-        let all: Vec<u32>;
+        let around: Near;
         let list = match self.near_box(lo, hi, eps) {
             Some(l) => l,
             None => {
-                all = (0..self.polys.len() as u32).collect();
-                &all
+                around = self.around(lo, hi, eps);
+                &around
             }
         };
         for &pk in list {
@@ -605,33 +780,50 @@ impl ClearanceGrid {
         let touch = h * std::f64::consts::FRAC_1_SQRT_2 * (1.0 + 1e-9);
         let sample = |i: usize, j: usize| Point::new(lo.x + i as f64 * h, lo.y + j as f64 * h);
         // Each obstacle marks the samples of its own (padded) box: linear in
-        // the obstacles' area, not samples x obstacles.
+        // the obstacles' area, not samples x obstacles. A sample inside an
+        // axis-aligned rectangle's closed box is inside it (its signed
+        // distance, the largest of four exact coordinate differences, is at
+        // most 0): marked without the distance.
         for poly in &geometry.polys {
             let i0 = (((poly.lo.x - touch - lo.x) / h).floor().max(0.0)) as usize;
             let j0 = (((poly.lo.y - touch - lo.y) / h).floor().max(0.0)) as usize;
             let i1 = ((((poly.hi.x + touch - lo.x) / h).ceil()) as usize).min(nx - 1);
             let j1 = ((((poly.hi.y + touch - lo.y) / h).ceil()) as usize).min(ny - 1);
             for j in j0..=j1 {
+                let y = lo.y + j as f64 * h;
+                let row_in = poly.is_box && y >= poly.lo.y && y <= poly.hi.y;
                 for i in i0..=i1 {
-                    if poly.signed_distance(sample(i, j)) <= touch {
-                        seeds[j * nx + i] = true;
+                    let k = j * nx + i;
+                    if seeds[k] {
+                        continue;
+                    }
+                    let p = sample(i, j);
+                    if (row_in && p.x >= poly.lo.x && p.x <= poly.hi.x)
+                        || poly.signed_distance(p) <= touch
+                    {
+                        seeds[k] = true;
                     }
                 }
             }
         }
         if let Some(b) = &world.bounds {
+            // min(a, b, c, d) <= t exactly when one of them is: per column
+            // and per row.
+            let near_x: Vec<bool> = (0..nx)
+                .map(|i| {
+                    let x = sample(i, 0).x;
+                    (x - b.min.x).min(b.max.x - x) <= touch
+                })
+                .collect();
             for j in 0..ny {
-                for i in 0..nx {
-                    if bounds_distance(b, sample(i, j)) <= touch {
-                        seeds[j * nx + i] = true;
-                    }
+                let y = sample(0, j).y;
+                let near_y = (y - b.min.y).min(b.max.y - y) <= touch;
+                for (seed, &nx_) in seeds[j * nx..(j + 1) * nx].iter_mut().zip(&near_x) {
+                    *seed |= near_y || nx_;
                 }
             }
         }
-        let dist = heuristics::distance_transform(nx, ny, &seeds)
-            .into_iter()
-            .map(|d| (d * h) as f32)
-            .collect();
+        let dist = heuristics::distance_transform_scaled(nx, ny, &seeds, h);
         ClearanceGrid {
             origin: lo,
             h,
@@ -847,6 +1039,91 @@ impl ClearanceGrid {
     }
 }
 
+/// The clearance of the centres of a grid of `w x h` square cells of side
+/// `cell` whose lower-left corner is `lo`, capped at `cap` (cell `(x, y)`
+/// has its centre at `lo + cell (x + 1/2, y + 1/2)`, index `y w + x`): the
+/// least of `cap`, the signed distance to the outside of the world's
+/// bounds and the signed distance to each obstacle (negative inside), in
+/// plain floating point on the obstacles' vertices.
+///
+/// Each obstacle visits only the cells within `cap` of its box, so the
+/// cost is the grid's area plus the obstacles' (padded) areas, not cells
+/// times obstacles. The values are those of a per-point query up to
+/// floating-point rounding (far below [`CELL_SCREEN_MARGIN`]); callers that
+/// need the simulator's exact answer near a threshold ask it there.
+///
+/// ```
+/// use ladder::model::Point;
+/// use ladder::search::clearance::cell_clearances;
+/// let w = ladder::search::scenarios::fig8().world;
+/// // 60 x 40 cells of 10 over the room; the square is [250, 350] x [150, 250].
+/// let c = cell_clearances(&w, Point::new(0.0, 0.0), 10.0, 60, 40, 1e3);
+/// assert_eq!(c[15 * 60 + 20], 45.0); // centre (205, 155): 45 left of the square
+/// assert_eq!(c[20 * 60 + 30], -45.0); // centre (305, 205): 45 deep inside it
+/// assert_eq!(c[0], 5.0); // centre (5, 5): 5 from the walls
+/// ```
+pub fn cell_clearances(
+    world: &World,
+    lo: Point,
+    cell: f64,
+    w: usize,
+    h: usize,
+    cap: f64,
+) -> Vec<f64> {
+    let centre = |x: usize, y: usize| {
+        Point::new(
+            lo.x + (x as f64 + 0.5) * cell,
+            lo.y + (y as f64 + 0.5) * cell,
+        )
+    };
+    let mut out = vec![cap; w * h];
+    if let Some(b) = world.bounds {
+        for y in 0..h {
+            for x in 0..w {
+                let p = centre(x, y);
+                let c = &mut out[y * w + x];
+                *c = c.min(bounds_distance(&b, p));
+            }
+        }
+    }
+    if w == 0 || h == 0 {
+        return out;
+    }
+    // The cells whose centre lies in [a, b] (clamped to the grid).
+    let span = |a: f64, b: f64, n: usize| {
+        let i0 = ((a - 0.5 * cell) / cell).ceil().max(0.0);
+        let i1 = ((b - 0.5 * cell) / cell).floor().min(n as f64 - 1.0);
+        (i0 <= i1).then_some((i0 as usize, i1 as usize))
+    };
+    for o in world.obstacles.iter() {
+        let poly = Poly::new(o.vertices());
+        // One cell of slack on each side against rounding in the spans.
+        let pad = cap + cell;
+        let (Some((x0, x1)), Some((y0, y1))) = (
+            span(poly.lo.x - pad - lo.x, poly.hi.x + pad - lo.x, w),
+            span(poly.lo.y - pad - lo.y, poly.hi.y + pad - lo.y, h),
+        ) else {
+            continue;
+        };
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                let c = &mut out[y * w + x];
+                *c = c.min(poly.signed_distance(centre(x, y)));
+            }
+        }
+    }
+    out
+}
+
+/// How far from a threshold a value of [`cell_clearances`] must be to
+/// decide a comparison without the exact query (world units; the values'
+/// rounding error is about `1e-13` at the workspace's scale).
+///
+/// ```
+/// assert_eq!(ladder::search::clearance::CELL_SCREEN_MARGIN, 1e-6);
+/// ```
+pub const CELL_SCREEN_MARGIN: f64 = 1e-6;
+
 /// The slack of a rigid ladder configuration: how far every part of it is
 /// from touching an obstacle or leaving the bounds, capped at `cap`. The
 /// robot disks of radius `r` are centred at the segment's ends `a` and `b`;
@@ -966,5 +1243,145 @@ impl StepCertificate {
         let turn = turn.rem_euclid(std::f64::consts::TAU);
         let turn = turn.min(std::f64::consts::TAU - turn);
         self.ladder > dm + ladder / 2.0 * turn + MARGIN
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Pair, PairState};
+    use crate::world::Obstacle;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A random bounded world of `n` obstacles in a square room of side
+    /// `side`.
+    fn random_world(rng: &mut ChaCha8Rng, n: usize, side: f64) -> World {
+        let mut w = World::bounded(
+            Bounds::new(
+                Point::new(-50.0, -50.0),
+                Point::new(side + 50.0, side + 50.0),
+            )
+            .unwrap(),
+        );
+        while w.obstacles.len() < n {
+            let c = Point::new(rng.random_range(0.0..side), rng.random_range(0.0..side));
+            let o = if rng.random_range(0..3) == 0 {
+                let pts: Vec<Point> = (0..5)
+                    .map(|_| {
+                        c + Vector::new(
+                            rng.random_range(-20.0..20.0),
+                            rng.random_range(-20.0..20.0),
+                        )
+                    })
+                    .collect();
+                Obstacle::convex_hull(&pts)
+            } else {
+                let d = Vector::new(rng.random_range(1.0..40.0), rng.random_range(1.0..40.0));
+                Obstacle::rectangle(c, c + d)
+            };
+            w.obstacles.extend(o);
+        }
+        w
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(32))]
+        /// The hierarchy changes no answer: the clearance of points and
+        /// segments (caps below and above the buckets' reach, points inside
+        /// and outside the obstacles' box) and the exact step test equal,
+        /// bit for bit, those of the same geometry without it (where the
+        /// buckets cannot answer, a scan of every polygon).
+        #[test]
+        fn answers_equal_the_scan(
+            seed in proptest::prelude::any::<u64>(),
+            n in 17usize..300,
+            side in proptest::prop_oneof![proptest::prelude::Just(600.0), proptest::prelude::Just(4000.0)],
+        ) {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let w = random_world(&mut rng, n, side);
+            let g = Geometry::new(&w);
+            // The geometry without the hierarchy and the point buckets:
+            // point queries scan every polygon, segment queries use the
+            // segment buckets where they answer and scan every polygon
+            // elsewhere, as before either existed.
+            let none = || {
+                let cell = std::sync::OnceLock::new();
+                let mut b = Buckets::for_points(&g.polys, 0.0);
+                b.reach = f64::NEG_INFINITY;
+                cell.set(b).unwrap();
+                cell
+            };
+            let scan = Geometry { index: None, point_buckets: std::array::from_fn(|_| none()), ..g.clone() };
+            let pair = Pair::new(1.0, 1.0, 100.0).unwrap();
+            for q in 0..100 {
+                let p = Point::new(rng.random_range(-100.0..side + 100.0), rng.random_range(-100.0..side + 100.0));
+                let d = Vector::new(rng.random_range(-60.0..60.0), rng.random_range(-60.0..60.0));
+                let cap = [5.0, 30.0, 49.0, 80.0, 150.0, 400.0, 900.0][q % 7];
+                proptest::prop_assert_eq!(g.point(p, cap), scan.point(p, cap));
+                proptest::prop_assert_eq!(g.segment(p, p + d, cap), scan.segment(p, p + d, cap));
+                let from = PairState::new(p, p + Vector::new(100.0, 0.0));
+                let step = Vector::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+                let to = PairState::new(from.pos[0] + step, from.pos[1] - step);
+                proptest::prop_assert_eq!(
+                    g.step_free(&pair, &from, &to, 4),
+                    scan.step_free(&pair, &from, &to, 4)
+                );
+            }
+        }
+    }
+
+    /// The grid as first built: every sample of each obstacle's padded box
+    /// and of the whole grid tested by its signed distance.
+    fn reference_dist(g: &ClearanceGrid, world: &World) -> Vec<f32> {
+        let (lo, h, nx, ny) = (g.origin, g.h, g.nx, g.ny);
+        let touch = h * std::f64::consts::FRAC_1_SQRT_2 * (1.0 + 1e-9);
+        let sample = |i: usize, j: usize| Point::new(lo.x + i as f64 * h, lo.y + j as f64 * h);
+        let mut seeds = vec![false; nx * ny];
+        for poly in &g.geometry.polys {
+            for j in 0..ny {
+                for i in 0..nx {
+                    if poly.signed_distance(sample(i, j)) <= touch {
+                        seeds[j * nx + i] = true;
+                    }
+                }
+            }
+        }
+        if let Some(b) = &world.bounds {
+            for j in 0..ny {
+                for i in 0..nx {
+                    if bounds_distance(b, sample(i, j)) <= touch {
+                        seeds[j * nx + i] = true;
+                    }
+                }
+            }
+        }
+        heuristics::distance_transform(nx, ny, &seeds)
+            .into_iter()
+            .map(|d| (d * h) as f32)
+            .collect()
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(24))]
+        /// The grid's values are, bit for bit, those of testing every
+        /// sample against every obstacle and the bounds, for rectangles
+        /// (marked inside without the distance) and slanted obstacles,
+        /// bounded and unbounded worlds, at several resolutions.
+        #[test]
+        fn the_grid_equals_the_per_sample_construction(
+            seed in proptest::prelude::any::<u64>(),
+            n in 0usize..40,
+            h in proptest::prop_oneof![proptest::prelude::Just(1.0), proptest::prelude::Just(2.5), proptest::prelude::Just(0.7)],
+            bounded in proptest::prelude::any::<bool>(),
+        ) {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut w = random_world(&mut rng, n, 150.0);
+            if !bounded {
+                w.bounds = None;
+            }
+            let g = ClearanceGrid::new(&w, &[Point::new(0.0, 0.0)], &ClearanceParams { resolution: h });
+            proptest::prop_assert!(g.dist == reference_dist(&g, &w));
+        }
     }
 }

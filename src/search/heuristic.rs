@@ -82,6 +82,55 @@ fn clearance(world: &World, p: Point, cap: f64) -> f64 {
     c
 }
 
+/// The cells of the [`WorkspaceField`] grid (`size.0 x size.1` cells of
+/// side `cell` from `lo`, index `y w + x`) that are blocked for a disk of
+/// radius `radius`: those whose centre's clearance (capped at `radius +
+/// cell`) is below `radius - cell sqrt(2) / 2`. With `screened`, every
+/// cell's clearance comes from one pass over the cells and one over each
+/// obstacle's neighbourhood ([`super::clearance::cell_clearances`]: time
+/// linear in the area, not cells times obstacles) and the world's own
+/// query decides only the cells within the screen's margin of the
+/// threshold; without, each cell asks the world. Both give the same cells.
+fn blocked_cells(
+    world: &World,
+    lo: Point,
+    cell: f64,
+    size: (usize, usize),
+    radius: f64,
+    screened: bool,
+) -> Vec<bool> {
+    let (w, h) = size;
+    let half_diag = cell * std::f64::consts::SQRT_2 / 2.0;
+    let (cap, threshold) = (radius + cell, radius - half_diag);
+    let centre = |k: usize| {
+        Point::new(
+            lo.x + ((k % w) as f64 + 0.5) * cell,
+            lo.y + ((k / w) as f64 + 0.5) * cell,
+        )
+    };
+    let exact = |k: usize| clearance(world, centre(k), cap) < threshold;
+    if !screened {
+        return (0..w * h).map(exact).collect();
+    }
+    let screen = super::clearance::cell_clearances(world, lo, cell, w, h, cap);
+    let far = centre(w * h - 1);
+    let scale = lo.x.abs().max(lo.y.abs()).max(far.x.abs()).max(far.y.abs());
+    let margin = super::clearance::CELL_SCREEN_MARGIN * (1.0 + scale * 1e-3);
+    screen
+        .iter()
+        .enumerate()
+        .map(|(k, &s)| {
+            if s < threshold - margin {
+                true
+            } else if s >= threshold + margin {
+                false
+            } else {
+                exact(k)
+            }
+        })
+        .collect()
+}
+
 impl WorkspaceField {
     /// The field of a disk of radius `radius` towards `goal`; `None` field
     /// (Euclidean distance) when the world has no obstacles and no bounds.
@@ -119,16 +168,12 @@ impl WorkspaceField {
         let w = ((hi.x - lo.x) / cell).ceil().max(1.0) as usize;
         let h = ((hi.y - lo.y) / cell).ceil().max(1.0) as usize;
         let mut grid = OccupancyGrid::new(w, h);
-        let half_diag = cell * std::f64::consts::SQRT_2 / 2.0;
-        for y in 0..h {
-            for x in 0..w {
-                let c = Point::new(
-                    lo.x + (x as f64 + 0.5) * cell,
-                    lo.y + (y as f64 + 0.5) * cell,
-                );
-                if clearance(world, c, radius + cell) < radius - half_diag {
-                    grid.set_blocked(x, y, true);
-                }
+        for (k, b) in blocked_cells(world, lo, cell, (w, h), radius, true)
+            .into_iter()
+            .enumerate()
+        {
+            if b {
+                grid.set_blocked(k % w, k / w, true);
             }
         }
         let g = (goal - lo) / cell;
@@ -728,5 +773,99 @@ impl planners::Heuristic<PairState> for PairHeuristic {
             h += self.tie_break * (parts.sum() - parts.max());
         }
         h
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::{Bounds, Obstacle};
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A random workspace: a blocky map (its blocked cells merged into
+    /// rectangles that share sides, as a Moving AI map becomes), and
+    /// slanted hulls, with or without bounds.
+    fn random_world(rng: &mut ChaCha8Rng) -> World {
+        let (w, h) = (rng.random_range(5..40), rng.random_range(5..30));
+        let rows: Vec<String> = (0..h)
+            .map(|_| {
+                (0..w)
+                    .map(|_| {
+                        if rng.random_range(0..4) == 0 {
+                            '@'
+                        } else {
+                            '.'
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let refs: Vec<&str> = rows.iter().map(String::as_str).collect();
+        let grid = OccupancyGrid::from_rows(&refs).unwrap();
+        let mut world = World::free();
+        let c = 10.0;
+        for (x0, x1, y0, y1) in crate::scenario_file::grid_rectangles(&grid) {
+            let lo = Point::new(x0 as f64 * c, (h - y1) as f64 * c);
+            let hi = Point::new(x1 as f64 * c, (h - y0) as f64 * c);
+            world.obstacles.push(Obstacle::rectangle(lo, hi).unwrap());
+        }
+        for _ in 0..rng.random_range(0..6) {
+            let m = Point::new(
+                rng.random_range(0.0..w as f64 * c),
+                rng.random_range(0.0..h as f64 * c),
+            );
+            let pts: Vec<Point> = (0..5)
+                .map(|_| {
+                    m + Vector::new(rng.random_range(-30.0..30.0), rng.random_range(-30.0..30.0))
+                })
+                .collect();
+            world.obstacles.extend(Obstacle::convex_hull(&pts));
+        }
+        if rng.random_range(0..2) == 0 {
+            world.bounds = Bounds::new(Point::origin(), Point::new(w as f64 * c, h as f64 * c));
+        }
+        world
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+        /// The screened rasterization blocks exactly the cells that a
+        /// world query per cell blocks, for robots (radius 10, 3) and the
+        /// midpoint (radius 0) at the default cell and others, including
+        /// cells whose centre lies on the seam of two rectangles.
+        #[test]
+        fn screened_cells_equal_the_per_cell_query(seed in proptest::prelude::any::<u64>()) {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let world = random_world(&mut rng);
+            let lo = Point::new(rng.random_range(-30.0..0.0), rng.random_range(-30.0..0.0));
+            for (radius, cell) in [(10.0, 5.0), (0.0, 5.0), (3.0, 2.5), (10.0, 7.0)] {
+                let size = ((450.0 / cell) as usize, (350.0 / cell) as usize);
+                let screened = blocked_cells(&world, lo, cell, size, radius, true);
+                let exact = blocked_cells(&world, lo, cell, size, radius, false);
+                proptest::prop_assert_eq!(screened, exact, "radius {} cell {}", radius, cell);
+            }
+        }
+    }
+
+    /// The screen's values are the per-point query's up to rounding, inside
+    /// obstacles, on their seams and around them alike.
+    #[test]
+    fn cell_clearances_equal_the_world_query() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let mut worst: f64 = 0.0;
+        for _ in 0..20 {
+            let world = random_world(&mut rng);
+            let (lo, cell, (w, h), cap) = (Point::new(-12.5, -7.5), 2.5, (160, 120), 15.0);
+            let screen = super::super::clearance::cell_clearances(&world, lo, cell, w, h, cap);
+            for (k, s) in screen.iter().enumerate() {
+                let p = Point::new(
+                    lo.x + ((k % w) as f64 + 0.5) * cell,
+                    lo.y + ((k / w) as f64 + 0.5) * cell,
+                );
+                worst = worst.max((s - clearance(&world, p, cap)).abs());
+            }
+        }
+        assert!(worst < 1e-9, "largest difference {worst}");
     }
 }
