@@ -1209,8 +1209,10 @@ impl StepCertificate {
     /// ladder's swept hulls (and every ladder end checked against the
     /// bounds) within `|dm| + (l / 2) |dtheta|` of the start segment (the
     /// distance to a segment is convex, and the direction of the vector
-    /// between linearly moving robots turns monotonically). `false` means
-    /// "not proven": the caller runs the exact test.
+    /// between linearly moving robots turns monotonically). The turn
+    /// `|dtheta|` is bounded by its tangent `|u0 x u1| / (u0 . u1)` below a
+    /// right angle (no arc tangent; `tan x >= x`), by the angle itself
+    /// beyond. `false` means "not proven": the caller runs the exact test.
     ///
     /// ```
     /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams, StepCertificate};
@@ -1239,9 +1241,14 @@ impl StepCertificate {
             - nalgebra::center(&from.pos[0], &from.pos[1]))
         .norm();
         let (u0, u1) = (from.pos[1] - from.pos[0], to.pos[1] - to.pos[0]);
-        let turn = u0.y.atan2(u0.x) - u1.y.atan2(u1.x);
-        let turn = turn.rem_euclid(std::f64::consts::TAU);
-        let turn = turn.min(std::f64::consts::TAU - turn);
+        let dot = u0.dot(&u1);
+        let turn = if dot > 0.0 {
+            u0.perp(&u1).abs() / dot
+        } else {
+            let turn = u0.y.atan2(u0.x) - u1.y.atan2(u1.x);
+            let turn = turn.rem_euclid(std::f64::consts::TAU);
+            turn.min(std::f64::consts::TAU - turn)
+        };
         self.ladder > dm + ladder / 2.0 * turn + MARGIN
     }
 }

@@ -22,6 +22,7 @@ use crate::sim::step_robot;
 use crate::world::World;
 use planners::{Domain, Successor};
 use serde::{Deserialize, Serialize};
+use smallvec::SmallVec;
 
 /// The discretized action set.
 ///
@@ -200,8 +201,8 @@ fn unit_or(v: Vector, fallback: Vector) -> Vector {
     if n > 1e-12 { v / n } else { fallback }
 }
 
-fn rotate(v: Vector, a: f64) -> Vector {
-    let (s, c) = a.sin_cos();
+/// `v` turned by the angle whose sine and cosine are `(s, c)`.
+fn rotate_by(v: Vector, (s, c): (f64, f64)) -> Vector {
     Vector::new(c * v.x - s * v.y, s * v.x + c * v.y)
 }
 
@@ -235,6 +236,13 @@ impl LadderModel {
             out.push([0, 1].map(|i| clamp_length(to_goal[i], speeds[i] * f)));
         }
         let ab = s.pos[1] - s.pos[0];
+        // Every rotation's sine and cosine once per call (the headings'
+        // and, per leader, the turn levels'), not once per action.
+        let headings: SmallVec<[(f64, f64); 16]> = p
+            .headings_deg
+            .iter()
+            .map(|h| h.to_radians().sin_cos())
+            .collect();
         for leader in [0usize, 1] {
             let follower = 1 - leader;
             // Direction from leader to follower.
@@ -242,22 +250,27 @@ impl LadderModel {
             let dir = unit_or(dir, Vector::x());
             let goal_dir = unit_or(to_goal[leader], dir);
             let max_turn = (speeds[follower] / l).min(std::f64::consts::FRAC_PI_2);
+            let turns: SmallVec<[(f64, f64); 8]> = p
+                .turn_levels
+                .iter()
+                .map(|t| (t * max_turn).sin_cos())
+                .collect();
             if p.pivots {
-                for &t in p.turn_levels.iter().filter(|t| **t != 0.0) {
-                    let target: Point = s.pos[leader] + rotate(dir, t * max_turn) * l;
+                for (_, &sc) in p.turn_levels.iter().zip(&turns).filter(|(t, _)| **t != 0.0) {
+                    let target: Point = s.pos[leader] + rotate_by(dir, sc) * l;
                     let mut a = [Vector::zeros(); 2];
                     a[follower] = clamp_length(target - s.pos[follower], speeds[follower]);
                     out.push(a);
                 }
             }
-            for &h in &p.headings_deg {
-                let heading = rotate(goal_dir, h.to_radians());
+            for &hsc in &headings {
+                let heading = rotate_by(goal_dir, hsc);
                 for &f in &p.speed_fractions {
                     let v_lead = heading * (speeds[leader] * f);
                     let lead_next = step_robot(s.pos[leader], v_lead, self.goal.pos[leader]);
                     let v_lead = lead_next - s.pos[leader];
-                    for &t in &p.turn_levels {
-                        let target: Point = lead_next + rotate(dir, t * max_turn) * l;
+                    for &tsc in &turns {
+                        let target: Point = lead_next + rotate_by(dir, tsc) * l;
                         let v_follow = clamp_length(target - s.pos[follower], speeds[follower]);
                         let mut a = [Vector::zeros(); 2];
                         a[leader] = v_lead;
