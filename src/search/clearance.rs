@@ -653,33 +653,45 @@ impl Geometry {
                 &around
             }
         };
+        // The quad's extent along each of its axes, once for all polygons.
+        let extent = |axis: &Vector, pts: &[Point]| {
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for p in pts {
+                let v = axis.dot(&p.coords);
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+            (lo, hi)
+        };
+        let mut quad_extents = [(0.0, 0.0); 6];
+        for (e, a) in quad_extents.iter_mut().zip(&axes[..k]) {
+            *e = extent(a, quad);
+        }
         for &pk in list {
             let poly = &self.polys[pk as usize];
             if poly.box_gap(lo, hi) > eps {
                 continue;
             }
-            // The largest separation over the candidate axes.
+            // The largest separation over the candidate axes; an axis that
+            // separates by more than `eps` decides at once (the largest
+            // would too).
             let mut sep = f64::NEG_INFINITY;
-            let mut check = |axis: &Vector| {
-                let (mut a0, mut a1) = (f64::INFINITY, f64::NEG_INFINITY);
-                for p in quad {
-                    let v = axis.dot(&p.coords);
-                    a0 = a0.min(v);
-                    a1 = a1.max(v);
-                }
-                let (mut b0, mut b1) = (f64::INFINITY, f64::NEG_INFINITY);
-                for p in &poly.verts {
-                    let v = axis.dot(&p.coords);
-                    b0 = b0.min(v);
-                    b1 = b1.max(v);
-                }
+            for (a, &(a0, a1)) in axes[..k].iter().zip(&quad_extents) {
+                let (b0, b1) = extent(a, &poly.verts);
                 sep = sep.max((b0 - a1).max(a0 - b1));
-            };
-            for a in &axes[..k] {
-                check(a);
+                if sep > eps {
+                    break;
+                }
             }
-            for nrm in &poly.normals {
-                check(nrm);
+            if sep <= eps {
+                for nrm in &poly.normals {
+                    let (a0, a1) = extent(nrm, quad);
+                    let (b0, b1) = extent(nrm, &poly.verts);
+                    sep = sep.max((b0 - a1).max(a0 - b1));
+                    if sep > eps {
+                        break;
+                    }
+                }
             }
             if sep > eps {
                 continue;
