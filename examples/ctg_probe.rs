@@ -1,21 +1,37 @@
-//! Probe of the cost-to-go field: `cargo run --release --example ctg_probe -- CELL SCENARIO...`
-//! (`CELL` 0 for the rule).
+//! Probe of the cost-to-go field: the field's value at the start and its
+//! build statistics, for a scenario and field parameters:
+//! `cargo run --release --example ctg_probe -- [KEY=VALUE ...] SCENARIO...`
+//! with keys `cell` (0 for the rule), `nodes` (the rule's target),
+//! `angle` (`angle_factor`), `dirs`, `maxcell`, `mincell`.
 use ladder::search::ctg::{CtgField, CtgParams};
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let cell: f64 = args[0].parse().unwrap();
-    for name in &args[1..] {
-        let sc = ladder::scenario_file::resolve(name).unwrap();
+    let mut p = CtgParams::default();
+    for a in std::env::args().skip(1) {
+        if let Some((k, v)) = a.split_once('=') {
+            let x: f64 = v.parse().expect("a number");
+            match k {
+                "cell" => p.cell = (x > 0.0).then_some(x),
+                "nodes" => p.target_nodes = x,
+                "angle" => p.angle_factor = x,
+                "dirs" => p.directions = x as usize,
+                "maxcell" => p.max_cell = x,
+                "mincell" => p.min_cell = x,
+                "da" => p.angle_steps = x as i64,
+                _ => panic!("key `{k}`: expected cell, nodes, angle, dirs, maxcell, mincell"),
+            }
+            continue;
+        }
+        let sc = ladder::scenario_file::resolve(&a).unwrap();
         let i = &sc.instance;
-        let p = CtgParams {
-            cell: (cell > 0.0).then_some(cell),
-            ..CtgParams::default()
-        };
         let f = CtgField::new(&i.pair, &i.world, &i.goal, Some(&i.start), &p);
+        let st = f.stats();
         println!(
-            "{name}: h(start) = {:.1}  stats {:?}",
+            "{a}: h(start) = {:.1}  cell {:.2} angles {} reached {} build {:.0} ms",
             f.estimate(&i.start),
-            f.stats()
+            st.cell,
+            st.angles,
+            st.reached,
+            st.build_ms
         );
     }
 }

@@ -27,8 +27,9 @@
 //!   preparation: on a shared machine this removes the interruptions by
 //!   other processes from the quantiles (default: 1).
 //!
-//! Columns: finish time; `/bound`: over the admissible `PairBound` at the
-//! start; `/ctg`: over the cost-to-go field's value at the start (the
+//! Columns: finish time; `lower`, `/lower`: the admissible
+//! `PairLowerBound` at the start (docs/lower-bound.md) and the finish over
+//! it; `bound`, `/bound`: the older admissible `PairBound` at the start; `/ctg`: over the cost-to-go field's value at the start (the
 //! rigid ladder's optimum on the lattice, the best estimate of the optimum
 //! available); `stall%`: share of stalled steps, those around which the
 //! field progresses by less than a quarter of a unit of time per step over
@@ -235,6 +236,7 @@ fn variant(spec: &str) -> SearchConfig {
             "maxcell" => c.heuristic.field.max_cell = v.parse().expect("maxcell"),
             "reps" => c.heuristic.field.representatives = v.parse().expect("reps"),
             "dirs" => c.heuristic.field.directions = v.parse().expect("dirs"),
+            "da" => c.heuristic.field.angle_steps = v.parse().expect("da"),
             "descent" => c.model.actions.descent = v.parse().expect("descent"),
             "fast" => c.model.fast_accept = v.parse().expect("fast"),
             "pursuit" => c.model.actions.pursuit = v.parse().expect("pursuit"),
@@ -313,6 +315,7 @@ struct Row {
     outcome: String,
     finish: Option<u64>,
     bound: f64,
+    lower: f64,
     ctg0: f64,
     stalled: f64,
     prep_ms: f64,
@@ -321,7 +324,6 @@ struct Row {
     exp: f64,
     cpu_prep: f64,
     cpu_median: f64,
-    cpu_p99: f64,
     /// Wall time of every move, A's then B's.
     millis: Vec<f64>,
     anatomy: String,
@@ -356,6 +358,12 @@ fn run(scene: &Scene, vname: &str) -> Row {
         sim.finish_tolerance,
         5.0,
         &inst.start.pos,
+    )
+    .estimate(&inst.start);
+    let lower = ladder::search::bound::PairLowerBound::new(
+        inst,
+        sim.finish_tolerance,
+        &ladder::search::bound::BoundParams::default(),
     )
     .estimate(&inst.start);
     // The instrument: the default field (`CTG_INSTRUMENT=variant`: the
@@ -449,7 +457,6 @@ fn run(scene: &Scene, vname: &str) -> Row {
     // quantiles.
     let cpu: Vec<f64> = a.cpu_ms.iter().chain(&b.cpu_ms).copied().collect();
     let cpu_median = cpu.iter().sum::<f64>() / cpu.len().max(1) as f64;
-    let cpu_p99 = f64::NAN;
     let pa = plans[0].lock().unwrap();
     let pb = plans[1].lock().unwrap();
     let disagree = pa.iter().zip(pb.iter()).filter(|(x, y)| x != y).count();
@@ -524,6 +531,7 @@ fn run(scene: &Scene, vname: &str) -> Row {
         outcome: sum.outcome.label().to_string(),
         finish: sum.outcome.finish_time(),
         bound,
+        lower,
         ctg0: hs[0],
         stalled: stalled as f64 / steps.max(1) as f64,
         prep_ms: a.inner.preparation_ms().max(b.inner.preparation_ms()),
@@ -537,7 +545,6 @@ fn run(scene: &Scene, vname: &str) -> Row {
         exp: summary.mean_expansions,
         cpu_prep: a.prep_cpu_ms.max(b.prep_cpu_ms),
         cpu_median,
-        cpu_p99,
         anatomy,
     }
 }
@@ -638,11 +645,13 @@ fn main() {
         })
         .collect();
     println!(
-        "{:<16} {:<28} {:<10} {:>6} {:>8} {:>6} {:>8} {:>6} {:>7} {:>8} {:>8} {:>6} | {:>7} {:>7} {:>6} {:>5}",
+        "{:<16} {:<28} {:<10} {:>6} {:>8} {:>6} {:>8} {:>6} {:>8} {:>6} {:>7} {:>8} {:>8} {:>6} | {:>7} {:>7} {:>5}",
         "scene",
         "variant",
         "outcome",
         "finish",
+        "lower",
+        "/lower",
         "bound",
         "/bound",
         "ctg",
@@ -653,7 +662,6 @@ fn main() {
         "p99",
         "cpuprep",
         "cpumean",
-        "",
         "exp"
     );
     for r in &rows {
@@ -663,11 +671,13 @@ fn main() {
                 .map_or("-".into(), |t| format!("{:.3}", t as f64 / x))
         };
         println!(
-            "{:<16} {:<28} {:<10} {:>6} {:>8.1} {:>6} {:>8.1} {:>6} {:>6.1}% {:>8.0} {:>8.3} {:>6.2} | {:>7.0} {:>7.3} {:>6.0} {:>5.1}",
+            "{:<16} {:<28} {:<10} {:>6} {:>8.1} {:>6} {:>8.1} {:>6} {:>8.1} {:>6} {:>6.1}% {:>8.0} {:>8.3} {:>6.2} | {:>7.0} {:>7.3} {:>5.1}",
             r.scene,
             r.variant,
             r.outcome,
             f,
+            r.lower,
+            ratio(r.lower),
             r.bound,
             ratio(r.bound),
             r.ctg0,
@@ -678,7 +688,6 @@ fn main() {
             r.p99,
             r.cpu_prep,
             r.cpu_median,
-            r.cpu_p99,
             r.exp
         );
         if anatomy {

@@ -102,6 +102,11 @@ pub struct CtgParams {
     /// most 2.7 %) or 32 (also the moves by (3, 1) and (3, 2): at most
     /// 0.7 %, twice the edges) (default: `32`).
     pub directions: usize,
+    /// The largest angle change of a move with a midpoint move, in angle
+    /// steps: each midpoint move is combined with every angle step from
+    /// `-angle_steps` to `+angle_steps` (default: `1`).
+    #[serde(default = "one_step")]
+    pub angle_steps: i64,
     /// Whether a node whose own configuration collides may stand for a free
     /// configuration in its cell (default: `true`).
     pub representatives: bool,
@@ -124,12 +129,17 @@ impl Default for CtgParams {
             max_cell: 10.0,
             angle_factor: 1.0,
             directions: 32,
+            angle_steps: 1,
             representatives: true,
             edge_tolerance: 0.5,
             max_nodes: 12_000_000,
             clearance: ClearanceParams::default(),
         }
     }
+}
+
+fn one_step() -> i64 {
+    1
 }
 
 /// What a build did, for reports.
@@ -215,6 +225,8 @@ pub struct CtgField {
     speeds: [f64; 2],
     /// The midpoint moves of the lattice.
     xy: &'static [(i64, i64)],
+    /// The largest angle step of a move with a midpoint move.
+    max_da: i64,
     /// Per angle step: half the ladder along its direction.
     units: Vec<Vector>,
     /// Blocks of `BX x BY x BA` nodes: the block grid's size and, per block
@@ -497,6 +509,7 @@ impl CtgField {
             } else {
                 &XY_MOVES
             },
+            max_da: params.angle_steps.clamp(1, 3),
             units: (0..na)
                 .map(|ia| unit(theta0 + ia as f64 * dtheta) * half)
                 .collect(),
@@ -781,7 +794,7 @@ impl CtgField {
         let here = self.conf(i);
         let (ix, iy, ia) = (fx as i64, fy as i64, fa as i64);
         let mut best: Option<(f64, usize)> = None;
-        for (dx, dy, da) in moves(self.xy) {
+        for (dx, dy, da) in moves(self.xy, self.max_da) {
             let (jx, jy) = (ix + dx, iy + dy);
             if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
                 continue;
@@ -874,7 +887,7 @@ impl CtgField {
             let here = self.conf(i);
             let v = self.value[i];
             let mut best: Option<(f64, usize)> = None;
-            for (dx, dy, da) in moves(self.xy) {
+            for (dx, dy, da) in moves(self.xy, self.max_da) {
                 let (jx, jy) = (ix as i64 + dx, iy as i64 + dy);
                 if jx < 0 || jy < 0 || jx >= self.nx as i64 || jy >= self.ny as i64 {
                     continue;
@@ -1052,10 +1065,11 @@ impl CtgField {
 }
 
 /// All lattice moves `(dx, dy, dangle)` over the midpoint moves `xy`: each
-/// combined with an angle step of -1, 0 or +1, and the two pure rotations.
-fn moves(xy: &'static [(i64, i64)]) -> impl Iterator<Item = (i64, i64, i64)> {
+/// combined with an angle step from `-max_da` to `max_da`, and the two pure
+/// rotations.
+fn moves(xy: &'static [(i64, i64)], max_da: i64) -> impl Iterator<Item = (i64, i64, i64)> {
     xy.iter()
-        .flat_map(|&(dx, dy)| [-1i64, 0, 1].map(move |da| (dx, dy, da)))
+        .flat_map(move |&(dx, dy)| (-max_da..=max_da).map(move |da| (dx, dy, da)))
         .chain([(0, 0, 1), (0, 0, -1)])
 }
 
@@ -1183,7 +1197,7 @@ const SEED: u8 = u8::MAX;
 
 impl<'a> Builder<'a> {
     fn new(f: &'a mut CtgField, r: f64, params: &CtgParams) -> Builder<'a> {
-        let moves: Vec<(i64, i64, i64, f64)> = moves(f.xy)
+        let moves: Vec<(i64, i64, i64, f64)> = moves(f.xy, f.max_da)
             .map(|(dx, dy, da)| {
                 let dm = ((dx * dx + dy * dy) as f64).sqrt() * f.cell;
                 (dx, dy, da, dm + f.half * f.dtheta * da.abs() as f64)
@@ -1422,7 +1436,7 @@ impl<'a> Builder<'a> {
         };
         let mut heap = RadixHeap::new();
         // The moves known to be blocked, per slot (rare: a map).
-        let mut blocked: std::collections::HashMap<usize, u128> = Default::default();
+        let mut blocked: std::collections::HashMap<usize, [u128; 2]> = Default::default();
         let mut seeds = Vec::new();
         if self.touch(goal) {
             seeds.push(goal);
@@ -1473,13 +1487,13 @@ impl<'a> Builder<'a> {
                     .neighbour(j, reverse[k])
                     .expect("the parent is a neighbour");
                 if !self.edge_free(i, k, j) {
-                    let mask = blocked.entry(j).or_insert(0);
-                    *mask |= 1u128 << k;
+                    let mask = blocked.entry(j).or_insert([0; 2]);
+                    mask[k / 128] |= 1u128 << (k % 128);
                     let mask = *mask;
                     // The best other edge from a settled neighbour.
                     let mut best = (f32::INFINITY, SEED);
                     for (r, &kk) in reverse.iter().enumerate() {
-                        if mask & (1u128 << kk) != 0 {
+                        if mask[kk / 128] & (1u128 << (kk % 128)) != 0 {
                             continue;
                         }
                         let Some(i2) = self.neighbour(j, r) else {
