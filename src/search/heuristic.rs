@@ -805,7 +805,7 @@ mod tests {
         let grid = OccupancyGrid::from_rows(&refs).unwrap();
         let mut world = World::free();
         let c = 10.0;
-        for (x0, x1, y0, y1) in crate::scenario_file::grid_rectangles(&grid) {
+        for (x0, x1, y0, y1) in crate::scenario::file::grid_rectangles(&grid) {
             let lo = Point::new(x0 as f64 * c, (h - y1) as f64 * c);
             let hi = Point::new(x1 as f64 * c, (h - y0) as f64 * c);
             world.obstacles.push(Obstacle::rectangle(lo, hi).unwrap());
