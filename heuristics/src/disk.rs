@@ -2,10 +2,8 @@
 //!
 //! See [`DiskField`] for the bound and its proof.
 
-use std::collections::BinaryHeap;
 use std::f64::consts::SQRT_2;
 
-use crate::field::Queued;
 use crate::{OCTILE_STRETCH, OccupancyGrid, euclidean};
 
 /// A lower bound on the length of the shortest path of a disk's centre to
@@ -197,24 +195,16 @@ impl DiskField {
     /// Dijkstra over the lattice from grid point `source`.
     fn lattice_dijkstra(&mut self, source: (usize, usize)) {
         let stride = self.width + 1;
-        let mut heap = BinaryHeap::new();
+        let (width, height, usable) = (self.width, self.height, &self.usable);
         let s = source.1 * stride + source.0;
-        self.corner[s] = 0.0;
-        heap.push(Queued {
-            dist: 0.0,
-            index: s,
-        });
-        while let Some(Queued { dist: d, index }) = heap.pop() {
-            if d > self.corner[index] {
-                continue;
-            }
+        crate::dijkstra(&mut self.corner, [(s, 0.0)], |index, out| {
             let (vx, vy) = ((index % stride) as i64, (index / stride) as i64);
             for (cx, cy) in [(vx - 1, vy - 1), (vx, vy - 1), (vx - 1, vy), (vx, vy)] {
                 if cx < 0
                     || cy < 0
-                    || cx as usize >= self.width
-                    || cy as usize >= self.height
-                    || !self.usable[cy as usize * self.width + cx as usize]
+                    || cx as usize >= width
+                    || cy as usize >= height
+                    || !usable[cy as usize * width + cx as usize]
                 {
                     continue;
                 }
@@ -225,17 +215,10 @@ impl DiskField {
                         (1, 1) => SQRT_2,
                         _ => 1.0,
                     };
-                    let j = uy * stride + ux;
-                    if d + cost < self.corner[j] {
-                        self.corner[j] = d + cost;
-                        heap.push(Queued {
-                            dist: d + cost,
-                            index: j,
-                        });
-                    }
+                    out.push((uy * stride + ux, cost));
                 }
             }
-        }
+        });
     }
 }
 

@@ -1,36 +1,6 @@
 //! Exact grid distance fields (Dijkstra from the goal).
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
-
 use crate::{Connectivity, OccupancyGrid};
-
-/// A min-queue entry for Dijkstra's algorithm.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Queued {
-    pub(crate) dist: f64,
-    pub(crate) index: usize,
-}
-
-impl PartialEq for Queued {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Queued {}
-impl PartialOrd for Queued {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Queued {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .dist
-            .total_cmp(&self.dist)
-            .then_with(|| other.index.cmp(&self.index))
-    }
-}
 
 /// The exact cost from every cell to a goal cell on an [`OccupancyGrid`]
 /// (Dijkstra from the goal; the grid's moves are symmetric). As a heuristic
@@ -68,31 +38,14 @@ impl DistanceField {
     pub fn new(grid: &OccupancyGrid, goal: (usize, usize), connectivity: Connectivity) -> Self {
         let (w, h) = (grid.width(), grid.height());
         let mut dist = vec![f64::INFINITY; w * h];
-        let mut heap = BinaryHeap::new();
-        if grid.is_free(goal.0 as i64, goal.1 as i64) {
-            let i = goal.1 * w + goal.0;
-            dist[i] = 0.0;
-            heap.push(Queued {
-                dist: 0.0,
-                index: i,
+        let seed = grid
+            .is_free(goal.0 as i64, goal.1 as i64)
+            .then_some((goal.1 * w + goal.0, 0.0));
+        crate::dijkstra(&mut dist, seed, |i, out| {
+            grid.for_each_neighbour(i % w, i / w, connectivity, |nx, ny, c| {
+                out.push((ny * w + nx, c));
             });
-        }
-        while let Some(Queued { dist: d, index }) = heap.pop() {
-            if d > dist[index] {
-                continue;
-            }
-            let (x, y) = (index % w, index / w);
-            grid.for_each_neighbour(x, y, connectivity, |nx, ny, c| {
-                let j = ny * w + nx;
-                if d + c < dist[j] {
-                    dist[j] = d + c;
-                    heap.push(Queued {
-                        dist: d + c,
-                        index: j,
-                    });
-                }
-            });
-        }
+        });
         DistanceField {
             width: w,
             height: h,

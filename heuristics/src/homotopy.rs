@@ -13,8 +13,7 @@
 //!   two robots and the midpoint of a ladder);
 //! - polygon helpers: [`convex_hull`], [`inscribed_disk_sum`], [`erode`].
 
-use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::HashMap;
 
 /// A letter of a [`Word`]: `k + 1` for crossing the ray of puncture `k`
 /// from left to right (towards `+x`), `-(k + 1)` for crossing it from right
@@ -852,32 +851,6 @@ impl std::fmt::Display for ClassError {
 impl std::error::Error for ClassError {}
 
 /// A min-queue entry of the class Dijkstra.
-#[derive(Clone, Copy, Debug)]
-struct Item {
-    d: f64,
-    v: u32,
-    key: ClassKey,
-}
-
-impl PartialEq for Item {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o) == Ordering::Equal
-    }
-}
-impl Eq for Item {}
-impl PartialOrd for Item {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Item {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.d.total_cmp(&self.d)
-            .then_with(|| o.v.cmp(&self.v))
-            .then_with(|| o.key.cmp(&self.key))
-    }
-}
-
 /// A multiply-rotate hasher for the search's keys (the standard SipHash
 /// costs more than the rest of a state).
 #[derive(Clone, Copy, Debug, Default)]
@@ -1157,7 +1130,7 @@ impl ClassField {
             }
         }
         self.table = vec![Vec::new(); n];
-        let mut heap = BinaryHeap::new();
+        let mut heap = crate::MinQueue::new();
         // Best known cost of (vertex, class); negative once settled.
         let mut best: HashMap<(u32, ClassKey), f64, BuildFast> = HashMap::default();
         let goal = self.goal;
@@ -1168,11 +1141,11 @@ impl ClassField {
             let e = best.entry((v, key)).or_insert(f64::INFINITY);
             if d < *e {
                 *e = d;
-                heap.push(Item { d, v, key });
+                heap.push(d, (v, key));
             }
         }
         self.reach = f64::INFINITY;
-        while let Some(Item { d, v, key }) = heap.pop() {
+        while let Some((d, (v, key))) = heap.pop() {
             if d >= params.reach || self.settled >= params.max_states {
                 self.reach = d;
                 break;
@@ -1190,11 +1163,7 @@ impl ClassField {
                 let e = best.entry((u, nk)).or_insert(f64::INFINITY);
                 if *e >= 0.0 && nd < *e {
                     *e = nd;
-                    heap.push(Item {
-                        d: nd,
-                        v: u,
-                        key: nk,
-                    });
+                    heap.push(nd, (u, nk));
                 }
             }
         }

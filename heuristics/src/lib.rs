@@ -13,7 +13,9 @@
 //!   its size (Felzenszwalb and Huttenlocher 2012), for clearance maps;
 //! * time lower bounds for a rigid pair of robots carrying a ladder:
 //!   [`translation_time_bound`], [`rotation_time_bound`] and their maximum
-//!   [`pair_time_lower_bound`].
+//!   [`pair_time_lower_bound`];
+//! * the one Dijkstra every field of the workspace runs, [`dijkstra`], over
+//!   an [`OrderedFloat`](ordered_float::OrderedFloat)-keyed [`MinQueue`].
 //!
 //! The crate does not depend on `planners`: a field becomes a planner
 //! heuristic with a one-line closure (`|s: &Cell| field.get(s.x, s.y)`),
@@ -48,6 +50,7 @@ mod field;
 mod grid;
 mod homotopy;
 mod pair;
+mod queue;
 
 pub use disk::DiskField;
 pub use distance::{OCTILE_STRETCH, euclidean, manhattan, octile};
@@ -62,3 +65,4 @@ pub use pair::{
     PairMotion, angle_between, ladder_angle, pair_time_lower_bound, rotation_time_bound,
     translation_time_bound,
 };
+pub use queue::{MinQueue, dijkstra};

@@ -25,7 +25,6 @@ use crate::model::{Pair, PairState, Point, Vector};
 use crate::world::World;
 use heuristics::{DiskField, OccupancyGrid};
 use serde::{Deserialize, Serialize};
-use std::collections::BinaryHeap;
 use std::sync::Arc;
 
 /// A lower bound on the shortest path of a disk centre to a goal point in
@@ -358,20 +357,6 @@ pub struct Lattice {
     value: Vec<f32>,
 }
 
-#[derive(PartialEq)]
-struct Queued(f64, usize);
-impl Eq for Queued {}
-impl PartialOrd for Queued {
-    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Queued {
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        o.0.total_cmp(&self.0).then_with(|| o.1.cmp(&self.1))
-    }
-}
-
 impl Lattice {
     /// Builds the lattice for `pair` (speeds as believed) in `world` towards
     /// `goal`; `region` lists points that must be covered, its first two
@@ -454,9 +439,8 @@ impl Lattice {
         let vmin = pair.robots[0].max_speed.min(pair.robots[1].max_speed);
         let vsum = pair.robots[0].max_speed + pair.robots[1].max_speed;
         let rot = l * da / vsum;
-        let mut value = vec![f32::INFINITY; n];
         let mut dist = vec![f64::INFINITY; n];
-        let mut heap = BinaryHeap::new();
+        let mut seeds = Vec::new();
         // Seed: the free nodes around the goal configuration, at their own cost to the goal.
         let gm = nalgebra::center(&goal.pos[0], &goal.pos[1]);
         let gab = goal.pos[1] - goal.pos[0];
@@ -473,11 +457,7 @@ impl Lattice {
                     if free[i] {
                         let trans = (ix as f64 - gx).hypot(iy as f64 - gy) * cell / vmin;
                         let turn = angular(ia as f64, ga, na) * l * da / vsum;
-                        let c = trans.max(turn);
-                        if c < dist[i] {
-                            dist[i] = c;
-                            heap.push(Queued(c, i));
-                        }
+                        seeds.push((i, trans.max(turn)));
                     }
                 }
             }
@@ -498,11 +478,7 @@ impl Lattice {
             }
             m
         };
-        while let Some(Queued(c, i)) = heap.pop() {
-            if c > dist[i] {
-                continue;
-            }
-            value[i] = c as f32;
+        heuristics::dijkstra(&mut dist, seeds, |i, out| {
             let ia = i % na;
             let ix = (i / na) % nx;
             let iy = i / na / nx;
@@ -514,12 +490,12 @@ impl Lattice {
                 }
                 let ja = (ia as i64 + d).rem_euclid(na as i64) as usize;
                 let j = idx(jx as usize, jy as usize, ja);
-                if free[j] && c + w < dist[j] {
-                    dist[j] = c + w;
-                    heap.push(Queued(c + w, j));
+                if free[j] {
+                    out.push((j, w));
                 }
             }
-        }
+        });
+        let value = dist.iter().map(|&d| d as f32).collect();
         Lattice {
             origin: lo,
             cell,
