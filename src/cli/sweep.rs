@@ -1,0 +1,180 @@
+//! `ladder bench` and `ladder bench merge`: their flags and the sweep they describe.
+
+use clap::{Args, Subcommand};
+use ladder::bench;
+use ladder::model::require_non_negative;
+use std::path::PathBuf;
+
+use super::{CliError, MAX_THREADS, check_reachable};
+
+/// Arguments of `ladder bench`.
+#[derive(Debug, Clone, Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct BenchArgs {
+    /// `ladder bench merge DIR... --out DIR` combines the shards' results.
+    #[command(subcommand)]
+    pub action: Option<BenchAction>,
+    /// Suites (see `ladder scenarios`) and scenarios (built-in names or
+    /// files); default: the `default` suite. A suite also supplies the
+    /// policies, budgets, seeds and noise that the flags do not.
+    #[arg(value_name = "SUITE|SCENARIO")]
+    pub items: Vec<String>,
+    /// Policy pairs, comma-separated; each `A[+B]` with `NAME[:PARAMS]`
+    /// (B defaults to A), e.g. `alg1,alg1+lss-lrta,rtaa:budget=8`.
+    #[arg(long, value_name = "LIST")]
+    pub policies: Option<String>,
+    /// Search budgets to sweep, comma-separated (replace each search robot's budget).
+    #[arg(long, value_name = "LIST", value_delimiter = ',')]
+    pub budgets: Option<Vec<u64>>,
+    /// Seeds 0..N of the velocity noise.
+    #[arg(long, value_name = "N")]
+    pub seeds: Option<u64>,
+    /// Radius of uniform velocity noise in every run.
+    #[arg(long, allow_negative_numbers = true)]
+    pub noise: Option<f64>,
+    /// Step limit of every run (default: each scenario's).
+    #[arg(long)]
+    pub step_limit: Option<u64>,
+    /// Worker threads (default: the number of cores). Results do not depend on it.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Run only the slice I of N (1-based): runs i with i mod N = I - 1.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<bench::Shard>,
+    /// Directory of the records, summary and plots.
+    #[arg(long, value_name = "DIR", default_value = "bench-out")]
+    pub out: PathBuf,
+    /// Print the records as JSON lines on stdout instead of the summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Subcommands of `ladder bench`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum BenchAction {
+    /// Merge the result directories of the shards of one sweep into the
+    /// records, summary and plots of the whole sweep (the same record bytes
+    /// as a run without shards).
+    ///
+    /// Example: ladder bench merge out/1 out/2 --out out/all
+    Merge(MergeArgs),
+}
+
+/// Arguments of `ladder bench merge`.
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// The shards' `--out` directories.
+    #[arg(required = true, value_name = "DIR")]
+    pub dirs: Vec<PathBuf>,
+    /// Where to write the merged results.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Combine the records of different sweeps (e.g. `ladder bench` and
+    /// `peers/ompl`) into one summary: runs are renumbered in the order of
+    /// the directories, and the shards of one sweep are not checked.
+    #[arg(long)]
+    pub combine: bool,
+}
+
+impl BenchArgs {
+    /// Validates the items and flags into a sweep.
+    pub fn sweep(&self) -> Result<bench::Sweep, CliError> {
+        let items = if self.items.is_empty() {
+            vec!["default".to_string()]
+        } else {
+            self.items.clone()
+        };
+        let mut scenarios = Vec::new();
+        let mut suite: Option<&bench::Suite> = None;
+        for item in &items {
+            if let Some(s) = bench::SUITES.iter().find(|s| s.name == item) {
+                suite = suite.or(Some(s));
+                for n in s.scenarios {
+                    scenarios.push(ladder::scenario::file::resolve(n)?);
+                }
+            } else if std::path::Path::new(item).exists()
+                || item.contains(['/', '\\'])
+                || item.ends_with(".toml")
+                || item.ends_with(".json")
+                || ladder::scenario::file::named(item).is_ok()
+            {
+                scenarios.push(ladder::scenario::file::resolve(item)?);
+            } else {
+                let suites: Vec<&str> = bench::SUITES.iter().map(|s| s.name).collect();
+                let builtins: Vec<&str> = ladder::scenario::file::BUILTIN
+                    .iter()
+                    .map(|(n, _)| *n)
+                    .collect();
+                return Err(CliError::Usage(format!(
+                    "`{item}`: not a suite, a built-in scenario or a file; suites: {}; scenarios: {}, corridor-L, or a path to a scenario file",
+                    suites.join(", "),
+                    builtins.join(", ")
+                )));
+            }
+        }
+        let mut seen = std::collections::BTreeSet::new();
+        for s in &scenarios {
+            check_reachable(
+                s,
+                &bench::sim_config(s, self.step_limit, Default::default()),
+            )?;
+            if !seen.insert(s.name.clone()) {
+                return Err(CliError::Usage(format!(
+                    "scenario name `{}` given twice ({}): the summary's rows are keyed by name; give each scenario once, or rename one (its `name` field)",
+                    s.name,
+                    s.source.display()
+                )));
+            }
+        }
+        let policies_text = match (&self.policies, suite) {
+            (Some(p), _) => p.clone(),
+            (None, Some(s)) => s.policies.join(","),
+            (None, None) => "alg1,lss-lrta".into(),
+        };
+        let mut policies = Vec::new();
+        for p in policies_text.split(',').filter(|p| !p.trim().is_empty()) {
+            policies.push(
+                bench::parse_pair(p.trim())
+                    .map_err(|e| CliError::Usage(format!("--policies: {e}")))?,
+            );
+        }
+        if policies.is_empty() {
+            return Err(CliError::Usage(
+                "--policies: expected at least one policy".into(),
+            ));
+        }
+        let budgets = match (&self.budgets, suite) {
+            (Some(b), _) => b.clone(),
+            (None, Some(s)) => s.budgets.to_vec(),
+            (None, None) => Vec::new(),
+        };
+        if budgets.contains(&0) {
+            return Err(CliError::Usage(
+                "--budgets: expected integers > 0, got 0".into(),
+            ));
+        }
+        let seeds = self.seeds.or(suite.map(|s| s.seeds)).unwrap_or(1);
+        if seeds == 0 {
+            return Err(CliError::Usage(
+                "--seeds: expected an integer > 0, got 0".into(),
+            ));
+        }
+        let noise = self.noise.or(suite.map(|s| s.noise)).unwrap_or(0.0);
+        require_non_negative("--noise", noise)?;
+        if let Some(t) = self.threads
+            && !(1..=MAX_THREADS).contains(&t)
+        {
+            return Err(CliError::Usage(format!(
+                "--threads: expected an integer from 1 to {MAX_THREADS}, got {t}"
+            )));
+        }
+        Ok(bench::Sweep {
+            scenarios,
+            policies,
+            budgets,
+            seeds,
+            noise,
+            step_limit: self.step_limit,
+        })
+    }
+}
