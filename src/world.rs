@@ -145,7 +145,10 @@ pub struct Obstacle {
 }
 
 impl Obstacle {
-    /// The convex hull of `points`; `None` if it has no area or a coordinate is not finite.
+    /// The convex hull of `points`; `None` if it has no area or a coordinate
+    /// is not finite. A hull of more than [`MAX_HULL_VERTICES`] vertices is
+    /// replaced by a circumscribing polygon of at most that many
+    /// (see that constant), which contains it.
     ///
     /// ```
     /// use ladder::world::Obstacle;
@@ -178,7 +181,11 @@ impl Obstacle {
         if !(axis.norm_squared() > 1e-18 && spread > 1e-9 * axis.norm_squared()) {
             return None;
         }
-        let shape = ConvexPolygon::from_convex_hull(points)?;
+        let mut hull = parry2d_f64::transformation::convex_hull(points);
+        if hull.len() > MAX_HULL_VERTICES {
+            hull = circumscribe(&hull);
+        }
+        let shape = ConvexPolygon::from_convex_polyline(hull)?;
         let aabb = shape.local_aabb();
         let slanted = slanted_normals(shape.points());
         Some(Obstacle {
@@ -280,6 +287,69 @@ struct Axis {
 /// The unit normals of the convex polygon `verts` that are not
 /// axis-aligned, one of each parallel pair, with the polygon's extent
 /// along each.
+/// How many of `points` are corners of their convex hull, before any
+/// merging of nearly collinear edges (parry's hull): a list of vertices is
+/// convex when this equals its length.
+///
+/// ```
+/// use ladder::model::Point;
+/// let square = [Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(1.0, 1.0), Point::new(0.0, 1.0)];
+/// assert_eq!(ladder::world::hull_corners(&square), 4);
+/// let dent = [square[0], square[1], Point::new(0.5, 0.2), square[2], square[3]];
+/// assert_eq!(ladder::world::hull_corners(&dent), 4);
+/// ```
+pub fn hull_corners(points: &[Point]) -> usize {
+    parry2d_f64::transformation::convex_hull(points).len()
+}
+
+/// The most vertices an obstacle keeps (default: `4096`). A convex hull
+/// with more (a finely sampled circle, say) is replaced by the polygon that
+/// the rule below builds: parry merges adjacent edges whose normals differ
+/// by less than about `1.7e-4` rad, which leaves nothing of a regular polygon
+/// of more than about 36,000 sides, and the separating-axis test of the
+/// world costs the square of the edge count.
+pub const MAX_HULL_VERTICES: usize = 4096;
+
+/// A convex polygon containing the counter-clockwise convex polygon `hull`
+/// with at most about [`MAX_HULL_VERTICES`] edges: walking the edges, an
+/// edge is kept when its direction has turned by at least `2 pi /
+/// MAX_HULL_VERTICES` from the last kept edge, and the lines of consecutive
+/// kept edges are intersected. Every kept line supports `hull`, so the
+/// result contains it (the obstacle grows, never shrinks: a circle of
+/// radius `r` by at most about `r delta^2 / 8`, `2e-5 r` here).
+fn circumscribe(hull: &[Point]) -> Vec<Point> {
+    let n = hull.len();
+    let delta = std::f64::consts::TAU / MAX_HULL_VERTICES as f64;
+    let dir = |i: usize| hull[(i + 1) % n] - hull[i];
+    let angle = |i: usize| {
+        let d = dir(i);
+        d.y.atan2(d.x)
+    };
+    let turn = |from: f64, to: f64| (to - from).rem_euclid(std::f64::consts::TAU);
+    let mut kept = vec![0];
+    let mut last = angle(0);
+    for i in 1..n {
+        let a = angle(i);
+        if turn(last, a) >= delta {
+            kept.push(i);
+            last = a;
+        }
+    }
+    // Close the loop: the last kept edge must turn by delta into the first.
+    while kept.len() > 3 && turn(angle(kept[kept.len() - 1]), angle(0)) < delta {
+        kept.pop();
+    }
+    let m = kept.len();
+    (0..m)
+        .map(|j| {
+            let (i, k) = (kept[j], kept[(j + 1) % m]);
+            let (p, d, q, e) = (hull[i], dir(i), hull[k], dir(k));
+            let t = (q - p).perp(&e) / d.perp(&e);
+            p + d * t
+        })
+        .collect()
+}
+
 fn slanted_normals(verts: &[Point]) -> Vec<Axis> {
     let mut out: Vec<Axis> = Vec::new();
     for (i, a) in verts.iter().enumerate() {
@@ -894,6 +964,43 @@ mod tests {
 
     fn point(rng: &mut ChaCha8Rng, span: f64) -> Point {
         Point::new(rng.random_range(-span..span), rng.random_range(-span..span))
+    }
+
+    /// A regular 100,000-gon (which parry alone refuses as flat: its edges
+    /// turn by 6.3e-5 rad) becomes an obstacle of at most
+    /// MAX_HULL_VERTICES vertices that contains every input point and
+    /// grows the circle by less than 1e-4; a small polygon keeps its
+    /// vertices exactly.
+    #[test]
+    fn a_finely_sampled_circle_is_circumscribed() {
+        let (c, r, n) = (Point::new(300.0, 200.0), 50.0, 100_000);
+        let pts: Vec<Point> = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                c + Vector::new(a.cos(), a.sin()) * r
+            })
+            .collect();
+        assert!(ConvexPolygon::from_convex_hull(&pts).is_none());
+        let o = Obstacle::convex_hull(&pts).expect("accepted");
+        let v = o.vertices();
+        assert!(v.len() >= 3 && v.len() <= MAX_HULL_VERTICES, "{}", v.len());
+        for q in v {
+            let d = (*q - c).norm();
+            assert!(d >= r - 1e-9 && d < r + 1e-4, "vertex at {d}");
+        }
+        let id = Isometry2::identity();
+        for p in pts.iter().step_by(97) {
+            let inside = c + (p - c) * (1.0 - 1e-9);
+            assert!(parry2d_f64::query::PointQuery::contains_point(
+                &o.shape, &id, &inside
+            ));
+        }
+        let tri = [
+            Point::new(0.0, 0.0),
+            Point::new(4.0, 0.0),
+            Point::new(0.0, 3.0),
+        ];
+        assert_eq!(Obstacle::convex_hull(&tri).unwrap().vertices().len(), 3);
     }
 
     /// Random convex obstacles (rectangles and slanted hulls) and random

@@ -133,3 +133,36 @@ fn a_json_scenario_equals_its_toml() {
         ladder::scenario::file::named("fig8").unwrap().instance
     );
 }
+
+/// A convex polygon of 100,000 vertices (a sampled circle) is a valid wall:
+/// accepted, and circumscribed to at most `MAX_HULL_VERTICES` corners; the
+/// same circle with one vertex pushed inwards is refused as not convex.
+#[test]
+fn a_convex_polygon_of_100000_vertices_is_accepted() {
+    let text = |dent: bool| {
+        let pts: Vec<String> = (0..100_000)
+            .map(|i| {
+                let a = std::f64::consts::TAU * f64::from(i) / 100_000.0;
+                let r = if dent && i == 500 { 40.0 } else { 50.0 };
+                format!("[{}, {}]", 300.0 + r * a.cos(), 200.0 + r * a.sin())
+            })
+            .collect();
+        format!(
+            "name = \"gon\"\nladder = 100.0\n[workspace]\nbounds = {{ min = [0.0, 0.0], max = [600.0, 400.0] }}\n\
+             obstacles = [ {{ polygon = [{}] }} ]\n[start]\na = [100.0, 150.0]\nb = [100.0, 250.0]\n\
+             [goal]\na = [500.0, 150.0]\nb = [500.0, 250.0]\n",
+            pts.join(", ")
+        )
+    };
+    let path = std::path::Path::new("gon.toml");
+    let s =
+        ladder::scenario::file::parse_scenario(&text(false), path).expect("a convex 100000-gon");
+    let n = s.instance.world.obstacles[0].vertices().len();
+    assert!((3..=ladder::world::MAX_HULL_VERTICES).contains(&n), "{n}");
+    let e = ladder::scenario::file::parse_scenario(&text(true), path).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("1 of the 100000 points are not corners"),
+        "{e}"
+    );
+}

@@ -54,7 +54,7 @@ pub struct Timing {
 /// What a sweep or shard is, written beside its records.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Manifest {
-    /// The sweep's description ([`Sweep::description`]).
+    /// The sweep's description ([`Sweep::description`](super::Sweep::description)).
     pub sweep: String,
     /// Runs in the whole sweep.
     pub runs: usize,

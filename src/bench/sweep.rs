@@ -37,7 +37,7 @@ pub struct Sweep {
     pub seeds: u64,
     /// Velocity noise radius of every run.
     pub noise: f64,
-    /// Step limit (default: each scenario's, or [`DEFAULT_STEP_LIMIT`]).
+    /// Step limit (default: each scenario's, or [`DEFAULT_STEP_LIMIT`](super::DEFAULT_STEP_LIMIT)).
     pub step_limit: Option<u64>,
 }
 

@@ -318,7 +318,7 @@ fn finish_or_nan(t: Option<u64>) -> f64 {
 /// The offline plan that was the comparison's reference until the
 /// admissible bound replaced it (kept for `examples/offline_reference.rs`,
 /// which prints it beside the admissible searches): weighted A* (w = 1.5)
-/// on the default model, over the default heuristic ([`super::PairHeuristic`]),
+/// on the default model, over the default heuristic ([`PairHeuristic`](crate::search::heuristic::PairHeuristic)),
 /// which is inadmissible (its rotation part is multiplied by
 /// `rotation_gain`, and the lattice and tie-break terms can overestimate).
 /// So the weight bounds nothing: the reference is neither the optimum of

@@ -131,7 +131,7 @@ impl Fig2 {
     }
 
     /// Whether the lower bound is the exact optimum: by Chen, Suzuki and
-    /// Yamashita (1997, paper ref. [5]) it is when tan(alpha/2) >= exp(-L/l)
+    /// Yamashita (1997, paper ref. \[5\]) it is when tan(alpha/2) >= exp(-L/l)
     /// for these instances.
     ///
     /// ```

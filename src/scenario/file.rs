@@ -43,6 +43,10 @@
 //!   obstacle is never smaller than the circle.
 //! - A polygon must be convex: its convex hull is used, and a list of points
 //!   that is not in convex position is an error rather than silently hulled.
+//!   A polygon of more than [`MAX_HULL_VERTICES`](crate::world::MAX_HULL_VERTICES)
+//!   (4096) vertices, a finely sampled circle say, is replaced by a
+//!   circumscribing polygon of at most that many (it grows by about
+//!   `2e-5 r`, never shrinks; [`Obstacle::convex_hull`](crate::world::Obstacle::convex_hull)).
 //! - A Moving AI map's row 0 is its top row: cell `(x, y)` of a map of height
 //!   `h` covers `[ox + x c, ox + (x + 1) c] x [oy + (h - 1 - y) c, oy + (h - y) c]`.
 //!   Blocked cells (every character but `.`, `G` and `S`) become rectangles:
@@ -50,7 +54,7 @@
 //!   The map's outline is the workspace bounds unless `bounds` is given.
 //!   The map path is relative to the scenario file.
 //!
-//! Everything is validated before anything runs ([`ScenarioFile::load`]):
+//! Everything is validated before anything runs ([`load`]):
 //! each error names the file, and the line (syntax errors) or the field.
 
 use crate::error::FileError;
@@ -529,12 +533,19 @@ impl ScenarioSpec {
                             "expected at least three points that are not collinear".into(),
                         )
                     })?;
-                    if hull.vertices().len() != pts.len() {
+                    // Past MAX_HULL_VERTICES the obstacle is circumscribed
+                    // (world::circumscribe), so count the corners of the exact hull.
+                    let corners = if pts.len() > crate::world::MAX_HULL_VERTICES {
+                        crate::world::hull_corners(&pts)
+                    } else {
+                        hull.vertices().len()
+                    };
+                    if corners != pts.len() {
                         return Err(field(
                             &name,
                             format!(
                                 "expected the vertices of a convex polygon, but {} of the {} points are not corners of their convex hull (split a non-convex wall into convex pieces)",
-                                pts.len() - hull.vertices().len(),
+                                pts.len() - corners,
                                 pts.len()
                             ),
                         ));

@@ -5,7 +5,7 @@
 //! |---|---|
 //! | [`fig2`] | the obstacle-free instances of the paper's Fig. 2 (Sec. 3) |
 //! | [`corridor`] | the corridor with a 90-degree corner of Sec. 4 |
-//! | [`file`] | scenario files (TOML or JSON): workspace, pair, start, goal, run defaults; the built-in scenarios |
+//! | [`file`](mod@file) | scenario files (TOML or JSON): workspace, pair, start, goal, run defaults; the built-in scenarios |
 //! | [`movingai`] | the Moving AI `.map` and `.scen` formats |
 //!
 //! ```
