@@ -154,7 +154,7 @@ fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
 }
 
 fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
-    use ladder::bench::{Results, Shard};
+    use ladder::bench::Results;
     if let Some(BenchAction::Merge(m)) = &args.action {
         let mut parts = Vec::new();
         for d in &m.dirs {
@@ -175,9 +175,9 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         return Ok(ExitCode::SUCCESS);
     }
     let sweep = args.sweep()?;
+    let shard = args.shard(|k| std::env::var(k).ok())?;
     // Where the results go is checked (and staged) before the sweep runs.
     let staging = ladder::bench::Staging::new(&args.out)?;
-    let shard = args.shard.unwrap_or(Shard { index: 1, count: 1 });
     let threads = args.threads.unwrap_or_else(|| {
         std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
     });
@@ -203,8 +203,13 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     } else {
         out!("{}", results.summary_md());
     }
+    let of_shard = if shard.count > 1 {
+        format!(" (shard {}/{})", shard.index, shard.count)
+    } else {
+        String::new()
+    };
     eprintln!(
-        "{} runs in {secs:.2} s on {threads} threads ({:.1} runs/s); wrote {} files into {}",
+        "{} runs{of_shard} in {secs:.2} s on {threads} threads ({:.1} runs/s); wrote {} files into {}",
         results.records.len(),
         results.records.len() as f64 / secs.max(1e-9),
         files.len(),

@@ -71,6 +71,92 @@ impl std::str::FromStr for Shard {
     }
 }
 
+impl Shard {
+    /// The shard of this process in a cluster job array, read from its
+    /// environment through `var` (pass `|k| std::env::var(k).ok()`):
+    ///
+    /// - a **Slurm job array** (`sbatch --array=A-B`): the index is
+    ///   `SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1` and the count
+    ///   `SLURM_ARRAY_TASK_COUNT`; the array must be contiguous (a
+    ///   `SLURM_ARRAY_TASK_STEP` other than 1 is refused), `count`, if
+    ///   given, must agree;
+    /// - a **Kubernetes Indexed Job**: the index is `JOB_COMPLETION_INDEX
+    ///   + 1`, the count is `count` (the Job's `completions`, which
+    ///   Kubernetes does not put in the environment).
+    ///
+    /// `Ok(None)` when neither is set; an error names the variable and what
+    /// was expected.
+    ///
+    /// ```
+    /// use ladder::bench::Shard;
+    /// let slurm = |k: &str| match k {
+    ///     "SLURM_ARRAY_TASK_ID" => Some("3".to_string()),
+    ///     "SLURM_ARRAY_TASK_MIN" => Some("0".to_string()),
+    ///     "SLURM_ARRAY_TASK_COUNT" => Some("4".to_string()),
+    ///     _ => None,
+    /// };
+    /// assert_eq!(Shard::from_env(slurm, None), Ok(Some(Shard { index: 4, count: 4 })));
+    /// let k8s = |k: &str| (k == "JOB_COMPLETION_INDEX").then(|| "0".to_string());
+    /// assert_eq!(Shard::from_env(k8s, Some(10)), Ok(Some(Shard { index: 1, count: 10 })));
+    /// assert!(Shard::from_env(k8s, None).is_err()); // the count is missing
+    /// assert_eq!(Shard::from_env(|_| None, None), Ok(None));
+    /// ```
+    pub fn from_env(
+        var: impl Fn(&str) -> Option<String>,
+        count: Option<usize>,
+    ) -> Result<Option<Shard>, String> {
+        let int = |k: &str| -> Result<Option<usize>, String> {
+            var(k)
+                .map(|v| {
+                    v.trim()
+                        .parse::<usize>()
+                        .map_err(|_| format!("{k}: expected a non-negative integer, got `{v}`"))
+                })
+                .transpose()
+        };
+        let checked = |index: usize, count: usize, from: &str| {
+            if (1..=count).contains(&index) {
+                Ok(Some(Shard { index, count }))
+            } else {
+                Err(format!(
+                    "{from}: shard {index} of {count} (expected 1 <= index <= count)"
+                ))
+            }
+        };
+        if let Some(id) = int("SLURM_ARRAY_TASK_ID")? {
+            let n = int("SLURM_ARRAY_TASK_COUNT")?.ok_or(
+                "SLURM_ARRAY_TASK_COUNT: not set (SLURM_ARRAY_TASK_ID is: a Slurm job array sets both)",
+            )?;
+            let min = int("SLURM_ARRAY_TASK_MIN")?.unwrap_or(0);
+            if let Some(step) = int("SLURM_ARRAY_TASK_STEP")?
+                && step != 1
+            {
+                return Err(format!(
+                    "SLURM_ARRAY_TASK_STEP: expected 1 (a contiguous --array=A-B), got {step}"
+                ));
+            }
+            if let Some(c) = count
+                && c != n
+            {
+                return Err(format!(
+                    "--shard-count {c} disagrees with SLURM_ARRAY_TASK_COUNT {n}"
+                ));
+            }
+            let index = id.checked_sub(min).ok_or(format!(
+                "SLURM_ARRAY_TASK_ID {id} is below SLURM_ARRAY_TASK_MIN {min}"
+            ))? + 1;
+            return checked(index, n, "SLURM_ARRAY_TASK_ID");
+        }
+        if let Some(i) = int("JOB_COMPLETION_INDEX")? {
+            let n = count.ok_or(
+                "JOB_COMPLETION_INDEX is set: give the Job's completions as --shard-count N",
+            )?;
+            return checked(i + 1, n, "JOB_COMPLETION_INDEX");
+        }
+        Ok(None)
+    }
+}
+
 impl Sweep {
     /// Every run, in the sweep's order.
     pub fn jobs(&self) -> Vec<Job> {

@@ -39,14 +39,44 @@ pub struct BenchArgs {
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
     /// Run only the slice I of N (1-based): runs i with i mod N = I - 1.
-    #[arg(long, value_name = "I/N")]
-    pub shard: Option<bench::Shard>,
+    /// `env` reads I and N from a Slurm job array (`SLURM_ARRAY_TASK_ID`,
+    /// `SLURM_ARRAY_TASK_MIN`, `SLURM_ARRAY_TASK_COUNT`) or a Kubernetes
+    /// Indexed Job (`JOB_COMPLETION_INDEX`, N from --shard-count); see
+    /// docs/cluster.md.
+    #[arg(long, value_name = "I/N|env")]
+    pub shard: Option<ShardArg>,
+    /// The number of shards with `--shard env` in a Kubernetes Indexed Job
+    /// (its `completions`); in a Slurm array, if given, it must agree.
+    #[arg(long, value_name = "N", requires = "shard")]
+    pub shard_count: Option<usize>,
     /// Directory of the records, summary and plots.
     #[arg(long, value_name = "DIR", default_value = "bench-out")]
     pub out: PathBuf,
     /// Print the records as JSON lines on stdout instead of the summary.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The value of `--shard`: a fixed slice, or the cluster's environment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShardArg {
+    /// `I/N`.
+    Fixed(bench::Shard),
+    /// `env`: [`bench::Shard::from_env`].
+    Env,
+}
+
+impl std::str::FromStr for ShardArg {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        if s == "env" {
+            Ok(ShardArg::Env)
+        } else {
+            s.parse()
+                .map(ShardArg::Fixed)
+                .map_err(|e| format!("{e}, or `env`"))
+        }
+    }
 }
 
 /// Subcommands of `ladder bench`.
@@ -77,6 +107,31 @@ pub struct MergeArgs {
 }
 
 impl BenchArgs {
+    /// The shard to run (`1/1` without `--shard`), from the flag or, with
+    /// `--shard env`, from the environment read through `var`.
+    pub fn shard(&self, var: impl Fn(&str) -> Option<String>) -> Result<bench::Shard, CliError> {
+        let whole = bench::Shard { index: 1, count: 1 };
+        match self.shard {
+            None => Ok(whole),
+            Some(ShardArg::Fixed(s)) => {
+                if self.shard_count.is_some_and(|c| c != s.count) {
+                    return Err(CliError::Usage(format!(
+                        "--shard-count: disagrees with --shard {}/{}",
+                        s.index, s.count
+                    )));
+                }
+                Ok(s)
+            }
+            Some(ShardArg::Env) => bench::Shard::from_env(var, self.shard_count)
+                .map_err(|e| CliError::Usage(format!("--shard env: {e}")))?
+                .ok_or_else(|| {
+                    CliError::Usage(
+                        "--shard env: neither SLURM_ARRAY_TASK_ID nor JOB_COMPLETION_INDEX is set (run it as a Slurm job array task or a Kubernetes Indexed Job, or give --shard I/N)".into(),
+                    )
+                }),
+        }
+    }
+
     /// Validates the items and flags into a sweep.
     pub fn sweep(&self) -> Result<bench::Sweep, CliError> {
         let items = if self.items.is_empty() {
