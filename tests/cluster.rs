@@ -116,10 +116,13 @@ fn slurm_and_kubernetes_shards_merge_into_the_unsharded_sweep() {
     same_records(&d.join("k8s"), &whole);
 }
 
+/// A case: flags, environment, and the message expected.
+type Case<'a> = (&'a [&'a str], &'a [(&'a str, &'a str)], &'a str);
+
 #[test]
 fn a_missing_or_inconsistent_cluster_environment_is_a_located_error() {
     let d = scratch("errors");
-    let cases: [(&[&str], &[(&str, &str)], &str); 5] = [
+    let cases: [Case; 5] = [
         (
             &["--shard", "env"],
             &[],

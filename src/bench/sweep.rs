@@ -80,9 +80,9 @@ impl Shard {
     ///   `SLURM_ARRAY_TASK_COUNT`; the array must be contiguous (a
     ///   `SLURM_ARRAY_TASK_STEP` other than 1 is refused), `count`, if
     ///   given, must agree;
-    /// - a **Kubernetes Indexed Job**: the index is `JOB_COMPLETION_INDEX
-    ///   + 1`, the count is `count` (the Job's `completions`, which
-    ///   Kubernetes does not put in the environment).
+    /// - a **Kubernetes Indexed Job**: the index is one more than
+    ///   `JOB_COMPLETION_INDEX`, the count is `count` (the Job's
+    ///   `completions`, which Kubernetes does not put in the environment).
     ///
     /// `Ok(None)` when neither is set; an error names the variable and what
     /// was expected.
