@@ -50,6 +50,8 @@ fn main() -> ExitCode {
         Command::Scenarios(args) => scenarios(args),
         Command::Grid(args) => grid(args),
         Command::Validate(args) => validate(args),
+        Command::Completions(args) => completions(args.shell),
+        Command::Man(args) => man(args.command.as_deref()),
     };
     match result {
         Ok(code) => code,
@@ -58,6 +60,45 @@ fn main() -> ExitCode {
             ExitCode::from(EXIT_BAD_INPUT)
         }
     }
+}
+
+/// `ladder completions SHELL`: the script clap_complete generates from the
+/// command tree, so it follows every flag without being kept by hand.
+fn completions(shell: clap_complete::Shell) -> anyhow::Result<ExitCode> {
+    use clap::CommandFactory;
+    let mut buf = Vec::new();
+    clap_complete::generate(shell, &mut Cli::command(), "ladder", &mut buf);
+    out!("{}", String::from_utf8(buf)?.trim_end());
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `ladder man [COMMAND]`: the roff manual page clap_mangen renders from
+/// the command tree (the text of `--help`): `ladder`'s own, which lists the
+/// commands, or with a command's name the page `ladder-COMMAND(1)`.
+fn man(command: Option<&str>) -> anyhow::Result<ExitCode> {
+    use clap::CommandFactory;
+    let root = Cli::command();
+    let page = match command {
+        None => root,
+        Some(name) => {
+            let Some(sub) = root.find_subcommand(name) else {
+                let names: Vec<&str> = root.get_subcommands().map(|c| c.get_name()).collect();
+                anyhow::bail!(
+                    "man: unknown command `{name}`; commands: {}",
+                    names.join(", ")
+                );
+            };
+            let full = format!("ladder-{name}");
+            sub.clone()
+                .name(full.clone())
+                .bin_name(full)
+                .version(env!("CARGO_PKG_VERSION"))
+        }
+    };
+    let mut buf = Vec::new();
+    clap_mangen::Man::new(page).render(&mut buf)?;
+    out!("{}", String::from_utf8(buf)?.trim_end());
+    Ok(ExitCode::SUCCESS)
 }
 
 fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {

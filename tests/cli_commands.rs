@@ -503,3 +503,52 @@ fn alg3_runs_from_the_registry_in_a_corridor_scenario() {
     assert_eq!(code, 2);
     assert!(err.contains("speed `fast`: expected high or low"), "{err}");
 }
+
+/// `ladder completions SHELL` prints a script that knows every command, and
+/// (for bash) parses; `ladder man [COMMAND]` prints roff pages of the
+/// command tree; an unknown command is a located error.
+#[test]
+fn completions_and_man_pages_follow_the_command_tree() {
+    let commands = [
+        "reproduce",
+        "run",
+        "bench",
+        "render",
+        "scenarios",
+        "grid",
+        "validate",
+    ];
+    for shell in ["bash", "zsh", "fish", "elvish", "powershell"] {
+        let (code, out, err) = ladder(&["completions", shell]);
+        assert_eq!(code, 0, "{shell}: {err}");
+        for c in commands {
+            assert!(out.contains(c), "{shell} completion lacks `{c}`");
+        }
+        assert!(out.contains("shard-count"), "{shell}: no flags of bench");
+    }
+    let (_, bash, _) = ladder(&["completions", "bash"]);
+    let script = scratch("completions").join("ladder.bash");
+    std::fs::write(&script, &bash).unwrap();
+    if let Ok(o) = std::process::Command::new("bash")
+        .arg("-n")
+        .arg(&script)
+        .output()
+    {
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let (code, page, err) = ladder(&["man"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(page.contains(".TH ladder 1"), "{page}");
+    for c in commands {
+        assert!(page.contains(&format!("ladder\\-{c}(1)")), "man lacks {c}");
+    }
+    let (code, page, err) = ladder(&["man", "bench"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        page.contains(".TH ladder-bench 1") && page.contains("\\-\\-shard"),
+        "{page}"
+    );
+    let (code, _, err) = ladder(&["man", "nope"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("man: unknown command `nope`"), "{err}");
+}

@@ -89,6 +89,38 @@ pub enum Command {
     ///   ladder validate plan.csv --scenario fig8 --substeps 64 --json
     #[command(verbatim_doc_comment)]
     Validate(ladder::output::validate::ValidateArgs),
+    /// Print a shell completion script for `ladder` on stdout.
+    ///
+    /// Examples:
+    ///   ladder completions bash > ~/.local/share/bash-completion/completions/ladder
+    ///   ladder completions zsh > ~/.zfunc/_ladder
+    ///   ladder completions fish > ~/.config/fish/completions/ladder.fish
+    #[command(verbatim_doc_comment)]
+    Completions(CompletionsArgs),
+    /// Print a manual page (roff, section 1) on stdout: `ladder`'s, or a
+    /// command's (`ladder-run(1)`, ...).
+    ///
+    /// Examples:
+    ///   ladder man > ladder.1 && man ./ladder.1
+    ///   for c in reproduce run bench render scenarios grid validate completions; do ladder man $c > ladder-$c.1; done
+    #[command(verbatim_doc_comment)]
+    Man(ManArgs),
+}
+
+/// Arguments of `ladder man`.
+#[derive(Debug, Args)]
+pub struct ManArgs {
+    /// A command whose page to print (default: the page of `ladder`).
+    #[arg(value_name = "COMMAND")]
+    pub command: Option<String>,
+}
+
+/// Arguments of `ladder completions`.
+#[derive(Debug, Args)]
+pub struct CompletionsArgs {
+    /// The shell.
+    #[arg(value_enum)]
+    pub shell: clap_complete::Shell,
 }
 
 /// Arguments of `ladder reproduce`.
