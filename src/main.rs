@@ -206,7 +206,7 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
         } else {
             Results::merge(parts)?
         };
-        merged.write(&m.out)?;
+        ladder::bench::Staging::new(&m.out)?.commit_with(&merged, m.format.extra(&merged))?;
         eprintln!(
             "merged {} runs from {} directories into {}",
             merged.records.len(),
@@ -238,7 +238,7 @@ fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     let results = sweep.run(shard, threads, &|| bar.inc(1))?;
     bar.finish_and_clear();
     let secs = t0.elapsed().as_secs_f64();
-    let files = staging.commit(&results)?;
+    let files = staging.commit_with(&results, args.format.extra(&results))?;
     if args.json {
         out!("{}", results.records_jsonl());
     } else {

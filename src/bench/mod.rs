@@ -24,9 +24,11 @@
 //! | [`records`] | the record files (`records.csv`, `records.jsonl`, `timings.csv`, the manifest): write, read, merge |
 //! | [`summary`] | `summary.md` and the plots of a sweep |
 //! | [`suites`] | the built-in suites and policy pairs `A[+B]` |
+//! | [`ompl`] | OMPL's benchmark log format (`--format ompl`), for Planner Arena |
 //! | [`grid`] | `ladder grid`: planners on Moving AI grid problems |
 
 pub mod grid;
+pub mod ompl;
 pub mod records;
 pub mod run;
 pub mod suites;

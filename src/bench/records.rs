@@ -479,7 +479,18 @@ impl Staging {
 
     /// Writes `results` (manifest last) and puts the directory in place;
     /// returns the paths of the files in the target.
-    pub fn commit(mut self, results: &Results) -> Result<Vec<PathBuf>, MergeError> {
+    pub fn commit(self, results: &Results) -> Result<Vec<PathBuf>, MergeError> {
+        self.commit_with(results, Vec::new())
+    }
+
+    /// [`Staging::commit`] with `extra` files (`(relative path, text)`,
+    /// e.g. [`super::ompl::logs`]) written before the manifest, in
+    /// subdirectories as their paths say.
+    pub fn commit_with(
+        mut self,
+        results: &Results,
+        extra: Vec<(String, String)>,
+    ) -> Result<Vec<PathBuf>, MergeError> {
         let io =
             |file: &Path, e: std::io::Error| MergeError::File(FileError::file(file, e.to_string()));
         // For the kill test (tests/cli_commands.rs): a pause before each file.
@@ -487,11 +498,18 @@ impl Staging {
             .ok()
             .and_then(|v| v.parse::<u64>().ok());
         let mut names = Vec::new();
-        for (name, text) in results.files() {
+        let mut files = results.files();
+        let manifest = files.pop().expect("the manifest is last");
+        files.extend(extra);
+        files.push(manifest);
+        for (name, text) in files {
             if let Some(ms) = pause {
                 std::thread::sleep(std::time::Duration::from_millis(ms));
             }
             let p = self.partial.join(&name);
+            if let Some(dir) = p.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+            }
             std::fs::write(&p, text).map_err(|e| io(&p, e))?;
             names.push(name);
         }

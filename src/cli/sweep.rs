@@ -55,6 +55,30 @@ pub struct BenchArgs {
     /// Print the records as JSON lines on stdout instead of the summary.
     #[arg(long)]
     pub json: bool,
+    /// `ompl` also writes OMPL's benchmark log format, one log per scenario
+    /// into `--out`/ompl/ (for `ompl_benchmark_statistics` and Planner
+    /// Arena; see `ladder::bench::ompl`).
+    #[arg(long, value_enum, default_value_t = Format::Records)]
+    pub format: Format,
+}
+
+/// What `ladder bench` and `ladder bench merge` write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// The record files, the summary and the plots.
+    Records,
+    /// Those, and OMPL's benchmark logs in `ompl/`.
+    Ompl,
+}
+
+impl Format {
+    /// The extra files of this format for `results`.
+    pub fn extra(self, results: &bench::Results) -> Vec<(String, String)> {
+        match self {
+            Format::Records => Vec::new(),
+            Format::Ompl => bench::ompl::logs(results),
+        }
+    }
 }
 
 /// The value of `--shard`: a fixed slice, or the cluster's environment.
@@ -104,6 +128,9 @@ pub struct MergeArgs {
     /// the directories, and the shards of one sweep are not checked.
     #[arg(long)]
     pub combine: bool,
+    /// `ompl` also writes OMPL's benchmark logs of the merged sweep.
+    #[arg(long, value_enum, default_value_t = Format::Records)]
+    pub format: Format,
 }
 
 impl BenchArgs {
