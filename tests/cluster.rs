@@ -2,6 +2,7 @@
 //! job array or a Kubernetes Indexed Job (docs/cluster.md), and the shards,
 //! merged, are the unsharded sweep byte for byte.
 
+mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -50,10 +51,7 @@ fn bench(out: &Path, extra: &[&str], env: &[(&str, &str)]) -> (i32, String) {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ladder-cluster-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch("cluster", name)
 }
 
 fn merge(dirs: &[PathBuf], out: &Path) {

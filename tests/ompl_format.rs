@@ -5,15 +5,13 @@
 //! finish times, per scenario and planner. Set `LADDER_SKIP_OMPL=1` to skip
 //! the database half where the package cannot be installed.
 
+mod common;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::process::Command;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ladder-ompl-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch("ompl", name)
 }
 
 #[test]

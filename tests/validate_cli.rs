@@ -9,10 +9,7 @@ mod common;
 use common::ladder;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ladder-validate-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch("validate", name)
 }
 
 fn s(p: &Path) -> &str {
