@@ -261,7 +261,7 @@ fn bad_input_is_a_clear_error_with_exit_code_2() {
         ),
         (
             vec!["run", "--length", "inf"],
-            "error: --l: expected a finite number >= 0, got inf",
+            "error: --length: expected a finite number >= 0, got inf",
         ),
         (
             vec!["run", "--policy", "alg2", "--estimate", "0"],
