@@ -704,15 +704,33 @@ pub const BUILTIN: &[(&str, &str)] = &[
         "den312d-passage",
         include_str!("../../scenarios/den312d-passage.toml"),
     ),
+    (
+        "den520d-crossing",
+        include_str!("../../scenarios/den520d-crossing.toml"),
+    ),
+    (
+        "brc202d-crossing",
+        include_str!("../../scenarios/brc202d-crossing.toml"),
+    ),
 ];
 
 /// The Moving AI maps the shipped scenarios use, embedded in the binary:
 /// (path relative to the repository, file text). A built-in scenario reads
 /// its map from here, so `ladder run den312d-room` needs no file on disk.
-pub const BUILTIN_MAPS: &[(&str, &str)] = &[(
-    "data/movingai/maps/den312d.map",
-    include_str!("../../data/movingai/maps/den312d.map"),
-)];
+pub const BUILTIN_MAPS: &[(&str, &str)] = &[
+    (
+        "data/movingai/maps/den312d.map",
+        include_str!("../../data/movingai/maps/den312d.map"),
+    ),
+    (
+        "data/movingai-large/maps/den520d.map",
+        include_str!("../../data/movingai-large/maps/den520d.map"),
+    ),
+    (
+        "data/movingai-large/maps/brc202d.map",
+        include_str!("../../data/movingai-large/maps/brc202d.map"),
+    ),
+];
 
 /// The directory of the shipped scenario files (map paths are relative to it).
 pub fn builtin_dir() -> PathBuf {
