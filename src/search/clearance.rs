@@ -143,6 +143,19 @@ impl Poly {
     }
 }
 
+/// For `c`: squares certainly below `c^2` (`x < lo` implies `sqrt(x) < c`)
+/// and certainly above it (`x > hi` implies `sqrt(x) >= c`); all of them
+/// for `c <= 0` or a `c` that is not finite go to the root.
+#[inline]
+fn square_band(c: f64) -> (f64, f64) {
+    if c > 0.0 && c.is_finite() {
+        let c2 = c * c;
+        (c2 * (1.0 - 1e-12), c2 * (1.0 + 1e-12))
+    } else {
+        (f64::NEG_INFINITY, f64::INFINITY)
+    }
+}
+
 /// Squared distance from `p` to the segment `a`-`b`.
 #[inline]
 fn point_segment2(p: Point, a: Point, b: Point) -> f64 {
@@ -268,14 +281,14 @@ impl Buckets {
         Buckets::new(polys, 50.0, size, 0.0)
     }
 
-    /// The point queries' buckets of reach `reach`: half the reach a side,
-    /// or larger for at most 512 buckets along the longer side. Each range
+    /// The point queries' buckets of reach `reach`: a quarter of the reach
+    /// a side, or larger for at most 1024 buckets along the longer side. Each range
     /// is widened by a rounding allowance, so that a bucket lists every
     /// polygon within `reach` of every point in it.
     fn for_points(polys: &[Poly], reach: f64) -> Buckets {
         let (lo, hi) = polys_box(polys);
         let extent = (hi - lo).max();
-        let size = (reach / 2.0).max(extent / 512.0).max(1.0);
+        let size = (reach / 4.0).max(extent / 1024.0).max(1.0);
         let scale = lo.x.abs().max(lo.y.abs()).max(hi.x.abs()).max(hi.y.abs());
         Buckets::new(polys, reach, size, 1e-9 * (1.0 + reach + scale))
     }
@@ -426,13 +439,30 @@ impl Geometry {
             c = c.min(bounds_distance(b, p));
         }
         if let Some(list) = self.point_buckets(cap).and_then(|b| b.near(p, cap)) {
+            // `Poly::box_gap(p, p) < c`, from the side-by-side boxes, decided
+            // on the squares away from the boundary (the root, correctly
+            // rounded, is below `c` exactly when the square is below `c^2`
+            // up to a few units in the last place) and by the root itself
+            // near it: the same decisions, mostly without a root.
+            let (mut lo2, mut hi2) = square_band(c);
             for &k in list {
-                // `Poly::box_gap(p, p)`, from the side-by-side boxes.
                 let [lx, ly, hx, hy] = self.boxes[k as usize];
                 let dx = (lx - p.x).max(p.x - hx).max(0.0);
                 let dy = (ly - p.y).max(p.y - hy).max(0.0);
-                if (dx * dx + dy * dy).sqrt() < c {
-                    c = c.min(self.polys[k as usize].signed_distance(p));
+                let g2 = dx * dx + dy * dy;
+                let near = if g2 < lo2 {
+                    true
+                } else if g2 > hi2 {
+                    false
+                } else {
+                    g2.sqrt() < c
+                };
+                if near {
+                    let d = self.polys[k as usize].signed_distance(p);
+                    if d < c {
+                        c = d;
+                        (lo2, hi2) = square_band(c);
+                    }
                 }
             }
             return c;
