@@ -434,43 +434,71 @@ impl Geometry {
 
     /// The clearance of `p`, exact where it is below `cap` (else at least `cap`).
     pub fn point(&self, p: Point, cap: f64) -> f64 {
+        self.point_below(p, cap, f64::INFINITY)
+    }
+
+    /// [`Geometry::point`]`(p, cap)`, the same value, given `above`, a
+    /// number that is believed to be at least the clearance of `p` (the
+    /// [`ClearanceGrid`]'s upper bound): the polygons are first searched
+    /// within `above` only, through the point buckets of that smaller
+    /// reach. A search there that finds a polygon nearer than `above` has
+    /// found the nearest one (every polygon skipped has a box, and so a
+    /// distance, at least the running value); one that finds none falls
+    /// back to the whole search, so a wrong `above` costs time, never the
+    /// answer.
+    fn point_below(&self, p: Point, cap: f64, above: f64) -> f64 {
         let mut c = cap;
         if let Some(b) = &self.bounds {
             c = c.min(bounds_distance(b, p));
         }
-        if let Some(list) = self.point_buckets(cap).and_then(|b| b.near(p, cap)) {
-            // `Poly::box_gap(p, p) < c`, from the side-by-side boxes, decided
-            // on the squares away from the boundary (the root, correctly
-            // rounded, is below `c` exactly when the square is below `c^2`
-            // up to a few units in the last place) and by the root itself
-            // near it: the same decisions, mostly without a root.
-            let (mut lo2, mut hi2) = square_band(c);
-            for &k in list {
-                let [lx, ly, hx, hy] = self.boxes[k as usize];
-                let dx = (lx - p.x).max(p.x - hx).max(0.0);
-                let dy = (ly - p.y).max(p.y - hy).max(0.0);
-                let g2 = dx * dx + dy * dy;
-                let near = if g2 < lo2 {
-                    true
-                } else if g2 > hi2 {
-                    false
-                } else {
-                    g2.sqrt() < c
-                };
-                if near {
-                    let d = self.polys[k as usize].signed_distance(p);
-                    if d < c {
-                        c = d;
-                        (lo2, hi2) = square_band(c);
-                    }
-                }
+        if above < c
+            && let Some(list) = self.point_buckets(above).and_then(|b| b.near(p, above))
+        {
+            let d = self.scan_points(list, p, above);
+            if d < above {
+                return d;
             }
-            return c;
+        }
+        if let Some(list) = self.point_buckets(cap).and_then(|b| b.near(p, cap)) {
+            return self.scan_points(list, p, c);
         }
         for k in self.around(p, p, c) {
             let poly = &self.polys[k as usize];
             if poly.box_gap(p, p) < c {
                 c = c.min(poly.signed_distance(p));
+            }
+        }
+        c
+    }
+
+    /// The least of `c` and the signed distances of the polygons of
+    /// `list` whose box is nearer to `p` than the running least.
+    #[inline]
+    fn scan_points(&self, list: &[u32], p: Point, mut c: f64) -> f64 {
+        // `Poly::box_gap(p, p) < c`, from the side-by-side boxes, decided
+        // on the squares away from the boundary (the root, correctly
+        // rounded, is below `c` exactly when the square is below `c^2`
+        // up to a few units in the last place) and by the root itself
+        // near it: the same decisions, mostly without a root.
+        let (mut lo2, mut hi2) = square_band(c);
+        for &k in list {
+            let [lx, ly, hx, hy] = self.boxes[k as usize];
+            let dx = (lx - p.x).max(p.x - hx).max(0.0);
+            let dy = (ly - p.y).max(p.y - hy).max(0.0);
+            let g2 = dx * dx + dy * dy;
+            let near = if g2 < lo2 {
+                true
+            } else if g2 > hi2 {
+                false
+            } else {
+                g2.sqrt() < c
+            };
+            if near {
+                let d = self.polys[k as usize].signed_distance(p);
+                if d < c {
+                    c = d;
+                    (lo2, hi2) = square_band(c);
+                }
             }
         }
         c
@@ -1035,11 +1063,38 @@ impl ClearanceGrid {
     /// ```
     #[inline]
     pub fn exact(&self, p: Point, cap: f64) -> f64 {
-        if self.lower(p) >= cap {
+        let (lower, upper) = self.enclose(p);
+        if lower >= cap {
             cap
         } else {
-            self.geometry.point(p, cap)
+            self.geometry.point_below(p, cap, upper)
         }
+    }
+
+    /// [`ClearanceGrid::lower`] and an upper bound on the clearance of `p`
+    /// from the same sample (`INFINITY` outside the grid). The upper bound:
+    /// the nearest sample `q` is within `grid(q)` of a seed `b`, which is
+    /// within `h / sqrt(2)` of an obstacle or of the outside of the bounds,
+    /// so the clearance of `p` (1-Lipschitz) is at most
+    /// `|p - q| + grid(q) + h / sqrt(2)` (plus the `f32` storage's
+    /// rounding, which the slack allows for, and a margin for the sums).
+    #[inline]
+    fn enclose(&self, p: Point) -> (f64, f64) {
+        let fx = (p.x - self.origin.x) / self.h;
+        let fy = (p.y - self.origin.y) / self.h;
+        if !(fx >= 0.0 && fy >= 0.0) {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
+        let (i, j) = ((fx + 0.5) as usize, (fy + 0.5) as usize);
+        if i >= self.nx || j >= self.ny {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
+        let dx = fx - i as f64;
+        let dy = fy - j as f64;
+        let g = f64::from(self.dist[j * self.nx + i]);
+        let near = (dx * dx + dy * dy).sqrt() * self.h;
+        let margin = 1e-9 * (1.0 + g + p.x.abs() + p.y.abs());
+        (g - near - self.slack, g + near + self.slack + margin)
     }
 
     /// The clearance of the segment `a`-`b` (its distance to anything),
@@ -1377,6 +1432,48 @@ mod tests {
                     scan.step_free(&pair, &from, &to, 4)
                 );
             }
+        }
+
+        /// The grid's exact point query (which first searches within the
+        /// grid's upper bound on the clearance) equals, bit for bit, a scan
+        /// of every polygon from the cap: points anywhere, most of them near
+        /// an obstacle (where the grid cannot answer), on worlds with and
+        /// without the buckets, the grid fine and coarse.
+        #[test]
+        fn exact_points_equal_the_scan(
+            seed in proptest::prelude::any::<u64>(),
+            n in 1usize..200,
+            resolution in proptest::prop_oneof![proptest::prelude::Just(1.0), proptest::prelude::Just(4.0)],
+        ) {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let w = random_world(&mut rng, n, 1000.0);
+            let grid = ClearanceGrid::new(&w, &[], &ClearanceParams { resolution });
+            let g = grid.geometry();
+            let none = || {
+                let cell = std::sync::OnceLock::new();
+                let mut b = Buckets::for_points(&g.polys, 0.0);
+                b.reach = f64::NEG_INFINITY;
+                cell.set(b).unwrap();
+                cell
+            };
+            let scan = Geometry { index: None, point_buckets: std::array::from_fn(|_| none()), ..g.clone() };
+            let mut asked = 0;
+            for q in 0..300 {
+                let p = if q % 4 == 0 {
+                    Point::new(rng.random_range(-80.0..1080.0), rng.random_range(-80.0..1080.0))
+                } else {
+                    // Near a vertex of a random obstacle.
+                    let o = &w.obstacles[rng.random_range(0..w.obstacles.len())];
+                    let v = o.vertices()[rng.random_range(0..o.vertices().len())];
+                    v + Vector::new(rng.random_range(-30.0..30.0), rng.random_range(-30.0..30.0))
+                };
+                let cap = [3.0, 12.0, 30.0, 60.0, 150.0, 600.0][q % 6];
+                if grid.lower(p) < cap {
+                    asked += 1;
+                    proptest::prop_assert_eq!(grid.exact(p, cap).to_bits(), scan.point(p, cap).to_bits());
+                }
+            }
+            proptest::prop_assert!(asked > 100);
         }
     }
 
