@@ -224,57 +224,78 @@ fn pair_bound(c: &mut Criterion) {
     g.finish();
 }
 
+/// What the per-move bench of one scene prepares once: the recorded
+/// states, and the robot of the run, kept alive so that every replay
+/// shares its cost-to-go field.
+struct Replay {
+    states: Vec<(PairState, u64)>,
+    _alive: SearchPolicy,
+}
+
+/// Runs the scene with two default robots, checks that a fresh robot
+/// replaying robot A's observations decides as robot A did, and prints the
+/// fastest-of-[`FASTEST_OF`] figures per move.
+fn record(name: &str, inst: &ladder::sim::Instance, step_limit: u64) -> Replay {
+    let config = SimConfig {
+        step_limit,
+        ..SimConfig::default()
+    };
+    let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
+    let (sum, trace) = simulate(inst, &config, [&mut a, &mut b]).unwrap();
+    let steps = &trace.steps[..trace.steps.len() - 1];
+    let states: Vec<(PairState, u64)> = steps
+        .iter()
+        .map(|s| (PairState { pos: s.pos }, s.t))
+        .collect();
+    let expansions: u64 = a
+        .planning_stats()
+        .map_or(0, |p| p.expansions()[1..].iter().sum());
+    let mut fastest = vec![Duration::MAX; states.len()];
+    for rep in 0..FASTEST_OF {
+        let mut robot = SearchPolicy::new(SearchConfig::default(), 1.0);
+        for (k, ((s, t), st)) in states.iter().zip(steps).enumerate() {
+            let obs = inst.observe(Side::A, s, *t);
+            let t0 = Instant::now();
+            let v = robot.decide(&obs);
+            fastest[k] = fastest[k].min(t0.elapsed());
+            if rep == 0 {
+                assert_eq!(v, st.vel[0], "t = {t}: the replay differs from the run");
+            }
+        }
+    }
+    let mut ms: Vec<f64> = fastest[1..].iter().map(|d| d.as_secs_f64() * 1e3).collect();
+    let total: f64 = ms.iter().sum();
+    ms.sort_by(f64::total_cmp);
+    let n = ms.len();
+    eprintln!(
+        "{name}: {:?} ({n} moves, {expansions} expansions after the first); fastest of \
+         {FASTEST_OF} per move: median {:.3} ms, 99th percentile {:.3} ms, max {:.3} ms, \
+         mean {:.3} ms, {:.2} us per expansion",
+        sum.outcome,
+        ms[n / 2],
+        ms[(n * 99).div_ceil(100) - 1],
+        ms[n - 1],
+        total / n as f64,
+        total * 1e3 / expansions.max(1) as f64,
+    );
+    Replay { states, _alive: a }
+}
+
 fn per_move(c: &mut Criterion) {
     let mut g = c.benchmark_group("per_move");
     g.sample_size(10);
     for s in scenes() {
         let inst = s.instance.clone();
         let step_limit = s.run.step_limit.unwrap_or(20_000);
+        // Recorded on the first call only (criterion calls the routine
+        // again for the warm-up and the samples), and only for a scene
+        // the filter selects.
+        let mut replay: Option<Replay> = None;
         g.bench_function(BenchmarkId::from_parameter(&s.name), |bench| {
-            let config = SimConfig {
-                step_limit,
-                ..SimConfig::default()
-            };
-            let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
-            let mut b = SearchPolicy::new(SearchConfig::default(), 1.0);
-            let (sum, trace) = simulate(&inst, &config, [&mut a, &mut b]).unwrap();
-            let steps = &trace.steps[..trace.steps.len() - 1];
-            let states: Vec<(PairState, u64)> = steps
-                .iter()
-                .map(|s| (PairState { pos: s.pos }, s.t))
-                .collect();
-            let expansions: u64 = a.planning_stats().map_or(0, |p| p.expansions()[1..].iter().sum());
-            // `a` stays alive: every replay shares its field.
-            let mut fastest = vec![Duration::MAX; states.len()];
-            for rep in 0..FASTEST_OF {
-                let mut robot = SearchPolicy::new(SearchConfig::default(), 1.0);
-                for (k, ((s, t), st)) in states.iter().zip(steps).enumerate() {
-                    let obs = inst.observe(Side::A, s, *t);
-                    let t0 = Instant::now();
-                    let v = robot.decide(&obs);
-                    fastest[k] = fastest[k].min(t0.elapsed());
-                    if rep == 0 {
-                        assert_eq!(v, st.vel[0], "t = {t}: the replay differs from the run");
-                    }
-                }
-            }
-            let mut ms: Vec<f64> = fastest[1..].iter().map(|d| d.as_secs_f64() * 1e3).collect();
-            let total: f64 = ms.iter().sum();
-            ms.sort_by(f64::total_cmp);
-            let n = ms.len();
-            eprintln!(
-                "{}: {:?} at t = {:?} ({} moves); fastest of {FASTEST_OF} per move: median {:.3} ms, \
-                 99th percentile {:.3} ms, max {:.3} ms, mean {:.3} ms, {:.2} us per expansion",
-                s.name,
-                sum.outcome,
-                sum.outcome.finish_time(),
-                n,
-                ms[n / 2],
-                ms[(n * 99).div_ceil(100) - 1],
-                ms[n - 1],
-                total / n as f64,
-                total * 1e3 / expansions.max(1) as f64,
-            );
+            let states = &replay
+                .get_or_insert_with(|| record(&s.name, &inst, step_limit))
+                .states;
             bench.iter_custom(|iters| {
                 let mut timed = Duration::ZERO;
                 for _ in 0..iters {
@@ -290,7 +311,6 @@ fn per_move(c: &mut Criterion) {
                 }
                 timed
             });
-            drop(a);
         });
     }
     g.finish();
