@@ -1152,7 +1152,7 @@ impl ClearanceGrid {
 /// ```
 /// use ladder::model::Point;
 /// use ladder::search::clearance::cell_clearances;
-/// let w = ladder::search::scenarios::fig8().world;
+/// let w = ladder::scenario::file::named("fig8").unwrap().instance.world;
 /// // 60 x 40 cells of 10 over the room; the square is [250, 350] x [150, 250].
 /// let c = cell_clearances(&w, Point::new(0.0, 0.0), 10.0, 60, 40, 1e3);
 /// assert_eq!(c[15 * 60 + 20], 45.0); // centre (205, 155): 45 left of the square
