@@ -17,6 +17,8 @@ fn main() {
                 "maxcell" => p.max_cell = x,
                 "mincell" => p.min_cell = x,
                 "da" => p.angle_steps = x as i64,
+                "anyangle" => p.any_angle = x > 0.0,
+                "seg" => p.max_segment = x,
                 _ => panic!("key `{k}`: expected cell, nodes, angle, dirs, maxcell, mincell"),
             }
             continue;
@@ -26,11 +28,13 @@ fn main() {
         let f = CtgField::new(&i.pair, &i.world, &i.goal, Some(&i.start), &p);
         let st = f.stats();
         println!(
-            "{a}: h(start) = {:.1}  cell {:.2} angles {} reached {} build {:.0} ms",
+            "{a}: h(start) = {:.1}  cell {:.2} angles {} reached {} bisected {} slack evals {} build {:.0} ms",
             f.estimate(&i.start),
             st.cell,
             st.angles,
             st.reached,
+            st.bisected,
+            st.slack_evals,
             st.build_ms
         );
     }

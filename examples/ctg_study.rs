@@ -9,13 +9,21 @@
 //!   scenario file, `corridor-L`, `cal-N` (calibration scene of seed N), or
 //!   the groups `shipped`, `corridors` (400..530 step 10), `cal` (seeds
 //!   1..=16), `tune` (the calibration set: fig8, fig8-rotate, both den312d
-//!   scenes, the corridors and `cal`) (default: `shipped,corridors`).
+//!   scenes, the corridors and `cal`), `unseen` and `unseen2` (30 seeded
+//!   scenes each, never used to tune: rooms, bends and doors, seeds
+//!   101..=130 and 201..=230; `rand-N` is one of them) (default:
+//!   `shipped,corridors`).
+//! - `--write DIR` also writes the `rand-N` scenes as scenario files into
+//!   `DIR` (for `peers/ompl/run.py`).
 //! - `LIST` of variants: `default` (the default configuration), `old` (the
 //!   configuration before the cost-to-go: the coarse lattice, no descent
 //!   actions), or `default` with overrides joined by `+`, e.g.
 //!   `default+budget=32+cell=8` (keys: `budget`, `cell`, `nodes` (the field's
-//!   target nodes), `maxcell`, `reps`, `dirs`, `descent`, `pursuit`, `fast`,
-//!   `escape`, `kind`, `planner`, `gain`, `stretch`, `tie`).
+//!   target nodes), `maxcell`, `reps`, `dirs`, `da`, `anyangle`, `seg`
+//!   (any-angle segment cap), `along` (read the field along its paths),
+//!   `descent`, `pursuit`, `track`, `fast`, `escape`, `kind`, `planner`,
+//!   `gain`, `stretch`, `tie`). `lattice` is the default before the
+//!   any-angle field: `default+anyangle=false+along=false`.
 //! - `--threads N`: runs in parallel (default: 0, rayon's choice); the
 //!   figures other than times do not depend on it.
 //! - Environment: `CTG_INSTRUMENT=variant` measures the `/ctg` and `stall%`
@@ -175,6 +183,266 @@ fn calibration(seed: u64) -> Scene {
     }
 }
 
+/// The first seed of the unseen set (`rand-N`): seeds 101 and up, apart
+/// from the calibration seeds 1..=16.
+const UNSEEN_FIRST: u64 = 101;
+/// The first seed of the second unseen set (`unseen2`).
+const UNSEEN2_FIRST: u64 = 201;
+/// How many scenes the `unseen` and `unseen2` groups have.
+const UNSEEN_COUNT: u64 = 30;
+
+/// Clips the convex polygon `poly` to the half-plane `n . p <= c`
+/// (Sutherland-Hodgman against one edge).
+fn clip(poly: &[Point], n: ladder::model::Vector, c: f64) -> Vec<Point> {
+    let inside = |p: &Point| n.dot(&p.coords) <= c;
+    let mut out = Vec::new();
+    for k in 0..poly.len() {
+        let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
+        if inside(&p) {
+            out.push(p);
+        }
+        if inside(&p) != inside(&q) {
+            let (dp, dq) = (n.dot(&p.coords) - c, n.dot(&q.coords) - c);
+            out.push(p + (q - p) * (dp / (dp - dq)));
+        }
+    }
+    out
+}
+
+/// A TOML point.
+fn pt(p: Point) -> String {
+    format!("[{:.3}, {:.3}]", p.x, p.y)
+}
+
+/// A seeded scene the search was never tuned on, as the text of a scenario
+/// file (so OMPL's `peers/ompl/run.py` can read the same scene; `--write
+/// DIR` writes it). Three kinds by `seed % 3`:
+///
+/// - 0, a room: 6..14 random rectangles (sides 15..90) in a room of
+///   `700 + 2 l` by `450 + l`, ladder 40..200, start pose in the left sixth,
+///   goal pose in the right sixth (random directions, both free);
+/// - 1, a bend: a corridor of width 110..250 whose second leg turns by
+///   30..150 degrees (to the right or, mirrored, to the left), the ladder
+///   0.45..0.8 of the rod limit `2 (w - 2 r) / sin(turn / 2)` (at most 520),
+///   start at the first leg's end along it, goal at the second's;
+/// - 2, doors: a room of `800 + 2 l` by `max(400, 2 l + 120)` crossed by 1
+///   wall (at 0.45 of the width) or 2 (at 0.3 and 0.6), each within 0.03 of
+///   the width of that, of thickness 10..30 with a door 40..110 wide at a
+///   random height, ladder 60..200, random start and goal poses left and right.
+///
+/// Speeds by `seed / 3 % 4`: (1, 1), (1, 1.5), (2, 1), (1, 0.5). Nothing is
+/// filtered by any planner: a scene is redrawn only when a start or goal
+/// pose is not free.
+fn unseen_text(seed: u64) -> String {
+    use std::f64::consts::PI;
+    use std::fmt::Write;
+    type V = ladder::model::Vector;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+    let speeds = [(1.0, 1.0), (1.0, 1.5), (2.0, 1.0), (1.0, 0.5)][(seed / 3 % 4) as usize];
+    let r = 10.0;
+    loop {
+        let mut polys: Vec<Vec<Point>> = Vec::new();
+        let (lo, hi, l, start, goal, kind);
+        match seed % 3 {
+            0 => {
+                kind = "room";
+                l = [40.0, 60.0, 80.0, 100.0, 120.0, 150.0, 200.0][rng.random_range(0..7)];
+                let (w, h) = (700.0 + 2.0 * l, 450.0 + l);
+                (lo, hi) = (Point::new(0.0, 0.0), Point::new(w, h));
+                for _ in 0..rng.random_range(6..15) {
+                    let c =
+                        Point::new(rng.random_range(0.2 * w..0.8 * w), rng.random_range(0.0..h));
+                    let s = V::new(rng.random_range(15.0..90.0), rng.random_range(15.0..90.0));
+                    let (a, b) = (c - s / 2.0, c + s / 2.0);
+                    let (a, b) = (Point::new(a.x, a.y.max(0.0)), Point::new(b.x, b.y.min(h)));
+                    polys.push(vec![a, Point::new(b.x, a.y), b, Point::new(a.x, b.y)]);
+                }
+                let mut pose = |x0: f64, x1: f64| {
+                    let m = Point::new(
+                        rng.random_range(x0..x1),
+                        rng.random_range(0.15 * h..0.85 * h),
+                    );
+                    let a = rng.random_range(0.0..2.0 * PI);
+                    (m, a)
+                };
+                start = pose(0.03 * w, 1.0 / 6.0 * w);
+                goal = pose(5.0 / 6.0 * w, 0.97 * w);
+            }
+            1 => {
+                kind = "bend";
+                let w: f64 = rng.random_range(110.0..250.0);
+                let turn: f64 = rng.random_range(30.0..150.0f64).to_radians();
+                let limit = 2.0 * (w - 2.0 * r) / (turn / 2.0).sin();
+                l = (rng.random_range(0.45..0.8) * limit)
+                    .clamp(60.0, 520.0)
+                    .round();
+                let leg = l + rng.random_range(150.0..400.0);
+                // Leg 1 up along x in [0, w] from y = -leg to the corner
+                // section y = 0; leg 2 from that section along d2 (the
+                // turn to the right of straight up).
+                let d2 = V::new(turn.sin(), turn.cos());
+                let n2 = V::new(d2.y, -d2.x); // to the right of d2 (the inner side)
+                // The section at the corner: the outer corner o (x = 0) and
+                // the inner corner i (x = w) on the bisector's normal.
+                // Leg 2's inner line passes through I = (w, 0) along d2,
+                // its outer line w to the left of it.
+                let i = Point::new(w, 0.0);
+                // Outer corner: intersection of x = 0 and the line
+                // i - w n2 + t d2.
+                let base = i - n2 * w;
+                let t = -base.x / d2.x;
+                let o = base + d2 * t;
+                // Both of leg 2's walls run to leg + w past I's section.
+                let far = o + d2 * (leg + w - t);
+                let far_i = i + d2 * (leg + w);
+                let pts = [Point::new(0.0, -leg), Point::new(w, -leg), o, i, far, far_i];
+                let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+                for p in pts {
+                    (x0, y0, x1, y1) = (x0.min(p.x), y0.min(p.y), x1.max(p.x), y1.max(p.y));
+                }
+                (lo, hi) = (Point::new(x0, y0), Point::new(x1, y1));
+                let bx = vec![lo, Point::new(hi.x, lo.y), hi, Point::new(lo.x, hi.y)];
+                // The bisector through o and i splits leg 1's side from leg 2's.
+                let bis = i - o;
+                let nb = V::new(-bis.y, bis.x);
+                let nb = if nb.dot(&(Point::new(w / 2.0, -1.0) - o)) > 0.0 {
+                    -nb
+                } else {
+                    nb
+                };
+                // nb . (p - o) <= 0 on leg 1's side.
+                let side1 = |p: Vec<Point>| clip(&p, nb, nb.dot(&o.coords));
+                let side2 = |p: Vec<Point>| clip(&p, -nb, -nb.dot(&o.coords));
+                // Leg 1's walls: x <= 0 and x >= w on its side.
+                polys.push(side1(clip(&bx, V::new(1.0, 0.0), 0.0)));
+                polys.push(side1(clip(&bx, V::new(-1.0, 0.0), -w)));
+                // Leg 2's walls: beyond the inner line (n2 . (p - i) >= 0)
+                // and beyond the outer line (n2 . (p - o) <= 0, with o on it).
+                polys.push(side2(clip(&bx, -n2, -n2.dot(&i.coords))));
+                polys.push(side2(clip(&bx, n2, n2.dot(&o.coords))));
+                let a1 = PI / 2.0;
+                start = (Point::new(w / 2.0, -leg + l / 2.0 + r + 15.0), a1);
+                let mid2 = i - n2 * (w / 2.0) + d2 * (leg - l / 2.0 - r - 15.0);
+                goal = (mid2, d2.y.atan2(d2.x));
+            }
+            _ => {
+                kind = "doors";
+                l = [60.0, 80.0, 100.0, 120.0, 150.0, 200.0][rng.random_range(0..6)];
+                let (w, h) = (800.0 + 2.0 * l, (2.0 * l + 120.0).max(400.0));
+                (lo, hi) = (Point::new(0.0, 0.0), Point::new(w, h));
+                let walls = rng.random_range(1..3);
+                for k in 0..walls {
+                    let x0 = if walls == 1 {
+                        0.45
+                    } else {
+                        0.3 + 0.3 * k as f64
+                    };
+                    let x = w * (x0 + rng.random_range(-0.03..0.03));
+                    let th = rng.random_range(10.0..30.0);
+                    let g = rng.random_range(40.0..110.0);
+                    let y = rng.random_range(0.05 * h..0.95 * h - g);
+                    let rect = |y0: f64, y1: f64| {
+                        vec![
+                            Point::new(x, y0),
+                            Point::new(x + th, y0),
+                            Point::new(x + th, y1),
+                            Point::new(x, y1),
+                        ]
+                    };
+                    if y > 1.0 {
+                        polys.push(rect(0.0, y));
+                    }
+                    polys.push(rect(y + g, h));
+                }
+                let mut pose = |x0: f64, x1: f64| {
+                    let m =
+                        Point::new(rng.random_range(x0..x1), rng.random_range(0.2 * h..0.8 * h));
+                    (m, rng.random_range(0.0..2.0 * PI))
+                };
+                start = pose(0.05 * w, 0.2 * w);
+                goal = pose(0.8 * w, 0.95 * w);
+            }
+        }
+        // Mirror the bends half of the time (a turn to the left).
+        let mirror = kind == "bend" && rng.random_bool(0.5);
+        let fx = |p: Point| {
+            if mirror {
+                Point::new(lo.x + hi.x - p.x, p.y)
+            } else {
+                p
+            }
+        };
+        let ends = |(m, a): (Point, f64)| {
+            let u = V::new(a.cos(), a.sin()) * (l / 2.0);
+            [fx(m - u), fx(m + u)]
+        };
+        let (s, g) = (ends(start), ends(goal));
+        let mut t = String::new();
+        let _ = writeln!(
+            t,
+            "# Generated by examples/ctg_study.rs (`unseen_text({seed})`): a {kind}; never used to tune."
+        );
+        let _ = writeln!(t, "name = \"rand-{seed}\"");
+        let _ = writeln!(
+            t,
+            "description = \"Seeded unseen scene {seed}: a {kind}, ladder {l}\""
+        );
+        let _ = writeln!(t, "ladder = {l:.1}\n\n[workspace]");
+        let _ = writeln!(
+            t,
+            "bounds = {{ min = {}, max = {} }}\nobstacles = [",
+            pt(lo),
+            pt(hi)
+        );
+        for p in &polys {
+            let p: Vec<Point> = p
+                .iter()
+                .map(|&q| {
+                    fx(Point::new(
+                        (q.x * 1000.0).round() / 1000.0,
+                        (q.y * 1000.0).round() / 1000.0,
+                    ))
+                })
+                .collect();
+            let Some(o) = Obstacle::convex_hull(&p) else {
+                continue;
+            };
+            let v: Vec<String> = o.vertices().iter().map(|&q| pt(q)).collect();
+            let _ = writeln!(t, "    {{ polygon = [{}] }},", v.join(", "));
+        }
+        let _ = writeln!(t, "]\n\n[robots]");
+        let _ = writeln!(t, "a = {{ radius = {r:.1}, max_speed = {:.1} }}", speeds.0);
+        let _ = writeln!(t, "b = {{ radius = {r:.1}, max_speed = {:.1} }}", speeds.1);
+        let _ = writeln!(t, "\n[start]\na = {}\nb = {}", pt(s[0]), pt(s[1]));
+        let _ = writeln!(t, "\n[goal]\na = {}\nb = {}", pt(g[0]), pt(g[1]));
+        let _ = writeln!(
+            t,
+            "\n[run]\npolicy = \"lss-lrta:budget=16\"\nstep_limit = 8000"
+        );
+        // Redraw when a pose is not free (or the file does not validate).
+        if let Ok(sc) = file::parse_scenario(&t, std::path::Path::new("rand.toml")) {
+            let i = &sc.instance;
+            if i.world.check_state(&i.pair, &i.start).is_none()
+                && i.world.check_state(&i.pair, &i.goal).is_none()
+            {
+                return t;
+            }
+        }
+    }
+}
+
+/// The unseen scene of `seed`, parsed from [`unseen_text`].
+fn unseen(seed: u64) -> Scene {
+    let text = unseen_text(seed);
+    let s = file::parse_scenario(&text, std::path::Path::new(&format!("rand-{seed}.toml")))
+        .expect("a generated scene parses");
+    Scene {
+        name: s.name,
+        instance: s.instance,
+        step_limit: 8000,
+    }
+}
+
 fn scene(name: &str) -> Vec<Scene> {
     match name {
         "shipped" => shipped().iter().flat_map(|n| scene(n)).collect(),
@@ -183,6 +451,17 @@ fn scene(name: &str) -> Vec<Scene> {
             .flat_map(|l| scene(&format!("corridor-{l}")))
             .collect(),
         "cal" => (1..=16).map(calibration).collect(),
+        "unseen" => (UNSEEN_FIRST..UNSEEN_FIRST + UNSEEN_COUNT)
+            .map(unseen)
+            .collect(),
+        // A second unseen set, drawn after the first had been used to find
+        // a fault (docs/search.md): seeds 201..=230.
+        "unseen2" => (UNSEEN2_FIRST..UNSEEN2_FIRST + UNSEEN_COUNT)
+            .map(unseen)
+            .collect(),
+        _ if name.starts_with("rand-") => {
+            vec![unseen(name[5..].parse().expect("rand-N: N a seed"))]
+        }
         "tune" => [
             "fig8",
             "fig8-rotate",
@@ -223,7 +502,11 @@ fn variant(spec: &str) -> SearchConfig {
             c.heuristic.kind = HeuristicKind::Lattice;
             c.model.actions.descent = false;
         }
-        _ => panic!("variant `{base}`: expected default or old"),
+        "lattice" => {
+            c.heuristic.field.any_angle = false;
+            c.heuristic.along = false;
+        }
+        _ => panic!("variant `{base}`: expected default, old or lattice"),
     }
     for kv in parts {
         let (k, v) = kv
@@ -237,9 +520,13 @@ fn variant(spec: &str) -> SearchConfig {
             "reps" => c.heuristic.field.representatives = v.parse().expect("reps"),
             "dirs" => c.heuristic.field.directions = v.parse().expect("dirs"),
             "da" => c.heuristic.field.angle_steps = v.parse().expect("da"),
+            "anyangle" => c.heuristic.field.any_angle = v.parse().expect("anyangle"),
+            "seg" => c.heuristic.field.max_segment = v.parse().expect("seg"),
             "descent" => c.model.actions.descent = v.parse().expect("descent"),
             "fast" => c.model.fast_accept = v.parse().expect("fast"),
             "pursuit" => c.model.actions.pursuit = v.parse().expect("pursuit"),
+            "track" => c.model.actions.track = v.parse().expect("track"),
+            "along" => c.heuristic.along = v.parse().expect("along"),
             "gain" => c.heuristic.rotation_gain = v.parse().expect("gain"),
             "stretch" => c.heuristic.stretch_weight = v.parse().expect("stretch"),
             "tie" => c.heuristic.tie_break = v.parse().expect("tie"),
@@ -411,6 +698,28 @@ fn run(scene: &Scene, vname: &str) -> Row {
             }
         }
     }
+    if std::env::var("CTG_LOSS").is_ok() {
+        // The cumulative loss against the instrument every 25 steps.
+        let every: usize = std::env::var("CTG_LOSS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(25);
+        let line: Vec<String> = (0..=steps)
+            .step_by(every)
+            .map(|t| {
+                let s = &states[t];
+                let d = s.pos[1] - s.pos[0];
+                format!(
+                    "t={t} loss {:.1} m ({:.0},{:.0}) angle {:.0}",
+                    t as f64 - (hs[0] - hs[t]),
+                    (s.pos[0].x + s.pos[1].x) / 2.0,
+                    (s.pos[0].y + s.pos[1].y) / 2.0,
+                    d.y.atan2(d.x).to_degrees()
+                )
+            })
+            .collect();
+        eprintln!("{} {vname}\n  {}", scene.name, line.join("\n  "));
+    }
     let verbose = std::env::var("CTG_STALLS").is_ok();
     let stall_flags =
         ladder::search::stall::stalled_steps(&hs, &ladder::search::stall::StallParams::default());
@@ -557,6 +866,7 @@ fn main() {
     let mut anatomy = false;
     let mut repeat = 1usize;
     let mut probe = false;
+    let mut write: Option<String> = None;
     let mut i = 0;
     while i < args.len() {
         match args[i].as_str() {
@@ -578,6 +888,10 @@ fn main() {
                 i += 1;
             }
             "--probe" => probe = true,
+            "--write" => {
+                write = Some(args[i + 1].clone());
+                i += 1;
+            }
             other => panic!("unknown argument `{other}`"),
         }
         i += 1;
@@ -597,6 +911,15 @@ fn main() {
             .filter(|s| seen.insert(s.name.clone()))
             .collect()
     };
+    if let Some(dir) = &write {
+        // The generated scenes as scenario files (for OMPL's run.py).
+        std::fs::create_dir_all(dir).expect("--write DIR: a directory");
+        for sc in scenes.iter().filter(|s| s.name.starts_with("rand-")) {
+            let seed: u64 = sc.name[5..].parse().expect("rand-N");
+            let path = std::path::Path::new(dir).join(format!("{}.toml", sc.name));
+            std::fs::write(&path, unseen_text(seed)).expect("write the scene");
+        }
+    }
     if probe {
         for sc in &scenes {
             let i = &sc.instance;

@@ -420,3 +420,111 @@ mod search_with_the_field {
         assert_eq!(a, b);
     }
 }
+
+/// The rigid configurations of the straight motion in `(m, theta)` from `a`
+/// to `b` (the short way round), about every `step` of body displacement.
+fn straight_motion(a: &PairState, b: &PairState, step: f64) -> Vec<PairState> {
+    let conf = |s: &PairState| {
+        let d = s.pos[1] - s.pos[0];
+        (
+            nalgebra::center(&s.pos[0], &s.pos[1]),
+            d.y.atan2(d.x),
+            d.norm(),
+        )
+    };
+    let ((ma, ta, l), (mb, tb, _)) = (conf(a), conf(b));
+    let mut dt = (tb - ta).rem_euclid(std::f64::consts::TAU);
+    if dt > std::f64::consts::PI {
+        dt -= std::f64::consts::TAU;
+    }
+    let disp = (mb - ma).norm() + l / 2.0 * dt.abs();
+    let n = (disp / step).ceil().max(1.0) as usize;
+    (0..=n)
+        .map(|k| {
+            let x = k as f64 / n as f64;
+            rigid(ma + (mb - ma) * x, ta + dt * x, l)
+        })
+        .collect()
+}
+
+#[test]
+fn in_free_space_any_angle_values_are_the_straight_line_and_below_the_lattices() {
+    // A translation in a direction no lattice move has (atan(0.3)).
+    let pair = Pair::default();
+    let goal = rigid(Point::new(500.0, 250.0), 0.4, 100.0);
+    let start = rigid(Point::new(100.0, 130.0), 0.4, 100.0);
+    let exact = (Point::new(500.0, 250.0) - Point::new(100.0, 130.0)).norm();
+    let lattice_params = CtgParams {
+        any_angle: false,
+        ..CtgParams::default()
+    };
+    let lattice = CtgField::new(&pair, &room(), &goal, None, &lattice_params);
+    let p = CtgParams {
+        any_angle: true,
+        ..CtgParams::default()
+    };
+    assert_eq!(p, CtgParams::default(), "any-angle is the default");
+    let any = CtgField::new(&pair, &room(), &goal, None, &p);
+    let (hl, ha) = (lattice.estimate(&start), any.estimate(&start));
+    assert!(ha <= hl, "any-angle {ha} above the lattice's {hl}");
+    assert!(ha >= exact - 1.0, "{ha} below the straight line {exact}");
+    assert!(
+        ha <= exact * 1.002 + 1.0,
+        "{ha} not the straight line {exact}"
+    );
+    assert!(hl > exact * 1.002 + 1.0, "the lattice is exact here: {hl}");
+    // Read along the paths, too.
+    let along = any.estimate_along(&start);
+    assert!((along - exact).abs() <= exact * 0.002 + 1.0, "{along}");
+}
+
+#[test]
+fn any_angle_segments_are_free_and_their_values_fall_by_at_least_their_time() {
+    let inst = file::named("fig8").unwrap().instance;
+    let clut = clutter();
+    let pair = Pair::default();
+    let cases = [
+        (inst.pair, inst.world.clone(), inst.goal, inst.start),
+        (
+            pair,
+            clut.clone(),
+            rigid(Point::new(540.0, 200.0), 1.3, 100.0),
+            rigid(Point::new(70.0, 220.0), 0.2, 100.0),
+        ),
+    ];
+    let p = CtgParams {
+        any_angle: true,
+        edge_tolerance: 0.05,
+        ..CtgParams::default()
+    };
+    for (pair, world, goal, start) in cases {
+        let f = CtgField::new(&pair, &world, &goal, Some(&start), &p);
+        let lattice_params = CtgParams {
+            any_angle: false,
+            ..CtgParams::default()
+        };
+        let lattice = CtgField::new(&pair, &world, &goal, Some(&start), &lattice_params);
+        assert!(f.estimate(&start) <= lattice.estimate(&start) + 1e-3);
+        let path = f.anchor_path(&start, 100_000);
+        assert!(path.len() >= 2, "no path");
+        assert_eq!(path.last().unwrap().1, 0.0, "the path ends at the goal");
+        let mut long = 0;
+        for w in path.windows(2) {
+            let ((a, va), (b, vb)) = (w[0], w[1]);
+            let motion = straight_motion(&a, &b, 0.5);
+            long += usize::from(motion.len() > 40);
+            for s in &motion {
+                assert!(
+                    world.check_state(&pair, s).is_none(),
+                    "the segment {a:?} -> {b:?} collides at {s:?}"
+                );
+            }
+            // The value falls by at least the time of the segment's chords.
+            let chord = (0..2)
+                .map(|r| (b.pos[r] - a.pos[r]).norm() / pair.robots[r].max_speed)
+                .fold(0.0, f64::max);
+            assert!(va - vb >= chord - 0.05, "{va} -> {vb} over {chord}");
+        }
+        assert!(long > 0, "no segment longer than the lattice's edges");
+    }
+}

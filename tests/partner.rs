@@ -206,7 +206,7 @@ fn alg1_then_search_on_fig8_rotate_is_within_the_bar() {
 }
 
 #[test]
-#[ignore = "deviation (README, docs/search.md \"Mixed pairs\"): search (A) + ALG1 (B) finishes at 1077 or later, the bar is 570"]
+#[ignore = "deviation (README, docs/search.md \"Mixed pairs\"): search (A) + ALG1 (B) collides with the default partner model (1077 before the any-angle field), the bar is 571"]
 fn search_then_alg1_on_fig8_rotate_is_within_the_bar() {
     mixed_pair_within_the_bar(Side::A, PartnerModel::default());
     mixed_pair_within_the_bar(Side::A, known_alg1());

@@ -107,6 +107,22 @@ pub struct CtgParams {
     /// `-angle_steps` to `+angle_steps` (default: `1`).
     #[serde(default = "one_step")]
     pub angle_steps: i64,
+    /// Any-angle values (Lazy Theta*, Nash, Koenig and Tovey 2010, in the
+    /// configuration space): a node reached from a settled node may take
+    /// that node's own parent as its parent instead, at the time of the
+    /// straight motion in `(m, theta)` between them, tested for collision
+    /// when the node is settled (a blocked one falls back to the lattice
+    /// edges). The values are then those of paths whose segments are not
+    /// restricted to the lattice's moves: on the corridor of Sec. 4 the
+    /// lattice's value at the start is 1.3 to 2.7 % above OMPL's best
+    /// motions, the any-angle value below them (docs/search.md) (default:
+    /// `true`).
+    #[serde(default = "yes")]
+    pub any_angle: bool,
+    /// With `any_angle`: the longest segment, as the largest body
+    /// displacement along it in cells (default: `16`).
+    #[serde(default = "sixteen")]
+    pub max_segment: f64,
     /// Whether a node whose own configuration collides may stand for a free
     /// configuration in its cell (default: `true`).
     pub representatives: bool,
@@ -130,6 +146,8 @@ impl Default for CtgParams {
             angle_factor: 1.0,
             directions: 32,
             angle_steps: 1,
+            any_angle: true,
+            max_segment: 16.0,
             representatives: true,
             edge_tolerance: 0.5,
             max_nodes: 12_000_000,
@@ -140,6 +158,14 @@ impl Default for CtgParams {
 
 fn one_step() -> i64 {
     1
+}
+
+fn yes() -> bool {
+    true
+}
+
+fn sixteen() -> f64 {
+    16.0
 }
 
 /// What a build did, for reports.
@@ -240,6 +266,13 @@ pub struct CtgField {
     /// Per node slot: the representative's offset in 1/254 of a cell and of
     /// an angle step.
     rep: Vec<[i8; 3]>,
+    /// Per node slot: the slot of the node's parent on its path to the goal
+    /// (a lattice neighbour, or with `any_angle` the start of its straight
+    /// segment); `NONE` for the goal's seeds and unreached nodes.
+    anchor: Vec<u32>,
+    /// Per node slot: a lower bound on the clearance of the motion from the
+    /// anchor to the node (its slack for a seed; 0 if unreached).
+    reach: Vec<f32>,
     grid: std::sync::Arc<ClearanceGrid>,
     stats: CtgStats,
 }
@@ -504,10 +537,10 @@ impl CtgField {
             dtheta,
             half,
             speeds,
-            xy: if params.directions >= 32 {
-                &XY_MOVES_32
-            } else {
-                &XY_MOVES
+            xy: match params.directions {
+                32.. => &XY_MOVES_32,
+                16..32 => &XY_MOVES,
+                _ => &XY_MOVES[..8],
             },
             max_da: params.angle_steps.clamp(1, 3),
             units: (0..na)
@@ -518,6 +551,8 @@ impl CtgField {
             block_at: Vec::new(),
             value: Vec::new(),
             rep: Vec::new(),
+            anchor: Vec::new(),
+            reach: Vec::new(),
             grid: grid.clone(),
             stats: CtgStats {
                 cell,
@@ -1062,6 +1097,290 @@ impl CtgField {
             }
         }
     }
+
+    /// The field read along its paths at the robot centres of `s`: the
+    /// least, over the reached nodes among the 8 (else the 64) around `s`,
+    /// of the time to move from `s` straight to the node's anchor (the
+    /// start of its path's next straight segment, see
+    /// [`CtgField::track_actions`]) plus the anchor's value, and of the
+    /// time to the node itself plus its value. The times are those of both
+    /// robots at their speed limits from their present positions (so the
+    /// robots' distance error is counted), along the straight motion in
+    /// `(m, theta)` in pieces of at most four angle steps. Along the path's
+    /// segments this falls by one unit per unit of time. The motion from
+    /// `s` to an anchor is not tested for collision: next to an obstacle it
+    /// can cut the corner, and the estimate is then too low there (a
+    /// depression where the pair can jam; restricting anchors to states
+    /// within the segment's proven clearance was tried and was worse:
+    /// docs/search.md). Infinite where no node near `s` is reached.
+    ///
+    /// ```
+    /// use ladder::model::{PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(400.0, 300.0)).unwrap());
+    /// let at = |x: f64, y: f64| PairState::new(Point::new(x - 50.0, y), Point::new(x + 50.0, y));
+    /// let params = CtgParams { cell: Some(8.0), any_angle: true, ..CtgParams::default() };
+    /// let f = CtgField::new(&ladder::model::Pair::default(), &room, &at(300.0, 150.0), None, &params);
+    /// // 200 to the left and 30 below the goal, in free space: the straight line.
+    /// let h = f.estimate_along(&at(100.0, 120.0));
+    /// assert!((h - 200f64.hypot(30.0)).abs() < 0.5, "{h}");
+    /// ```
+    pub fn estimate_along(&self, s: &PairState) -> f64 {
+        self.along_best(s).map_or(f64::INFINITY, |b| b.0)
+    }
+
+    /// The field's path from near `s` as its chain of anchors: the
+    /// configuration that achieves [`CtgField::estimate_along`] at `s`, then
+    /// each one's anchor (the start of the next straight segment towards the
+    /// goal: with `any_angle` the end of an any-angle segment, otherwise the
+    /// next lattice node), up to the goal's node, as robot centres, with
+    /// their values. At most `max` configurations; empty where no node near
+    /// `s` is reached. Every straight motion in `(m, theta)` between two
+    /// consecutive configurations was proven free when the field was built.
+    ///
+    /// ```
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
+    /// let p = CtgParams { any_angle: true, ..CtgParams::default() };
+    /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &p);
+    /// let path = f.anchor_path(&inst.start, 10_000);
+    /// // A few long segments round the square, the values falling to 0.
+    /// assert!(path.len() > 1 && path.len() < 40, "{}", path.len());
+    /// assert!(path.windows(2).all(|w| w[1].1 < w[0].1));
+    /// assert_eq!(path.last().unwrap().1, 0.0);
+    /// ```
+    pub fn anchor_path(&self, s: &PairState, max: usize) -> Vec<(PairState, f64)> {
+        let mut out = Vec::new();
+        let Some((_, mut i)) = self.along_best(s) else {
+            return out;
+        };
+        while out.len() < max {
+            let (m, u) = self.conf_u(i);
+            out.push((PairState::new(m - u, m + u), f64::from(self.value[i])));
+            match self.anchor.get(i).copied() {
+                Some(a) if a != NONE => i = a as usize,
+                _ => break,
+            }
+        }
+        out
+    }
+
+    /// [`CtgField::estimate_along`] and the slot whose configuration
+    /// achieves it.
+    fn along_best(&self, s: &PairState) -> Option<(f64, usize)> {
+        let m = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        let theta = ab.y.atan2(ab.x);
+        let fx = ((m.x - self.origin.x) / self.cell).clamp(0.0, (self.nx - 1) as f64);
+        let fy = ((m.y - self.origin.y) / self.cell).clamp(0.0, (self.ny - 1) as f64);
+        let fa = (angle_diff(self.theta0, theta) / self.dtheta).rem_euclid(self.na as f64);
+        let (x0, y0, a0) = (fx.floor() as i64, fy.floor() as i64, fa.floor() as i64);
+        let uq = Vector::new(theta.cos(), theta.sin()) * self.half;
+        // Candidates: the anchors of the reached nodes around s (a node is
+        // a candidate itself only without an anchor: otherwise its anchor
+        // is at least as good, by the triangle inequality of the times).
+        // The straight motion from s to an anchor is not tested: next to an
+        // obstacle it may cut the corner, which makes a depression at
+        // contact (docs/search.md, rand-113).
+        let mut cands = [0u32; 64];
+        for (lo, hi) in [(0, 1), (-1, 2)] {
+            let mut n = 0;
+            for dy in lo..=hi {
+                let iy = y0 + dy;
+                if iy < 0 || iy >= self.ny as i64 {
+                    continue;
+                }
+                for dx in lo..=hi {
+                    let ix = x0 + dx;
+                    if ix < 0 || ix >= self.nx as i64 {
+                        continue;
+                    }
+                    for da in lo..=hi {
+                        let ia = (a0 + da).rem_euclid(self.na as i64) as usize;
+                        let Some(i) = self.slot(ix as usize, iy as usize, ia) else {
+                            continue;
+                        };
+                        if !self.value[i].is_finite() {
+                            continue;
+                        }
+                        let c = match self.anchor.get(i) {
+                            Some(&a) if a != NONE => a,
+                            _ => i as u32,
+                        };
+                        if !cands[..n].contains(&c) {
+                            cands[n] = c;
+                            n += 1;
+                        }
+                    }
+                }
+            }
+            if n == 0 {
+                continue;
+            }
+            let mut best = (f64::INFINITY, cands[0] as usize);
+            for &c in &cands[..n] {
+                let c = c as usize;
+                let (cx, cy, ca) = self.coords(c);
+                let o = self.rep[c];
+                let mut mt = Point::new(
+                    self.origin.x + cx as f64 * self.cell,
+                    self.origin.y + cy as f64 * self.cell,
+                );
+                let ut = if o == [0; 3] {
+                    self.units[ca]
+                } else {
+                    mt.x += f64::from(o[0]) / 254.0 * self.cell;
+                    mt.y += f64::from(o[1]) / 254.0 * self.cell;
+                    let t = self.theta0 + (ca as f64 + f64::from(o[2]) / 254.0) * self.dtheta;
+                    unit(t) * self.half
+                };
+                let v = f64::from(self.value[c]);
+                let chord = v + self.chord_time(s, mt, ut);
+                if chord >= best.0 {
+                    continue;
+                }
+                // The turn to it in angle steps decides the pieces.
+                let na = self.na as f64;
+                let mut steps = (ca as f64 + f64::from(o[2]) / 254.0 - fa).rem_euclid(na);
+                if steps > na / 2.0 {
+                    steps -= na;
+                }
+                let t = if steps.abs() <= 4.0 {
+                    chord
+                } else {
+                    v + self.time_pieces(s, m, uq, mt, ut, steps * self.dtheta)
+                };
+                if t < best.0 {
+                    best = (t, c);
+                }
+            }
+            return Some(best);
+        }
+        None
+    }
+
+    /// The time both robots need from their positions in `s` to the rigid
+    /// configuration with midpoint `mt` and half-ladder vector `ut`, each
+    /// straight along its chord.
+    #[inline]
+    fn chord_time(&self, s: &PairState, mt: Point, ut: Vector) -> f64 {
+        ((mt - ut - s.pos[0]).norm() / self.speeds[0])
+            .max((mt + ut - s.pos[1]).norm() / self.speeds[1])
+    }
+
+    /// The time both robots need from their positions in `s` (midpoint
+    /// `mq`, half-ladder vector `uq`) to the configuration `(mt, ut)`, a
+    /// turn by `dt`, along the straight motion in `(m, theta)` in pieces
+    /// of at most four angle steps.
+    fn time_pieces(
+        &self,
+        s: &PairState,
+        mq: Point,
+        uq: Vector,
+        mt: Point,
+        ut: Vector,
+        dt: f64,
+    ) -> f64 {
+        let n = ((dt.abs() / (4.0 * self.dtheta)).ceil() as usize).max(1);
+        if n == 1 {
+            return self.chord_time(s, mt, ut);
+        }
+        let (sn, cs) = (dt / n as f64).sin_cos();
+        let mut total = 0.0;
+        let (mut a, mut b) = (s.pos[0], s.pos[1]);
+        let mut u = uq;
+        for k in 1..=n {
+            u = Vector::new(cs * u.x - sn * u.y, sn * u.x + cs * u.y);
+            let mk = mq + (mt - mq) * (k as f64 / n as f64);
+            let (a2, b2) = (mk - u, mk + u);
+            total += ((a2 - a).norm() / self.speeds[0]).max((b2 - b).norm() / self.speeds[1]);
+            (a, b) = (a2, b2);
+        }
+        total
+    }
+
+    /// The field's *tracking* velocities at `s`: a rigid motion straight
+    /// towards the configuration the field's path leads to from near `s`
+    /// (the anchor of the reached node among the 8 around `s` whose value
+    /// plus the time to reach it is least; with `any_angle` the end of the
+    /// path's straight segment, otherwise the next lattice node), skipping
+    /// anchors less than `2` units of time away; at full speed (the robot
+    /// that must move farther at its speed limit) and at half of it. The
+    /// motion is the straight line in `(m, theta)`, so it turns the ladder
+    /// and translates it together as the path does; the robots' present
+    /// distance is restored towards `l` on the way. None where no node
+    /// near `s` is reached.
+    ///
+    /// ```
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
+    /// let p = CtgParams { any_angle: true, ..CtgParams::default() };
+    /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &p);
+    /// let mut out = Vec::new();
+    /// f.track_actions(&inst.start, [1.0, 1.0], &mut out);
+    /// assert_eq!(out.len(), 2);
+    /// // Full speed for the robot that moves farther, forward, round the square.
+    /// let fast = out[0][0].norm().max(out[0][1].norm());
+    /// assert!((fast - 1.0).abs() < 1e-3 && out[0][0].x > 0.5, "{out:?}");
+    /// ```
+    pub fn track_actions(&self, s: &PairState, speeds: [f64; 2], out: &mut Vec<[Vector; 2]>) {
+        let m = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        let q = Conf {
+            m,
+            theta: ab.y.atan2(ab.x),
+        };
+        let Some((_, mut target)) = self.along_best(s) else {
+            return;
+        };
+        // Follow the anchors until one is at least 2 units of time away.
+        for _ in 0..64 {
+            let (mt, ut) = self.conf_u(target);
+            if self.chord_time(s, mt, ut) >= 2.0 {
+                break;
+            }
+            match self.anchor.get(target).copied() {
+                Some(a) if a != NONE => target = a as usize,
+                _ => break,
+            }
+        }
+        let t = self.conf(target);
+        let dm = t.m - q.m;
+        let dt = angle_diff(q.theta, t.theta);
+        // The rigid configuration a fraction k of the way, as robot centres.
+        let at = |k: f64| {
+            let mk = q.m + dm * k;
+            let u = unit(q.theta + dt * k) * self.half;
+            [mk - u, mk + u]
+        };
+        let time_of = |k: f64| {
+            let p = at(k);
+            ((p[0] - s.pos[0]).norm() / speeds[0]).max((p[1] - s.pos[1]).norm() / speeds[1])
+        };
+        // The largest fraction whose step takes at most one unit of time
+        // (bisection: the step's time grows with the fraction).
+        let (mut lo, mut hi) = (0.0, 1.0);
+        if time_of(1.0) > 1.0 {
+            for _ in 0..16 {
+                let mid = 0.5 * (lo + hi);
+                if time_of(mid) <= 1.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+        } else {
+            lo = 1.0;
+        }
+        for k in [lo, lo / 2.0] {
+            let p = at(k);
+            out.push([
+                crate::policy::clamp_length(p[0] - s.pos[0], speeds[0]),
+                crate::policy::clamp_length(p[1] - s.pos[1], speeds[1]),
+            ]);
+        }
+    }
 }
 
 /// All lattice moves `(dx, dy, dangle)` over the midpoint moves `xy`: each
@@ -1176,6 +1495,11 @@ struct Builder<'a> {
     flags: Vec<u8>,
     slack: Vec<f32>,
     parent: Vec<u8>,
+    /// Per node slot: the slot of the parent (`NONE` for a seed).
+    anchor: Vec<u32>,
+    any_angle: bool,
+    /// The longest any-angle segment (largest body displacement).
+    max_segment: f64,
     max_slots: usize,
     cap: f64,
     tolerance: f64,
@@ -1194,6 +1518,9 @@ const REP_EVALS: usize = 12;
 
 /// The parent move of a seed (and of nodes not yet reached).
 const SEED: u8 = u8::MAX;
+/// The parent "move" of a node whose parent is not a lattice neighbour (an
+/// any-angle segment).
+const SHORTCUT: u8 = u8::MAX - 1;
 
 impl<'a> Builder<'a> {
     fn new(f: &'a mut CtgField, r: f64, params: &CtgParams) -> Builder<'a> {
@@ -1219,6 +1546,9 @@ impl<'a> Builder<'a> {
             flags: Vec::new(),
             slack: Vec::new(),
             parent: Vec::new(),
+            anchor: Vec::new(),
+            any_angle: params.any_angle,
+            max_segment: params.max_segment * f.cell,
             max_slots: params.max_nodes,
             cap: dmax,
             tolerance: params.edge_tolerance,
@@ -1247,9 +1577,11 @@ impl<'a> Builder<'a> {
             let n = self.f.value.len() + BLOCK;
             self.f.value.resize(n, f32::INFINITY);
             self.f.rep.resize(n, [0; 3]);
+            self.f.reach.resize(n, 0.0);
             self.flags.resize(n, 0);
             self.slack.resize(n, 0.0);
             self.parent.resize(n, SEED);
+            self.anchor.resize(n, NONE);
         }
         b as usize * BLOCK + CtgField::offset(ix, iy, ia)
     }
@@ -1360,21 +1692,35 @@ impl<'a> Builder<'a> {
 
     /// Whether the straight motion from `a` (slack `sa`) to `b` (slack `sb`)
     /// is free; `dmax` bounds every body point's displacement along it.
-    fn motion_free(&self, a: &Conf, sa: f64, b: &Conf, sb: f64, dmax: f64, depth: u32) -> bool {
+    /// `Some(margin)` if it is, with `margin >= 0` a lower bound on the
+    /// clearance of every configuration of the motion (half of what the
+    /// proving slacks exceed the displacement by, least over the pieces).
+    fn motion_margin(
+        &self,
+        a: &Conf,
+        sa: f64,
+        b: &Conf,
+        sb: f64,
+        dmax: f64,
+        depth: u32,
+    ) -> Option<f64> {
         if sa + sb > dmax {
-            return true;
+            return Some((sa + sb - dmax) / 2.0);
         }
         if dmax <= self.tolerance || depth == 0 {
-            return dmax <= self.tolerance;
+            return (dmax <= self.tolerance).then_some(0.0);
         }
         let mid = Conf {
             m: nalgebra::center(&a.m, &b.m),
             theta: a.theta + angle_diff(a.theta, b.theta) / 2.0,
         };
         let sm = self.slack_of(&mid);
-        sm > 0.0
-            && self.motion_free(a, sa, &mid, sm, dmax / 2.0, depth - 1)
-            && self.motion_free(&mid, sm, b, sb, dmax / 2.0, depth - 1)
+        if sm <= 0.0 {
+            return None;
+        }
+        let left = self.motion_margin(a, sa, &mid, sm, dmax / 2.0, depth - 1)?;
+        let right = self.motion_margin(&mid, sm, b, sb, dmax / 2.0, depth - 1)?;
+        Some(left.min(right))
     }
 
     /// The neighbour of slot `i` by move `k`, if inside the lattice
@@ -1404,7 +1750,9 @@ impl<'a> Builder<'a> {
     }
 
     /// Whether the edge between valid slots `i` and `j` (move `k` from `i`) is free.
-    fn edge_free(&mut self, i: usize, k: usize, j: usize) -> bool {
+    /// Whether the edge between valid slots `i` and `j` (move `k` from `i`)
+    /// is free, with the margin of [`Self::motion_margin`].
+    fn edge_margin(&mut self, i: usize, k: usize, j: usize) -> Option<f64> {
         let (si, sj) = (f64::from(self.slack[i]), f64::from(self.slack[j]));
         let plain = (self.flags[i] | self.flags[j]) & REP == 0;
         let d = if plain {
@@ -1414,11 +1762,75 @@ impl<'a> Builder<'a> {
             (qj.m - qi.m).norm() + self.f.half * angle_diff(qi.theta, qj.theta).abs()
         };
         if si + sj > d {
-            return true;
+            return Some((si + sj - d) / 2.0);
         }
         self.f.stats.bisected += 1;
         let (qi, qj) = (self.f.conf(i), self.f.conf(j));
-        self.motion_free(&qi, si, &qj, sj, d, 8)
+        self.motion_margin(&qi, si, &qj, sj, d, 8)
+    }
+
+    /// The time of the straight motion in `(m, theta)` from slot `g` to
+    /// slot `t`: the sum of the chord times over pieces that turn at most
+    /// one angle step (the lattice's own edges are one piece).
+    fn path_time(&self, g: usize, t: usize) -> f32 {
+        let plain = (self.flags[g] | self.flags[t]) & REP == 0;
+        let (ga, ta) = (self.f.coords(g).2, self.f.coords(t).2);
+        let (ma, ua) = self.f.conf_u(g);
+        let (mb, ub) = self.f.conf_u(t);
+        let chord = self.f.time_u(ma, ua, mb, ub);
+        if plain {
+            // Lattice angles: the pieces end at the angle table's entries.
+            let na = self.f.na as i64;
+            let mut da = (ta as i64 - ga as i64).rem_euclid(na);
+            if da > na / 2 {
+                da -= na;
+            }
+            let n = da.unsigned_abs() as usize;
+            if n <= 1 {
+                return chord as f32;
+            }
+            let step = da.signum();
+            let mut total = 0.0;
+            let (mut m, mut u) = (ma, ua);
+            for k in 1..=n {
+                let m2 = ma + (mb - ma) * (k as f64 / n as f64);
+                let ia = (ga as i64 + step * k as i64).rem_euclid(na) as usize;
+                let u2 = self.units[ia];
+                total += self.f.time_u(m, u, m2, u2);
+                (m, u) = (m2, u2);
+            }
+            return total as f32;
+        }
+        let (a, b) = (self.f.conf(g), self.f.conf(t));
+        let dt = angle_diff(a.theta, b.theta);
+        let n = ((dt.abs() / self.f.dtheta).ceil() as usize).max(1);
+        if n == 1 {
+            return chord as f32;
+        }
+        let (mut m, mut u) = (ma, ua);
+        let mut total = 0.0;
+        for k in 1..=n {
+            let m2 = ma + (mb - ma) * (k as f64 / n as f64);
+            let u2 = unit(a.theta + dt * (k as f64 / n as f64)) * self.f.half;
+            total += self.f.time_u(m, u, m2, u2);
+            (m, u) = (m2, u2);
+        }
+        total as f32
+    }
+
+    /// Whether the straight motion in `(m, theta)` between valid slots `g`
+    /// and `t` is free (an any-angle segment), with the margin of
+    /// [`Self::motion_margin`].
+    fn segment_margin(&mut self, g: usize, t: usize) -> Option<f64> {
+        let (qa, qb) = (self.f.conf(g), self.f.conf(t));
+        let (sa, sb) = (f64::from(self.slack[g]), f64::from(self.slack[t]));
+        let d = (qb.m - qa.m).norm() + self.f.half * angle_diff(qa.theta, qb.theta).abs();
+        if sa + sb > d {
+            return Some((sa + sb - d) / 2.0);
+        }
+        self.f.stats.bisected += 1;
+        let depth = ((d / self.tolerance).log2().ceil().max(0.0) as u32 + 1).min(24);
+        self.motion_margin(&qa, sa, &qb, sb, d, depth)
     }
 
     /// Dijkstra from the goal with lazy edge tests: a node's best edge is
@@ -1476,22 +1888,40 @@ impl<'a> Builder<'a> {
             .collect();
         let (nx, ny, na) = (self.f.nx as i64, self.f.ny as i64, self.f.na as i64);
         while let Some((v, j)) = heap.pop() {
-            if self.flags[j] & DONE != 0 || v > self.f.value[j] {
+            // A stale entry: a better one was pushed since, or the node's
+            // value was raised when its parent's edge proved blocked (then
+            // its new entry comes later).
+            if self.flags[j] & DONE != 0 || v != self.f.value[j] {
                 continue;
             }
             let pk = self.parent[j];
-            if pk != SEED {
-                // The edge from the parent i by move pk reached j.
-                let k = usize::from(pk);
-                let i = self
-                    .neighbour(j, reverse[k])
-                    .expect("the parent is a neighbour");
-                if !self.edge_free(i, k, j) {
+            if pk == SEED {
+                self.f.reach[j] = self.slack[j];
+            } else {
+                let margin = if pk == SHORTCUT {
+                    // An any-angle segment from the anchor reached j.
+                    let g = self.anchor[j] as usize;
+                    self.segment_margin(g, j)
+                } else {
+                    // The edge from the parent i by move pk reached j.
+                    let k = usize::from(pk);
+                    let i = self
+                        .neighbour(j, reverse[k])
+                        .expect("the parent is a neighbour");
+                    self.edge_margin(i, k, j)
+                };
+                if let Some(m) = margin {
+                    self.f.reach[j] = m as f32;
+                } else {
                     let mask = blocked.entry(j).or_insert([0; 2]);
-                    mask[k / 128] |= 1u128 << (k % 128);
+                    if pk != SHORTCUT {
+                        let k = usize::from(pk);
+                        mask[k / 128] |= 1u128 << (k % 128);
+                    }
                     let mask = *mask;
                     // The best other edge from a settled neighbour.
                     let mut best = (f32::INFINITY, SEED);
+                    let mut best_slot = NONE;
                     for (r, &kk) in reverse.iter().enumerate() {
                         if mask[kk / 128] & (1u128 << (kk % 128)) != 0 {
                             continue;
@@ -1506,10 +1936,21 @@ impl<'a> Builder<'a> {
                         let c = self.f.value[i2] + self.edge_cost(i2, ia2, kk, j);
                         if c < best.0 {
                             best = (c, kk as u8);
+                            best_slot = i2 as u32;
                         }
                     }
+                    // Popped values never decrease (the radix heap's order).
+                    let best = (
+                        if best.0.is_finite() {
+                            best.0.max(v)
+                        } else {
+                            best.0
+                        },
+                        best.1,
+                    );
                     self.f.value[j] = best.0;
                     self.parent[j] = best.1;
+                    self.anchor[j] = best_slot;
                     if best.0.is_finite() {
                         heap.push(best.0, j);
                     }
@@ -1523,6 +1964,13 @@ impl<'a> Builder<'a> {
             }
             let (ix, iy, ia) = self.f.coords(j);
             let (ix, iy, ia) = (ix as i64, iy as i64, ia as i64);
+            // Lazy Theta*: the anchor a successor may take instead of j.
+            let theta_anchor = (self.any_angle && self.anchor[j] != NONE).then(|| {
+                let g = self.anchor[j] as usize;
+                let (m, u) = self.f.conf_u(g);
+                let plain = self.flags[g] & REP == 0;
+                (g, m, u, self.f.value[g], self.f.coords(g).2 as i64, plain)
+            });
             for k in 0..nm {
                 let (dx, dy, da, _) = self.moves[k];
                 let (tx, ty) = (ix + dx, iy + dy);
@@ -1539,10 +1987,51 @@ impl<'a> Builder<'a> {
                 if self.flags[t] & DONE != 0 || !self.touch(t) {
                     continue;
                 }
-                let nv = v + self.edge_cost(j, ia as usize, k, t);
+                let mut nv = v + self.edge_cost(j, ia as usize, k, t);
+                let (mut pk, mut anchor) = (k as u8, j as u32);
+                if let Some((g, ma, ua, vg, ga, g_plain)) = theta_anchor {
+                    // The segment from j's own parent, tested when t is
+                    // settled. The chord time is a lower bound of its time.
+                    let t_plain = self.flags[t] & REP == 0;
+                    let (mb, ub) = if t_plain {
+                        (
+                            Point::new(
+                                self.f.origin.x + tx as f64 * self.f.cell,
+                                self.f.origin.y + ty as f64 * self.f.cell,
+                            ),
+                            self.units[ta as usize],
+                        )
+                    } else {
+                        self.f.conf_u(t)
+                    };
+                    let chord_time = self.f.time_u(ma, ua, mb, ub);
+                    let chord = vg + chord_time as f32;
+                    if chord < nv
+                        && chord < self.f.value[t]
+                        && (mb - ma).norm() + (ub - ua).norm() <= self.max_segment
+                    {
+                        // Within one angle step between lattice angles the
+                        // segment is one piece: its time is the chord's
+                        // (what `path_time` returns then, computed here).
+                        let mut dan = (ta - ga).rem_euclid(na);
+                        if dan > na / 2 {
+                            dan -= na;
+                        }
+                        let time = if g_plain && t_plain && dan.abs() <= 1 {
+                            chord_time as f32
+                        } else {
+                            self.path_time(g, t)
+                        };
+                        let c = (self.f.value[g] + time).max(v);
+                        if c < nv {
+                            (nv, pk, anchor) = (c, SHORTCUT, g as u32);
+                        }
+                    }
+                }
                 if nv < self.f.value[t] {
                     self.f.value[t] = nv;
-                    self.parent[t] = k as u8;
+                    self.parent[t] = pk;
+                    self.anchor[t] = anchor;
                     heap.push(nv, t);
                 }
             }
@@ -1556,6 +2045,7 @@ impl<'a> Builder<'a> {
                 self.f.value[i] = f32::INFINITY;
             }
         }
+        self.f.anchor = std::mem::take(&mut self.anchor);
         self.f.stats.reached = reached;
         self.f.stats.representatives = reps;
         self.f.stats.slack_evals = self.evals.get();

@@ -623,6 +623,20 @@ pub struct HeuristicParams {
     /// the pair stalls when it must contract (default: `1`).
     #[serde(default = "one")]
     pub stretch_weight: f64,
+    /// With the field: read it along its paths
+    /// ([`super::ctg::CtgField::estimate_along`]: the time to the anchor of
+    /// a nearby node plus the anchor's value, which counts the robots'
+    /// distance error itself) instead of interpolating it
+    /// ([`super::ctg::CtgField::estimate`], plus `stretch_weight` times the
+    /// distance error) (default: `true`: with the any-angle field it gave
+    /// a geometric mean of 1.0028 over the field's start value on the
+    /// calibration scenes of docs/search.md, interpolated 1.0118).
+    #[serde(default = "yes")]
+    pub along: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 fn one() -> f64 {
@@ -639,6 +653,7 @@ impl Default for HeuristicParams {
             lattice: LatticeParams::default(),
             field: super::ctg::CtgParams::default(),
             stretch_weight: 1.0,
+            along: true,
         }
     }
 }
@@ -665,6 +680,9 @@ pub struct PairHeuristic {
     pub stretch_weight: f64,
     /// The robots' distance at the goal.
     pub goal_distance: f64,
+    /// With a field: read it along its paths
+    /// ([`super::ctg::CtgField::estimate_along`]).
+    pub along: bool,
     /// `2 min(v_A, v_B)`.
     pub speed_sum: f64,
 }
@@ -735,6 +753,7 @@ impl PairHeuristic {
             field_near,
             stretch_weight: params.stretch_weight,
             goal_distance: goal.distance(),
+            along: params.along,
             speed_sum: 2.0 * vmin,
             tie_break: params.tie_break,
             rotation_gain: params.rotation_gain,
@@ -749,9 +768,13 @@ impl planners::Heuristic<PairState> for PairHeuristic {
             // the admissible bound wherever interpolation is not what
             // decides: the bound (and its tie-break) is consulted only
             // within `FIELD_NEAR` cells' time of the goal.
-            let d = (s.pos[1] - s.pos[0]).norm();
-            let h = f.estimate(s)
-                + self.stretch_weight * (d - self.goal_distance).abs() / self.speed_sum;
+            let h = if self.along {
+                f.estimate_along(s)
+            } else {
+                let d = (s.pos[1] - s.pos[0]).norm();
+                f.estimate(s)
+                    + self.stretch_weight * (d - self.goal_distance).abs() / self.speed_sum
+            };
             if h > self.field_near {
                 return h;
             }

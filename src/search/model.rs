@@ -64,6 +64,11 @@ pub struct ActionParams {
     /// field (default: `false`).
     #[serde(default)]
     pub pursuit: bool,
+    /// Also offer the field's tracking velocities (see
+    /// [`super::ctg::CtgField::track_actions`]) when the model has a field
+    /// (default: `false`).
+    #[serde(default)]
+    pub track: bool,
 }
 
 fn yes() -> bool {
@@ -79,6 +84,7 @@ impl Default for ActionParams {
             pivots: true,
             descent: true,
             pursuit: false,
+            track: false,
         }
     }
 }
@@ -285,6 +291,9 @@ impl LadderModel {
         }
         if let (true, Some(g)) = (p.pursuit, &self.guide) {
             g.pursuit_actions(s, speeds, out);
+        }
+        if let (true, Some(g)) = (p.track, &self.guide) {
+            g.track_actions(s, speeds, out);
         }
     }
 
