@@ -38,4 +38,4 @@ pub mod sweep;
 pub use records::{Manifest, MergeError, Record, Results, Staging, Timing};
 pub use run::{DEFAULT_STEP_LIMIT, RunRecord, bounds, run_pair, sim_config};
 pub use suites::{SUITES, Suite, parse_pair};
-pub use sweep::{Job, Shard, Sweep};
+pub use sweep::{Job, Shard, Sweep, SweepError};

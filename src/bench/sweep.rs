@@ -1,6 +1,7 @@
 //! A sweep: scenarios x policy pairs x budgets x seeds, its jobs in a fixed
 //! order, shards, and running them in parallel.
 
+use crate::error::FileError;
 use crate::policy::spec::PolicySpec;
 use crate::scenario::file::Scenario;
 use crate::sim::{Perturbation, SimError};
@@ -69,6 +70,17 @@ impl std::str::FromStr for Shard {
         }
         Ok(Shard { index, count })
     }
+}
+
+/// Bad input to [`Sweep::from_items`].
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// A scenario file, or a scenario's field.
+    #[error(transparent)]
+    File(#[from] FileError),
+    /// An item or a flag (the message names it).
+    #[error("{0}")]
+    Flag(String),
 }
 
 impl Shard {
@@ -158,6 +170,130 @@ impl Shard {
 }
 
 impl Sweep {
+    /// The sweep of `ladder bench ITEMS... [--policies P] [--budgets B]
+    /// [--seeds N] [--noise R] [--step-limit S]`: `items` are suites (see
+    /// [`SUITES`](super::SUITES)) and scenarios (built-in names, `corridor-L`
+    /// or files), none meaning the `default` suite; a suite supplies the
+    /// policies, budgets, seeds and noise that are `None`. Errors name the
+    /// file or the flag and what was expected; a scenario whose goal no
+    /// motion reaches, and a scenario name given twice, are errors.
+    ///
+    /// ```
+    /// use ladder::bench::Sweep;
+    /// let s = Sweep::from_items(&["fig8".into()], Some("alg1,lss-lrta"), Some(vec![4, 16]), Some(2), None, None).unwrap();
+    /// assert_eq!(s.jobs().len(), 2 + 2 * 2); // alg1 has no budget to sweep
+    /// assert!(Sweep::from_items(&["nosuchsuite".into()], None, None, None, None, None).is_err());
+    /// ```
+    pub fn from_items(
+        items: &[String],
+        policies: Option<&str>,
+        budgets: Option<Vec<u64>>,
+        seeds: Option<u64>,
+        noise: Option<f64>,
+        step_limit: Option<u64>,
+    ) -> Result<Sweep, SweepError> {
+        let items = if items.is_empty() {
+            vec!["default".to_string()]
+        } else {
+            items.to_vec()
+        };
+        let mut scenarios = Vec::new();
+        let mut suite: Option<&super::Suite> = None;
+        for item in &items {
+            if let Some(s) = super::SUITES.iter().find(|s| s.name == item) {
+                suite = suite.or(Some(s));
+                for n in s.scenarios {
+                    scenarios.push(crate::scenario::file::resolve(n)?);
+                }
+            } else if std::path::Path::new(item).exists()
+                || item.contains(['/', '\\'])
+                || item.ends_with(".toml")
+                || item.ends_with(".json")
+                || crate::scenario::file::named(item).is_ok()
+            {
+                scenarios.push(crate::scenario::file::resolve(item)?);
+            } else {
+                let suites: Vec<&str> = super::SUITES.iter().map(|s| s.name).collect();
+                let builtins: Vec<&str> = crate::scenario::file::BUILTIN
+                    .iter()
+                    .map(|(n, _)| *n)
+                    .collect();
+                return Err(SweepError::Flag(format!(
+                    "`{item}`: not a suite, a built-in scenario or a file; suites: {}; scenarios: {}, corridor-L, or a path to a scenario file",
+                    suites.join(", "),
+                    builtins.join(", ")
+                )));
+            }
+        }
+        let mut seen = std::collections::BTreeSet::new();
+        for s in &scenarios {
+            if let Some(b) = super::bounds(
+                &s.instance,
+                &super::sim_config(s, step_limit, Default::default()),
+            )
+            .1
+                && b.is_infinite()
+            {
+                return Err(SweepError::File(FileError::field(
+                    s.source.clone(),
+                    "goal",
+                    "unreachable: no path of the robots' disks joins the start to the goal in this workspace",
+                )));
+            }
+            if !seen.insert(s.name.clone()) {
+                return Err(SweepError::Flag(format!(
+                    "scenario name `{}` given twice ({}): the summary's rows are keyed by name; give each scenario once, or rename one (its `name` field)",
+                    s.name,
+                    s.source.display()
+                )));
+            }
+        }
+        let policies_text = match (policies, suite) {
+            (Some(p), _) => p.to_string(),
+            (None, Some(s)) => s.policies.join(","),
+            (None, None) => "alg1,lss-lrta".into(),
+        };
+        let mut policies = Vec::new();
+        for p in policies_text.split(',').filter(|p| !p.trim().is_empty()) {
+            policies.push(
+                super::parse_pair(p.trim())
+                    .map_err(|e| SweepError::Flag(format!("--policies: {e}")))?,
+            );
+        }
+        if policies.is_empty() {
+            return Err(SweepError::Flag(
+                "--policies: expected at least one policy".into(),
+            ));
+        }
+        let budgets = match (budgets, suite) {
+            (Some(b), _) => b,
+            (None, Some(s)) => s.budgets.to_vec(),
+            (None, None) => Vec::new(),
+        };
+        if budgets.contains(&0) {
+            return Err(SweepError::Flag(
+                "--budgets: expected integers > 0, got 0".into(),
+            ));
+        }
+        let seeds = seeds.or(suite.map(|s| s.seeds)).unwrap_or(1);
+        if seeds == 0 {
+            return Err(SweepError::Flag(
+                "--seeds: expected an integer > 0, got 0".into(),
+            ));
+        }
+        let noise = noise.or(suite.map(|s| s.noise)).unwrap_or(0.0);
+        crate::model::require_non_negative("--noise", noise)
+            .map_err(|e| SweepError::Flag(e.to_string()))?;
+        Ok(Sweep {
+            scenarios,
+            policies,
+            budgets,
+            seeds,
+            noise,
+            step_limit,
+        })
+    }
+
     /// Every run, in the sweep's order.
     pub fn jobs(&self) -> Vec<Job> {
         let mut out = Vec::new();

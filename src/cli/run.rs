@@ -170,7 +170,7 @@ fn flag(e: ModelError) -> ModelError {
 /// Fails when no motion of the pair reaches the goal of `scn` (its pair
 /// bound is infinite: the workspace separates a robot's start from its
 /// goal), before anything runs.
-pub(super) fn check_reachable(
+fn check_reachable(
     scn: &Scenario,
     sim: &ladder::sim::SimConfig,
 ) -> Result<(), CliError> {

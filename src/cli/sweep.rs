@@ -2,10 +2,9 @@
 
 use clap::{Args, Subcommand};
 use ladder::bench;
-use ladder::model::require_non_negative;
 use std::path::PathBuf;
 
-use super::{CliError, MAX_THREADS, check_reachable};
+use super::{CliError, MAX_THREADS};
 
 /// Arguments of `ladder bench`.
 #[derive(Debug, Clone, Args)]
@@ -159,90 +158,21 @@ impl BenchArgs {
         }
     }
 
-    /// Validates the items and flags into a sweep.
+    /// Validates the items and flags into a sweep
+    /// ([`bench::Sweep::from_items`], then the thread count).
     pub fn sweep(&self) -> Result<bench::Sweep, CliError> {
-        let items = if self.items.is_empty() {
-            vec!["default".to_string()]
-        } else {
-            self.items.clone()
-        };
-        let mut scenarios = Vec::new();
-        let mut suite: Option<&bench::Suite> = None;
-        for item in &items {
-            if let Some(s) = bench::SUITES.iter().find(|s| s.name == item) {
-                suite = suite.or(Some(s));
-                for n in s.scenarios {
-                    scenarios.push(ladder::scenario::file::resolve(n)?);
-                }
-            } else if std::path::Path::new(item).exists()
-                || item.contains(['/', '\\'])
-                || item.ends_with(".toml")
-                || item.ends_with(".json")
-                || ladder::scenario::file::named(item).is_ok()
-            {
-                scenarios.push(ladder::scenario::file::resolve(item)?);
-            } else {
-                let suites: Vec<&str> = bench::SUITES.iter().map(|s| s.name).collect();
-                let builtins: Vec<&str> = ladder::scenario::file::BUILTIN
-                    .iter()
-                    .map(|(n, _)| *n)
-                    .collect();
-                return Err(CliError::Usage(format!(
-                    "`{item}`: not a suite, a built-in scenario or a file; suites: {}; scenarios: {}, corridor-L, or a path to a scenario file",
-                    suites.join(", "),
-                    builtins.join(", ")
-                )));
-            }
-        }
-        let mut seen = std::collections::BTreeSet::new();
-        for s in &scenarios {
-            check_reachable(
-                s,
-                &bench::sim_config(s, self.step_limit, Default::default()),
-            )?;
-            if !seen.insert(s.name.clone()) {
-                return Err(CliError::Usage(format!(
-                    "scenario name `{}` given twice ({}): the summary's rows are keyed by name; give each scenario once, or rename one (its `name` field)",
-                    s.name,
-                    s.source.display()
-                )));
-            }
-        }
-        let policies_text = match (&self.policies, suite) {
-            (Some(p), _) => p.clone(),
-            (None, Some(s)) => s.policies.join(","),
-            (None, None) => "alg1,lss-lrta".into(),
-        };
-        let mut policies = Vec::new();
-        for p in policies_text.split(',').filter(|p| !p.trim().is_empty()) {
-            policies.push(
-                bench::parse_pair(p.trim())
-                    .map_err(|e| CliError::Usage(format!("--policies: {e}")))?,
-            );
-        }
-        if policies.is_empty() {
-            return Err(CliError::Usage(
-                "--policies: expected at least one policy".into(),
-            ));
-        }
-        let budgets = match (&self.budgets, suite) {
-            (Some(b), _) => b.clone(),
-            (None, Some(s)) => s.budgets.to_vec(),
-            (None, None) => Vec::new(),
-        };
-        if budgets.contains(&0) {
-            return Err(CliError::Usage(
-                "--budgets: expected integers > 0, got 0".into(),
-            ));
-        }
-        let seeds = self.seeds.or(suite.map(|s| s.seeds)).unwrap_or(1);
-        if seeds == 0 {
-            return Err(CliError::Usage(
-                "--seeds: expected an integer > 0, got 0".into(),
-            ));
-        }
-        let noise = self.noise.or(suite.map(|s| s.noise)).unwrap_or(0.0);
-        require_non_negative("--noise", noise)?;
+        let sweep = bench::Sweep::from_items(
+            &self.items,
+            self.policies.as_deref(),
+            self.budgets.clone(),
+            self.seeds,
+            self.noise,
+            self.step_limit,
+        )
+        .map_err(|e| match e {
+            bench::SweepError::File(f) => CliError::Scenario(f),
+            bench::SweepError::Flag(m) => CliError::Usage(m),
+        })?;
         if let Some(t) = self.threads
             && !(1..=MAX_THREADS).contains(&t)
         {
@@ -250,13 +180,6 @@ impl BenchArgs {
                 "--threads: expected an integer from 1 to {MAX_THREADS}, got {t}"
             )));
         }
-        Ok(bench::Sweep {
-            scenarios,
-            policies,
-            budgets,
-            seeds,
-            noise,
-            step_limit: self.step_limit,
-        })
+        Ok(sweep)
     }
 }
