@@ -66,7 +66,15 @@ fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
             .map_err(|e| anyhow::anyhow!("--sections: {e}"))?,
         None => ladder::paper::reproduce::Sections::ALL,
     };
-    let report = ladder::paper::reproduce::reproduce_sections(sections)?;
+    let report = match ladder::paper::reproduce::reproduce_sections(sections) {
+        Ok(r) => r,
+        // A run the independent check rejects fails the reproduction (exit 1).
+        Err(e) if e.is_invalid_run() => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(EXIT_FAILED));
+        }
+        Err(e) => return Err(e.into()),
+    };
     if let Some(dir) = &args.out {
         let files = report.write_out(dir)?;
         eprintln!("wrote {} files into {}", files.len(), dir.display());

@@ -21,6 +21,10 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+mod faults;
+use faults::FaultState;
+pub use faults::Faults;
+
 /// Seeded perturbations of the executed motion, for robustness studies (off by default).
 ///
 /// For each robot and step, with its own random stream derived from `seed`:
@@ -68,6 +72,10 @@ pub struct SimConfig {
     /// in the corridor of paper Sec. 4 (default: `None`).
     #[serde(default)]
     pub finish_region: Option<Bounds>,
+    /// The fault model of the fault study ([`Faults`]; default: none, and
+    /// then the run is exactly as without it).
+    #[serde(default, skip_serializing_if = "Faults::is_none")]
+    pub faults: Faults,
 }
 
 impl Default for SimConfig {
@@ -77,6 +85,7 @@ impl Default for SimConfig {
             step_limit: 100_000,
             perturbation: Perturbation::default(),
             finish_region: None,
+            faults: Faults::default(),
         }
     }
 }
@@ -102,7 +111,14 @@ impl SimConfig {
                 value: slip,
             });
         }
-        Ok(())
+        self.faults.validate()
+    }
+
+    /// The largest factor by which a robot's executed velocity can exceed
+    /// its commanded (clamped) one: that of the faults' slip
+    /// ([`Faults::max_actuation_factor`]); the perturbation's slip only slows.
+    pub fn max_actuation_factor(&self) -> f64 {
+        self.faults.max_actuation_factor()
     }
 }
 
@@ -133,6 +149,19 @@ pub enum Outcome {
         /// The limit.
         t: u64,
     },
+    /// The simulator reported [`Outcome::Reached`] at `finish_time`, but the
+    /// harness's independent check of the run disagrees
+    /// ([`crate::output::validate::check_run`], called by
+    /// [`crate::bench::run::run_policies`]): a defect of the simulator,
+    /// of the check, or a forged record, never a result.
+    Invalid {
+        /// The finish time the simulator reported.
+        finish_time: u64,
+        /// The time of the first state the check rejects.
+        t: u64,
+        /// What the check found, in words.
+        reason: String,
+    },
 }
 
 impl Outcome {
@@ -150,13 +179,15 @@ impl Outcome {
         }
     }
 
-    /// A short lower-case label: `reached`, `offset`, `collision` or `step-limit`.
+    /// A short lower-case label: `reached`, `offset`, `collision`,
+    /// `step-limit` or `invalid`.
     pub fn label(&self) -> &'static str {
         match self {
             Outcome::Reached { .. } => "reached",
             Outcome::OffsetExceeded { .. } => "offset",
             Outcome::Collision { .. } => "collision",
             Outcome::StepLimit { .. } => "step-limit",
+            Outcome::Invalid { .. } => "invalid",
         }
     }
 }
@@ -170,6 +201,14 @@ impl std::fmt::Display for Outcome {
             }
             Outcome::Collision { t, contact } => write!(f, "collision at t = {t}: {contact}"),
             Outcome::StepLimit { t } => write!(f, "step limit {t} reached"),
+            Outcome::Invalid {
+                finish_time,
+                t,
+                reason,
+            } => write!(
+                f,
+                "invalid: the simulator reported reaching at t = {finish_time}, but the independent check rejects t = {t}: {reason}"
+            ),
         }
     }
 }
@@ -243,6 +282,12 @@ pub enum SimError {
     /// The start collides with the workspace.
     #[error("start: {0}")]
     StartCollision(Contact),
+    /// A run the simulator reported as reached failed the harness's
+    /// independent check ([`Outcome::Invalid`]); raised by
+    /// [`crate::bench::run::RunRecord::checked`] where a result must be
+    /// valid (`ladder reproduce`).
+    #[error("an invalid run: {0}")]
+    InvalidRun(String),
 }
 
 /// A problem instance: who carries what from where to where.
@@ -366,6 +411,7 @@ pub fn run(
     let pert = config.perturbation;
     let mut rngs =
         [0u64, 1].map(|i| ChaCha8Rng::seed_from_u64(pert.seed.wrapping_mul(2).wrapping_add(i)));
+    let mut faults = FaultState::new(&config.faults);
     let mut s = instance.start;
     let mut clamps = [0u64; 2];
     let mut max_offset = s.offset(l);
@@ -398,7 +444,12 @@ pub fn run(
         let mut vel = [Vector::zeros(); 2];
         for side in Side::BOTH {
             let i = side.index();
-            let obs = instance.observe(side, &s, t);
+            let mut obs = instance.observe(side, &s, t);
+            if let Some(f) = faults.as_mut() {
+                let (offset, partner) = f.sense(side);
+                obs.offset += offset;
+                obs.partner_position += partner;
+            }
             let mut v = policies[i].decide(&obs);
             if !v.iter().all(|c| c.is_finite()) {
                 v = Vector::zeros();
@@ -433,6 +484,9 @@ pub fn run(
                     let a = rng.random_range(0.0..std::f64::consts::TAU);
                     v += Vector::new(r * a.cos(), r * a.sin());
                 }
+            }
+            if let Some(f) = faults.as_mut() {
+                v = f.actuate(i, t, v, instance.pair.robots[i].max_speed);
             }
             next.pos[i] = step_robot(s.pos[i], v, instance.goal.pos[i]);
         }

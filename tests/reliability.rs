@@ -461,3 +461,120 @@ fn a_closed_pipe_is_not_a_panic() {
     assert!(!err.contains("panicked"), "{err}");
     assert_eq!(out.status.code(), Some(0), "{err}");
 }
+
+/// Fast robots of radius 1 turn a ladder of 100 by 90 degrees about its
+/// midpoint in one step. The simulator's swept test of the ladder (the
+/// hull of its ends at 4 sub-steps) cuts the arc its ends sweep, and misses
+/// a small post standing at radius 49.8 near 9 degrees: the simulator
+/// reports a success. Without the post the same motion is a true success.
+fn turn_past_a_post(post: bool) -> ladder::scenario::file::Scenario {
+    use ladder::model::{Pair, PairState, Point, Robot};
+    use ladder::world::{Obstacle, World};
+    let robot = Robot {
+        radius: 1.0,
+        max_speed: 100.0,
+    };
+    let obstacles = if post {
+        vec![Obstacle::rectangle(Point::new(49.1, 7.9), Point::new(49.2, 8.0)).unwrap()]
+    } else {
+        // Far away, so that the world has an obstacle either way.
+        vec![Obstacle::rectangle(Point::new(500.0, 500.0), Point::new(501.0, 501.0)).unwrap()]
+    };
+    ladder::scenario::file::Scenario {
+        name: if post { "turn-post" } else { "turn-free" }.into(),
+        description: None,
+        source: "turn".into(),
+        instance: ladder::sim::Instance {
+            pair: Pair {
+                robots: [robot; 2],
+                ladder_length: 100.0,
+            },
+            world: World::with_obstacles(obstacles),
+            start: PairState::new(Point::new(-50.0, 0.0), Point::new(50.0, 0.0)),
+            goal: PairState::new(Point::new(0.0, -50.0), Point::new(0.0, 50.0)),
+        },
+        run: Default::default(),
+        finish_region: None,
+    }
+}
+
+/// Every reported success is checked again by the independent check inside
+/// the harness: the success the simulator wrongly reports (the post above)
+/// is recorded as `invalid` by the pipeline, in a sweep's records and
+/// summary, and is the error that makes `reproduce` exit 1; the true
+/// success stays `reached`, unchanged.
+#[test]
+fn a_success_the_simulator_gets_wrong_is_recorded_invalid() {
+    use ladder::bench::run::run_specs;
+    use ladder::sim::{NoObserver, Outcome, SimConfig, SimError};
+    let greedy = ladder::bench::parse_pair("greedy").unwrap();
+    let sim = SimConfig::default();
+    let free = run_specs(
+        &turn_past_a_post(false).instance,
+        &greedy,
+        &sim,
+        &mut NoObserver,
+    )
+    .unwrap();
+    assert_eq!(free.summary.outcome, Outcome::Reached { finish_time: 1 });
+    assert!(free.clone().checked().is_ok());
+
+    let scn = turn_past_a_post(true);
+    // The simulator's own rules let the step through (the outcome it reports).
+    let mut plain_trace = ladder::sim::Trace::default();
+    let mut a = ladder::policy::spec::Greedy;
+    let mut b = ladder::policy::spec::Greedy;
+    let sim_says =
+        ladder::sim::run(&scn.instance, &sim, [&mut a, &mut b], &mut plain_trace).unwrap();
+    assert_eq!(sim_says.outcome, Outcome::Reached { finish_time: 1 });
+    // The pipeline re-checks it.
+    let r = run_specs(&scn.instance, &greedy, &sim, &mut NoObserver).unwrap();
+    match &r.summary.outcome {
+        Outcome::Invalid {
+            finish_time,
+            t,
+            reason,
+        } => {
+            assert_eq!((*finish_time, *t), (1, 1));
+            assert!(
+                reason.contains("ladder goes") && reason.contains("obstacle 0"),
+                "{reason}"
+            );
+        }
+        other => panic!("expected an invalid run, got {other:?}"),
+    }
+    assert_eq!(r.summary.outcome.label(), "invalid");
+    assert_eq!(r.summary.outcome.finish_time(), None);
+    let err = r.checked().unwrap_err();
+    assert!(matches!(err, SimError::InvalidRun(_)), "{err}");
+    let err = ladder::paper::reproduce::ReproduceError::Sim(err);
+    assert!(err.is_invalid_run());
+
+    // In a sweep: the record and the summary say so; the true success does not.
+    let sweep = ladder::bench::Sweep {
+        scenarios: vec![turn_past_a_post(false), scn],
+        policies: vec![greedy],
+        budgets: vec![],
+        seeds: 1,
+        noise: 0.0,
+        step_limit: None,
+    };
+    let res = sweep
+        .run(ladder::bench::Shard { index: 1, count: 1 }, 1, &|| {})
+        .unwrap();
+    let outcomes: Vec<(&str, Option<u64>)> = res
+        .records
+        .iter()
+        .map(|r| (r.outcome.as_str(), r.finish_time))
+        .collect();
+    assert_eq!(outcomes, [("reached", Some(1)), ("invalid", None)]);
+    assert!(
+        res.records_csv()
+            .lines()
+            .nth(2)
+            .unwrap()
+            .contains(",invalid,")
+    );
+    let summary = res.summary_md();
+    assert!(summary.contains("**1 invalid runs**"), "{summary}");
+}

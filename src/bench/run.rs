@@ -2,11 +2,15 @@
 //! one [`RunRecord`] out. The command line's `run`, the sweeps of `bench`
 //! and the paper's sections all run pairs through it.
 
+use crate::output::validate::{CheckRunParams, check_run};
 use crate::policy::spec::PolicySpec;
 use crate::policy::{PlanningStats, PlanningSummary, Policy};
 use crate::scenario::file::Scenario;
 use crate::search::{HeuristicParams, PairBound};
-use crate::sim::{Instance, Observer, Perturbation, RunSummary, SimConfig, SimError, run};
+use crate::sim::{
+    Instance, Observer, Outcome, Perturbation, RunSummary, SimConfig, SimError, Trace, TraceStep,
+    run,
+};
 
 /// The step limit of a run when neither the command nor the scenario gives one (default: `100000`).
 pub const DEFAULT_STEP_LIMIT: u64 = 100_000;
@@ -36,6 +40,27 @@ pub struct RunRecord {
     /// scenario that finishes in a region (the bound is to the goals), or
     /// before [`RunRecord::with_bounds`].
     pub pair_bound: Option<f64>,
+    /// Whether a robot of the pair planned under a wall-clock deadline
+    /// (see [`RunRecord::deterministic`]); set by [`run_specs`] from the
+    /// specs (robots built elsewhere plan by budgets only).
+    pub wall_clock: bool,
+}
+
+/// Pushes every step to the caller's observer and keeps the positions for
+/// the independent check of a reported success.
+struct Recorder<'a> {
+    inner: &'a mut dyn Observer,
+    trace: Trace,
+}
+
+impl Observer for Recorder<'_> {
+    fn on_step(&mut self, step: &TraceStep) {
+        self.inner.on_step(step);
+        self.trace.steps.push(*step);
+    }
+    fn on_finish(&mut self, outcome: &Outcome) {
+        self.inner.on_finish(outcome);
+    }
 }
 
 impl RunRecord {
@@ -70,6 +95,27 @@ impl RunRecord {
         any.then(|| all.summary())
     }
 
+    /// The record itself if its run is not [`Outcome::Invalid`], else
+    /// [`SimError::InvalidRun`]: for results that must be valid (the
+    /// paper's sections, so that `ladder reproduce` fails on an invalid run).
+    pub fn checked(self) -> Result<RunRecord, SimError> {
+        match &self.summary.outcome {
+            Outcome::Invalid { .. } => Err(SimError::InvalidRun(format!(
+                "{} + {}: {}",
+                self.names[0], self.names[1], self.summary.outcome
+            ))),
+            _ => Ok(self),
+        }
+    }
+
+    /// Whether the run is deterministic: a pure function of the instance,
+    /// the settings and the seed. `false` exactly when a robot of the pair
+    /// plans under a wall-clock deadline (`deadline_ms`), whose expansions
+    /// depend on the machine's speed and load.
+    pub fn deterministic(&self) -> bool {
+        !self.wall_clock
+    }
+
     /// The record with its bounds ([`bounds`]) for `inst` under `sim`.
     pub fn with_bounds(self, inst: &Instance, sim: &SimConfig) -> RunRecord {
         let (lower_bound, pair_bound) = bounds(inst, sim);
@@ -83,6 +129,11 @@ impl RunRecord {
 
 /// The one pipeline: runs two built robots (A's first) on `instance` under
 /// `sim`, pushing every step to `observer`; the record has no bounds yet.
+///
+/// Every run the simulator reports as reached is checked again by the
+/// independent check [`check_run`] (its own geometry, exact to `1e-9`, on
+/// the recorded positions); if the check disagrees, the record's outcome
+/// is [`Outcome::Invalid`], with the check's reason.
 /// [`run_specs`] builds the robots from policy specs; the Sec. 4 study
 /// builds its ALG3 robots with the study's parameters and comes here.
 pub fn run_policies(
@@ -93,7 +144,26 @@ pub fn run_policies(
 ) -> Result<RunRecord, SimError> {
     let names = [robots[0].name(), robots[1].name()];
     let [a, b] = robots;
-    let summary = run(instance, sim, [&mut *a, &mut *b], observer)?;
+    let mut recorder = Recorder {
+        inner: observer,
+        trace: Trace::default(),
+    };
+    let mut summary = run(instance, sim, [&mut *a, &mut *b], &mut recorder)?;
+    if let Outcome::Reached { finish_time } = summary.outcome
+        && let Err(v) = check_run(
+            instance,
+            sim,
+            &recorder.trace,
+            finish_time,
+            &CheckRunParams::default(),
+        )
+    {
+        summary.outcome = Outcome::Invalid {
+            finish_time,
+            t: v.t,
+            reason: v.message,
+        };
+    }
     let robots: [&dyn Policy; 2] = [a, b];
     let stats = robots.map(|p| p.planning_stats().cloned());
     let planning = stats
@@ -116,6 +186,7 @@ pub fn run_policies(
         ms_per_move: per(millis),
         lower_bound: None,
         pair_bound: None,
+        wall_clock: false,
     })
 }
 
@@ -128,7 +199,11 @@ pub fn run_specs(
     observer: &mut dyn Observer,
 ) -> Result<RunRecord, SimError> {
     let [mut a, mut b] = PolicySpec::build_pair(specs, instance);
-    run_policies(instance, sim, [a.as_mut(), b.as_mut()], observer)
+    let r = run_policies(instance, sim, [a.as_mut(), b.as_mut()], observer)?;
+    Ok(RunRecord {
+        wall_clock: specs.iter().any(PolicySpec::has_deadline),
+        ..r
+    })
 }
 
 /// The simulator settings of a scenario run.

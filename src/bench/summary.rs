@@ -73,6 +73,24 @@ impl Results {
                 f(mean(&ms), 3),
             ));
         }
+        let invalid: Vec<String> = self
+            .records
+            .iter()
+            .filter(|r| r.outcome == "invalid")
+            .map(|r| {
+                format!(
+                    "{} (`{}`+`{}` on {})",
+                    r.run, r.policy_a, r.policy_b, r.scenario
+                )
+            })
+            .collect();
+        if !invalid.is_empty() {
+            out.push_str(&format!(
+                "\n**{} invalid runs**: the simulator reported them reached, but the harness's independent check rejects them (a defect, not a result): runs {}.\n",
+                invalid.len(),
+                invalid.join(", ")
+            ));
+        }
         out.push_str(&self.largest_corridor_md());
         out
     }

@@ -2,7 +2,8 @@
 //! validation into configurations that tests can build without a process.
 //!
 //! Exit codes: 0 on success, 2 on bad input (clap's own errors included),
-//! 1 when `reproduce` finds a claim that does not hold, or when a run
+//! 1 when `reproduce` finds a claim that does not hold or a run that the
+//! harness's independent check rejects, or when a run
 //! completes without reaching its goal and `--fail-on-failure` is given.
 //! Errors go to stderr as `error: FILE:LINE: what is wrong` (or
 //! `error: FILE: FIELD: ...`, `error: --FLAG: ...` where no line applies).

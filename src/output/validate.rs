@@ -45,7 +45,7 @@
 //! assert_eq!(v.violation.unwrap().kind, ViolationKind::Speed);
 //! ```
 
-use crate::model::{PairState, Side};
+use crate::model::{PairState, Point, Side, Vector};
 use crate::sim::{Instance, SimConfig, Trace};
 use crate::world::{Bounds, World};
 use serde::{Deserialize, Serialize};
@@ -453,6 +453,432 @@ impl std::fmt::Display for ValidateReport {
     }
 }
 
+/// Parameters of [`check_run`], the harness's independent check.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CheckRunParams {
+    /// Geometric tolerance in length units: a disk or the ladder may go at
+    /// most about twice this far into an obstacle or out of the bounds,
+    /// and the offset this far over the radius, before the check calls it
+    /// a violation, so that the rounding of coordinates near 1000 (about
+    /// `1e-13`) never makes a valid run invalid (default: `1e-9`).
+    pub tolerance: f64,
+    /// Absolute slack on each step's displacement over the largest the
+    /// simulator can execute (default: `1e-9`, as [`ValidateParams::slack`]).
+    pub slack: f64,
+    /// The deepest bisection of one step for the ladder's sweep; the
+    /// bisection stops earlier, as soon as nothing can move by more than
+    /// [`CheckRunParams::tolerance`] within a piece (default: `60`).
+    pub max_depth: u32,
+}
+
+impl Default for CheckRunParams {
+    fn default() -> Self {
+        CheckRunParams {
+            tolerance: 1e-9,
+            slack: 1e-9,
+            max_depth: 60,
+        }
+    }
+}
+
+/// A convex obstacle as the check sees it: its vertices (counter-clockwise)
+/// and their bounding box.
+struct Poly {
+    v: Vec<Point>,
+    lo: Point,
+    hi: Point,
+}
+
+fn cross(a: Vector, b: Vector) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+/// Distance from `p` to the segment `a b`.
+fn point_segment(p: Point, a: Point, b: Point) -> f64 {
+    let ab = b - a;
+    let len2 = ab.norm_squared();
+    let s = if len2 > 0.0 {
+        ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p - (a + ab * s)).norm()
+}
+
+/// Whether the closed segments `a b` and `c d` meet (orientation tests,
+/// collinear overlaps included).
+fn segments_meet(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let o = |p: Point, q: Point, r: Point| cross(q - p, r - p);
+    let on = |p: Point, q: Point, r: Point| {
+        r.x >= p.x.min(q.x) && r.x <= p.x.max(q.x) && r.y >= p.y.min(q.y) && r.y <= p.y.max(q.y)
+    };
+    let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    (d1 == 0.0 && on(c, d, a))
+        || (d2 == 0.0 && on(c, d, b))
+        || (d3 == 0.0 && on(a, b, c))
+        || (d4 == 0.0 && on(a, b, d))
+}
+
+impl Poly {
+    fn edges(&self) -> impl Iterator<Item = (Point, Point)> + '_ {
+        let n = self.v.len();
+        (0..n).map(move |i| (self.v[i], self.v[(i + 1) % n]))
+    }
+
+    /// How deep `p` lies inside: the least distance to an edge's line,
+    /// positive inside, negative outside (in front of some edge).
+    fn depth(&self, p: Point) -> f64 {
+        self.edges()
+            .map(|(a, b)| {
+                let e = b - a;
+                cross(e, p - a) / e.norm()
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Signed clearance of the segment `a b` from the polygon: its distance
+    /// when they are apart, minus its deepest point's depth when they meet.
+    fn segment_clearance(&self, a: Point, b: Point) -> f64 {
+        let meets = self.depth(a) >= 0.0
+            || self.depth(b) >= 0.0
+            || self.edges().any(|(c, d)| segments_meet(a, b, c, d));
+        if !meets {
+            return self
+                .edges()
+                .map(|(c, d)| {
+                    point_segment(a, c, d)
+                        .min(point_segment(b, c, d))
+                        .min(point_segment(c, a, b))
+                        .min(point_segment(d, a, b))
+                })
+                .fold(f64::INFINITY, f64::min);
+        }
+        // The depth along the segment is concave (a minimum of linear
+        // functions): a ternary search finds its maximum.
+        let at = |s: f64| self.depth(a + (b - a) * s);
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        for _ in 0..100 {
+            let m1 = lo + (hi - lo) / 3.0;
+            let m2 = hi - (hi - lo) / 3.0;
+            if at(m1) < at(m2) {
+                lo = m1;
+            } else {
+                hi = m2;
+            }
+        }
+        -at(0.0).max(at(1.0)).max(at((lo + hi) / 2.0)).max(0.0)
+    }
+
+    fn near(&self, lo: Point, hi: Point) -> bool {
+        self.lo.x <= hi.x && lo.x <= self.hi.x && self.lo.y <= hi.y && lo.y <= self.hi.y
+    }
+}
+
+/// The ladder's ends for the robot centres `a`, `b` (centred between them,
+/// on their line), computed here rather than by [`PairState::ladder_ends`].
+fn ends(a: Point, b: Point, l: f64) -> [Point; 2] {
+    let d = b - a;
+    let n = d.norm();
+    let u = if n > 0.0 {
+        d / n
+    } else {
+        Vector::new(1.0, 0.0)
+    };
+    let mid = Point::new((a.x + b.x) / 2.0, (a.y + b.y) / 2.0);
+    [mid - u * (l / 2.0), mid + u * (l / 2.0)]
+}
+
+/// The largest distance any point of the ladder can move from where it is
+/// at `t0` during `[t0, t1]` of a step from `from` to `to` (robots on
+/// straight lines): the midpoint moves on a line, and the ladder's
+/// direction `B - A` moves on a line too, so it turns monotonically; a
+/// point at distance at most `l / 2` from the midpoint moves at most the
+/// midpoint's displacement plus `l / 2` times the angle turned.
+fn ladder_motion(from: &PairState, to: &PairState, l: f64, t0: f64, t1: f64) -> f64 {
+    let at = |t: f64| [0, 1].map(|i| from.pos[i] + (to.pos[i] - from.pos[i]) * t);
+    let (p, q) = (at(t0), at(t1));
+    let mid = |s: [Point; 2]| (s[0].coords + s[1].coords) / 2.0;
+    let (d0, d1) = (p[1] - p[0], q[1] - q[0]);
+    let angle = cross(d0, d1).abs().atan2(d0.dot(&d1));
+    (mid(q) - mid(p)).norm() + l / 2.0 * angle
+}
+
+/// Bisects `[t0, t1]` until the clearance at each piece's start exceeds how
+/// far the ladder can move within it (clear), or a sampled clearance is
+/// below `-tolerance` (the time of that sample: a violation).
+#[allow(clippy::too_many_arguments)]
+fn sweep_ladder(
+    clearance: &dyn Fn(f64) -> f64,
+    from: &PairState,
+    to: &PairState,
+    l: f64,
+    t0: f64,
+    t1: f64,
+    depth: u32,
+    params: &CheckRunParams,
+) -> Option<f64> {
+    let c = clearance(t0);
+    if c < -params.tolerance {
+        return Some(t0);
+    }
+    let m = ladder_motion(from, to, l, t0, t1);
+    if c + params.tolerance >= m || m <= params.tolerance || depth == 0 {
+        return None;
+    }
+    let mid = (t0 + t1) / 2.0;
+    sweep_ladder(clearance, from, to, l, t0, mid, depth - 1, params)
+        .or_else(|| sweep_ladder(clearance, from, to, l, mid, t1, depth - 1, params))
+}
+
+/// The largest displacement of robot `i` in one step that the simulator
+/// can execute under `sim`: the maximum speed with the clamp's slack,
+/// scaled by the largest actuation factor of the faults, plus the radius of
+/// the velocity noise.
+fn max_step(instance: &Instance, sim: &SimConfig, i: usize) -> f64 {
+    let vmax = instance.pair.robots[i].max_speed;
+    vmax * (1.0 + crate::policy::CLAMP_SLACK) * sim.max_actuation_factor()
+        + sim.perturbation.velocity_noise
+}
+
+/// The harness's independent check of a run that the simulator reports as
+/// reached at `finish_time`: `bench::run::run_policies` calls it on every
+/// such run and records a disagreement as [`crate::sim::Outcome::Invalid`].
+///
+/// It shares no geometry with the simulator ([`World::check_step`] and its
+/// sub-steps are not used): from the positions of `trace` alone it checks
+/// that the times are `0..=finish_time` and the first state is the start;
+/// that each robot moves at most what the simulator can execute in a step
+/// (`max_speed (1 + 1e-12)`, times the largest slip factor of
+/// [`SimConfig::faults`], plus the velocity noise's radius); that the
+/// offset never exceeds the smaller radius; that no robot disk (an exact
+/// capsule against each convex obstacle) nor the ladder touches an obstacle
+/// or leaves the bounds, the ladder's sweep by an adaptive bisection of each
+/// step with a proven bound on its motion ([`CheckRunParams`]: exact to
+/// within the tolerance, however thin the wall); and that the pair arrives
+/// (goal tolerance or finish region) first at the last state. The first
+/// broken rule is returned.
+///
+/// ```
+/// use ladder::bench::run::run_specs;
+/// use ladder::output::validate::{check_run, CheckRunParams};
+/// use ladder::sim::{SimConfig, Trace};
+/// let inst = ladder::scenario::file::named("fig3-L200").unwrap().instance;
+/// let sim = SimConfig::default();
+/// let mut trace = Trace::default();
+/// let r = run_specs(&inst, &ladder::bench::parse_pair("alg1").unwrap(), &sim, &mut trace).unwrap();
+/// let t = r.summary.outcome.finish_time().unwrap();
+/// assert!(check_run(&inst, &sim, &trace, t, &CheckRunParams::default()).is_ok());
+/// // A forged trace: robot B jumps 5 in one step.
+/// trace.steps[10].pos[1].x += 5.0;
+/// let v = check_run(&inst, &sim, &trace, t, &CheckRunParams::default()).unwrap_err();
+/// assert_eq!((v.t, v.kind), (10, ladder::output::validate::ViolationKind::Speed));
+/// ```
+pub fn check_run(
+    instance: &Instance,
+    sim: &SimConfig,
+    trace: &Trace,
+    finish_time: u64,
+    params: &CheckRunParams,
+) -> Result<(), Violation> {
+    let fail = |t: u64, kind: ViolationKind, message: String| Err(Violation { t, kind, message });
+    let pair = &instance.pair;
+    let l = pair.ladder_length;
+    let radius = pair.robots[0].radius.min(pair.robots[1].radius);
+    let tol = params.tolerance;
+    let steps = &trace.steps;
+    if steps.len() as u64 != finish_time + 1 {
+        return fail(
+            steps.last().map_or(0, |s| s.t),
+            ViolationKind::Time,
+            format!(
+                "the run reports reaching at t = {finish_time}, but its trace has {} states",
+                steps.len()
+            ),
+        );
+    }
+    if let Some((k, s)) = steps.iter().enumerate().find(|(k, s)| s.t != *k as u64) {
+        return fail(
+            s.t,
+            ViolationKind::Time,
+            format!("state {k} has t = {}", s.t),
+        );
+    }
+    for i in 0..2 {
+        let d = (steps[0].pos[i] - instance.start.pos[i]).norm();
+        if d > params.slack {
+            return fail(
+                0,
+                ViolationKind::Start,
+                format!("robot {:?} starts {d:e} from its start", Side::BOTH[i]),
+            );
+        }
+    }
+    let polys: Vec<Poly> = instance
+        .world
+        .obstacles
+        .as_slice()
+        .iter()
+        .map(|o| {
+            let v = o.vertices().to_vec();
+            let lo = v
+                .iter()
+                .fold(v[0], |m, p| Point::new(m.x.min(p.x), m.y.min(p.y)));
+            let hi = v
+                .iter()
+                .fold(v[0], |m, p| Point::new(m.x.max(p.x), m.y.max(p.y)));
+            Poly { v, lo, hi }
+        })
+        .collect();
+    let bounds = instance.world.bounds;
+    let ladder_out = |e: &[Point; 2]| -> f64 {
+        let b = bounds.expect("only called with bounds");
+        e.iter()
+            .map(|p| {
+                (p.x - b.min.x)
+                    .min(b.max.x - p.x)
+                    .min(p.y - b.min.y)
+                    .min(b.max.y - p.y)
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let arrived = |s: &PairState| {
+        (0..2).all(|i| (instance.goal.pos[i] - s.pos[i]).norm() <= sim.finish_tolerance)
+            || sim
+                .finish_region
+                .is_some_and(|r| s.pos.iter().all(|p| r.contains_point(*p)))
+    };
+    let allowed = [0, 1].map(|i| max_step(instance, sim, i) + params.slack);
+    let state = |k: usize| PairState { pos: steps[k].pos };
+    for k in 0..steps.len() {
+        let t = k as u64;
+        let to = state(k);
+        let from = if k == 0 { to } else { state(k - 1) };
+        for side in Side::BOTH {
+            let i = side.index();
+            let d = (to.pos[i] - from.pos[i]).norm();
+            if d > allowed[i] {
+                return fail(
+                    t,
+                    ViolationKind::Speed,
+                    format!(
+                        "robot {side:?} moved {d} in one step, more than the {} the simulator can execute",
+                        allowed[i] - params.slack
+                    ),
+                );
+            }
+        }
+        let offset = ((to.pos[1] - to.pos[0]).norm() - l).abs() / 2.0;
+        if offset > radius + tol {
+            return fail(
+                t,
+                ViolationKind::Offset,
+                format!("the offset {offset} exceeds the robot radius {radius}"),
+            );
+        }
+        // Robot disks: the bounds at the step's end (a disk moving on a
+        // line stays in a box that holds both ends), obstacles by capsule.
+        for side in Side::BOTH {
+            let i = side.index();
+            let r = pair.robots[i].radius;
+            let (a, b) = (from.pos[i], to.pos[i]);
+            if let Some(bx) = bounds {
+                let c = (b.x - r - bx.min.x)
+                    .min(bx.max.x - b.x - r)
+                    .min(b.y - r - bx.min.y)
+                    .min(bx.max.y - b.y - r);
+                if c < -tol {
+                    return fail(
+                        t,
+                        ViolationKind::Collision,
+                        format!("robot {side:?}'s disk is {} outside the bounds", -c),
+                    );
+                }
+            }
+            let lo = Point::new(a.x.min(b.x) - r, a.y.min(b.y) - r);
+            let hi = Point::new(a.x.max(b.x) + r, a.y.max(b.y) + r);
+            for (j, p) in polys.iter().enumerate().filter(|(_, p)| p.near(lo, hi)) {
+                let c = p.segment_clearance(a, b);
+                if c < r - tol {
+                    return fail(
+                        t,
+                        ViolationKind::Collision,
+                        format!(
+                            "robot {side:?}'s disk (radius {r}) comes within {c} of obstacle {j} in the step to t = {t}"
+                        ),
+                    );
+                }
+            }
+        }
+        // The ladder: bisected sweeps against the bounds and each obstacle near the step.
+        let lad = |s: f64| {
+            ends(
+                from.pos[0] + (to.pos[0] - from.pos[0]) * s,
+                from.pos[1] + (to.pos[1] - from.pos[1]) * s,
+                l,
+            )
+        };
+        let m = ladder_motion(&from, &to, l, 0.0, 1.0);
+        let e0 = lad(0.0);
+        let lo = Point::new(e0[0].x.min(e0[1].x) - m, e0[0].y.min(e0[1].y) - m);
+        let hi = Point::new(e0[0].x.max(e0[1].x) + m, e0[0].y.max(e0[1].y) + m);
+        let depth = params.max_depth;
+        if bounds.is_some() {
+            let c = |s: f64| ladder_out(&lad(s));
+            if let Some(s) = sweep_ladder(&c, &from, &to, l, 0.0, 1.0, depth, params) {
+                return fail(
+                    t,
+                    ViolationKind::Collision,
+                    format!(
+                        "the ladder leaves the bounds at {s:.6} of the step to t = {t}, by {}",
+                        -c(s)
+                    ),
+                );
+            }
+        }
+        for (j, p) in polys.iter().enumerate().filter(|(_, p)| p.near(lo, hi)) {
+            let c = |s: f64| {
+                let [a, b] = lad(s);
+                p.segment_clearance(a, b)
+            };
+            if let Some(s) = sweep_ladder(&c, &from, &to, l, 0.0, 1.0, depth, params) {
+                return fail(
+                    t,
+                    ViolationKind::Collision,
+                    format!(
+                        "the ladder goes {} into obstacle {j} at {s:.6} of the step to t = {t}",
+                        -c(s)
+                    ),
+                );
+            }
+        }
+        let done = arrived(&to);
+        if done && k + 1 < steps.len() {
+            return fail(
+                t,
+                ViolationKind::AfterFinish,
+                format!("the pair has finished at t = {t}, before the reported t = {finish_time}"),
+            );
+        }
+        if !done && k + 1 == steps.len() {
+            return fail(
+                t,
+                ViolationKind::NotAtGoal,
+                format!(
+                    "the run reports reaching at t = {t}, but the robots are {} and {} from their goals",
+                    (instance.goal.pos[0] - to.pos[0]).norm(),
+                    (instance.goal.pos[1] - to.pos[1]).norm()
+                ),
+            );
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -583,6 +1009,95 @@ mod tests {
         let v = validate(&inst, &trace, &params).violation.unwrap();
         assert_eq!((v.t, v.kind), (1, ViolationKind::Collision));
         assert!(v.message.contains("finer check"), "{}", v.message);
+    }
+
+    fn checked(inst: &Instance, trace: &Trace) -> Option<(u64, ViolationKind)> {
+        let t = trace.steps.last().unwrap().t;
+        check_run(
+            inst,
+            &SimConfig::default(),
+            trace,
+            t,
+            &CheckRunParams::default(),
+        )
+        .err()
+        .map(|v| (v.t, v.kind))
+    }
+
+    #[test]
+    fn the_independent_check_catches_each_forgery_at_its_step() {
+        let (inst, trace) = short();
+        assert_eq!(checked(&inst, &trace), None);
+        // A teleport of robot B.
+        let mut t = trace.clone();
+        t.steps[2].pos[1].x += 0.5;
+        assert_eq!(checked(&inst, &t), Some((2, ViolationKind::Speed)));
+        // Ended early, or gone on past the finish.
+        let mut t = trace.clone();
+        t.steps.pop();
+        assert_eq!(checked(&inst, &t), Some((2, ViolationKind::NotAtGoal)));
+        let mut t = trace.clone();
+        t.steps.push(step(4, (103.0, 150.0), (103.0, 250.0)));
+        assert_eq!(checked(&inst, &t), Some((3, ViolationKind::AfterFinish)));
+        // Pulled apart: the offset.
+        let mut inst2 = inst.clone();
+        inst2.goal = PairState::new(Point::new(100.0, 129.0), Point::new(100.0, 250.0));
+        let apart = Trace {
+            steps: (0..=21)
+                .map(|k| step(k, (100.0, 150.0 - k as f64), (100.0, 250.0)))
+                .collect(),
+        };
+        assert_eq!(checked(&inst2, &apart), Some((21, ViolationKind::Offset)));
+        // Down through the bound y = 0: robot A's disk leaves at y < 10.
+        let mut inst3 = inst.clone();
+        inst3.goal = PairState::new(Point::new(100.0, 5.0), Point::new(100.0, 105.0));
+        let down = Trace {
+            steps: (0..=145)
+                .map(|k| step(k, (100.0, 150.0 - k as f64), (100.0, 250.0 - k as f64)))
+                .collect(),
+        };
+        assert_eq!(
+            checked(&inst3, &down),
+            Some((141, ViolationKind::Collision))
+        );
+    }
+
+    #[test]
+    fn the_ladder_sweep_is_exact_to_the_tolerance() {
+        // The ladder (100 long, robots of radius 1) slides sideways by 30 in
+        // one step across a wall 1e-6 thick that both robots' paths miss:
+        // caught wherever the wall stands along the ladder; a wall 1e-6
+        // beyond where the ladder stops is not hit.
+        let robot = crate::model::Robot {
+            radius: 1.0,
+            max_speed: 40.0,
+        };
+        let case = |lo: Point, hi: Point| {
+            let inst = Instance {
+                pair: crate::model::Pair {
+                    robots: [robot; 2],
+                    ladder_length: 100.0,
+                },
+                world: World::with_obstacles(vec![
+                    crate::world::Obstacle::rectangle(lo, hi).unwrap(),
+                ]),
+                start: PairState::new(Point::new(0.0, 0.0), Point::new(0.0, 100.0)),
+                goal: PairState::new(Point::new(30.0, 0.0), Point::new(30.0, 100.0)),
+            };
+            let trace = Trace {
+                steps: vec![
+                    step(0, (0.0, 0.0), (0.0, 100.0)),
+                    step(1, (30.0, 0.0), (30.0, 100.0)),
+                ],
+            };
+            checked(&inst, &trace)
+        };
+        for y0 in [2.0, 37.3, 97.0] {
+            let wall = case(Point::new(15.0, y0), Point::new(15.000001, y0 + 0.5));
+            assert_eq!(wall, Some((1, ViolationKind::Collision)), "y0 = {y0}");
+        }
+        let beside = case(Point::new(30.000001, 40.0), Point::new(30.5, 60.0));
+        assert_eq!(beside, None);
     }
 
     #[test]

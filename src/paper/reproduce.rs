@@ -153,6 +153,22 @@ pub enum ReproduceError {
     },
 }
 
+impl ReproduceError {
+    /// Whether the error is a run that the harness's independent check
+    /// rejected ([`SimError::InvalidRun`]): `ladder reproduce` then exits 1,
+    /// as for a claim that does not hold, not 2 (bad input).
+    ///
+    /// ```
+    /// use ladder::paper::reproduce::ReproduceError;
+    /// use ladder::sim::SimError;
+    /// assert!(ReproduceError::Sim(SimError::InvalidRun("x".into())).is_invalid_run());
+    /// assert!(!ReproduceError::Scenario("fig8".into(), "x".into()).is_invalid_run());
+    /// ```
+    pub fn is_invalid_run(&self) -> bool {
+        matches!(self, ReproduceError::Sim(SimError::InvalidRun(_)))
+    }
+}
+
 /// The results of every experiment.
 #[derive(Debug, Clone)]
 pub struct Report {

@@ -305,7 +305,8 @@ pub fn run_alg1(inst: &Fig2, params: &Alg1Params) -> Result<RunSummary, SimError
         &SimConfig::default(),
         [&mut a, &mut b],
         &mut NoObserver,
-    )?;
+    )?
+    .checked()?;
     Ok(run.summary)
 }
 
@@ -576,6 +577,7 @@ fn figure_run(
         [&mut a, &mut b],
         &mut trace,
     )?
+    .checked()?
     .summary;
     Ok(FigureRun {
         name: name.into(),

@@ -167,6 +167,9 @@ pub enum Failure {
     LadderWall,
     /// The step limit came first.
     StepLimit,
+    /// The harness's independent check rejected a reported success
+    /// ([`Outcome::Invalid`]; the study's runs refuse it with an error first).
+    Invalid,
 }
 
 impl Failure {
@@ -185,6 +188,7 @@ impl Failure {
             Outcome::Collision { contact, .. } if contact.is_robot() => Some(Failure::RobotWall),
             Outcome::Collision { .. } => Some(Failure::LadderWall),
             Outcome::StepLimit { .. } => Some(Failure::StepLimit),
+            Outcome::Invalid { .. } => Some(Failure::Invalid),
         }
     }
 }
@@ -281,7 +285,11 @@ pub fn study_run(
 ) -> Result<RunSummary, SimError> {
     let (inst, [mut a, mut b], config) =
         corridor_setup(corridor, alg3, front, rear, ladder, step_limit)?;
-    Ok(run_policies(&inst, &config, [&mut a, &mut b], &mut NoObserver)?.summary)
+    Ok(
+        run_policies(&inst, &config, [&mut a, &mut b], &mut NoObserver)?
+            .checked()?
+            .summary,
+    )
 }
 
 /// One run of the study.
@@ -436,6 +444,8 @@ pub fn success_table(records: &[StudyRecord]) -> Vec<SuccessRow> {
             Some(Failure::RobotWall) => row.robot_wall += 1,
             Some(Failure::LadderWall) => row.ladder_wall += 1,
             Some(Failure::StepLimit) => row.step_limit += 1,
+            // Never recorded: an invalid run stops the study with an error.
+            Some(Failure::Invalid) => {}
         }
     }
     for row in &mut rows {
@@ -508,7 +518,9 @@ pub fn corner_run(
         params.step_limit,
     )?;
     let mut trace = Trace::default();
-    let summary = run_policies(&inst, &config, [&mut a, &mut b], &mut trace)?.summary;
+    let summary = run_policies(&inst, &config, [&mut a, &mut b], &mut trace)?
+        .checked()?
+        .summary;
     let paths = [front, rear].map(|t| params.corridor.control_points(t.path, &params.alg3.guide));
     Ok(CornerFigure {
         name: format!("corridor_{front}_{rear}_l{ladder}"),

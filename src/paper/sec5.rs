@@ -336,7 +336,7 @@ pub fn offline_params() -> OfflineParams {
 /// Runs `driver` on `case` through the run pipeline.
 pub fn run_case(case: &Case, driver: &Driver) -> Result<Run, SimError> {
     let mut trace = Trace::default();
-    let run = run_specs(&case.instance, &driver.specs(), &case.sim, &mut trace)?;
+    let run = run_specs(&case.instance, &driver.specs(), &case.sim, &mut trace)?.checked()?;
     let planning = run.planning_merged();
     let summary = run.summary;
     let lb = case.lower_bound();
@@ -530,6 +530,7 @@ pub fn fig5_pairs_on(grid: &[Fig2], search: &SearchConfig) -> Result<Vec<Fig5Pai
                 &case.sim,
                 &mut NoObserver,
             )?
+            .checked()?
             .summary
             .outcome
             .finish_time();
@@ -537,6 +538,7 @@ pub fn fig5_pairs_on(grid: &[Fig2], search: &SearchConfig) -> Result<Vec<Fig5Pai
             let mut b = SearchPolicy::new(search.clone(), case.speeds[0]);
             let search =
                 run_policies(&case.instance, &case.sim, [&mut a, &mut b], &mut NoObserver)?
+                    .checked()?
                     .summary
                     .outcome
                     .finish_time();

@@ -568,6 +568,22 @@ impl PolicySpec {
         }
     }
 
+    /// Whether the policy plans under a wall-clock deadline (`deadline_ms`),
+    /// so that its runs are not reproducible (the bench records'
+    /// `deterministic` column is `false` for a pair with one).
+    ///
+    /// ```
+    /// use ladder::policy::spec::PolicySpec;
+    /// assert!("rtaa:deadline_ms=5".parse::<PolicySpec>().unwrap().has_deadline());
+    /// assert!(!"rtaa:budget=5".parse::<PolicySpec>().unwrap().has_deadline());
+    /// ```
+    pub fn has_deadline(&self) -> bool {
+        match self {
+            PolicySpec::Search(s) | PolicySpec::Central(s) => s.deadline_ms.is_some(),
+            _ => false,
+        }
+    }
+
     /// Whether the policy drives both robots of a pair (`central`, `offline`).
     pub fn drives_both(&self) -> bool {
         matches!(self, PolicySpec::Central(_) | PolicySpec::Offline { .. })
