@@ -578,3 +578,67 @@ fn a_success_the_simulator_gets_wrong_is_recorded_invalid() {
     let summary = res.summary_md();
     assert!(summary.contains("**1 invalid runs**"), "{summary}");
 }
+
+/// The `deterministic` column: `false` exactly when a policy of the pair
+/// plans under a wall-clock deadline, in a sweep's records (both files) and
+/// in the JSON of `ladder run`.
+#[test]
+fn records_say_whether_a_run_is_deterministic() {
+    let pairs = [
+        "alg1",
+        "rtaa:budget=4",
+        "rtaa:deadline_ms=1",
+        "alg1+lss-lrta:deadline_ms=2",
+        "central:rtaa:deadline_ms=1",
+    ];
+    let sweep = ladder::bench::Sweep {
+        scenarios: vec![ladder::scenario::file::named("fig3-L200").unwrap()],
+        policies: pairs
+            .iter()
+            .map(|p| ladder::bench::parse_pair(p).unwrap())
+            .collect(),
+        budgets: vec![],
+        seeds: 1,
+        noise: 0.0,
+        step_limit: Some(20),
+    };
+    let res = sweep
+        .run(ladder::bench::Shard { index: 1, count: 1 }, 2, &|| {})
+        .unwrap();
+    let det: Vec<bool> = res.records.iter().map(|r| r.deterministic).collect();
+    assert_eq!(det, [true, true, false, false, false]);
+    let csv = res.records_csv();
+    let mut lines = csv.lines();
+    assert!(
+        lines
+            .next()
+            .unwrap()
+            .ends_with(",expansions_per_move,deterministic")
+    );
+    let last: Vec<&str> = lines.map(|l| l.rsplit(',').next().unwrap()).collect();
+    assert_eq!(last, ["true", "true", "false", "false", "false"]);
+    for (line, d) in res.records_jsonl().lines().zip(det) {
+        assert!(
+            line.ends_with(&format!(",\"deterministic\":{d}}}")),
+            "{line}"
+        );
+    }
+    for (policy, d) in [("alg1", true), ("rtaa:deadline_ms=1", false)] {
+        let (code, out, err) = ladder(&[
+            "run",
+            "fig3-L200",
+            "--policy",
+            policy,
+            "--step-limit",
+            "5",
+            "--json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(
+            v["deterministic"],
+            serde_json::Value::Bool(d),
+            "{policy}: {out}"
+        );
+    }
+}

@@ -40,6 +40,21 @@ pub struct Record {
     pub max_offset: f64,
     /// Mean expansions per planning move (both robots).
     pub expansions_per_move: Option<f64>,
+    /// The fault kind of a fault study's run ([`crate::bench::faults`]:
+    /// `sensing`, `slip`, `stall`, `slow-partner`); absent (and no column
+    /// in `records.csv`) in sweeps without faults.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fault: Option<String>,
+    /// The fault's level (sigma, |e|, steps or speed ratio); absent with `fault`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fault_level: Option<f64>,
+    /// Whether the run is reproducible (a pure function of the sweep and
+    /// its index): `false` exactly when a policy of the pair plans under a
+    /// wall-clock deadline (`deadline_ms`), whose expansions depend on the
+    /// machine. A record that does not say (the OMPL peer's, whose planners
+    /// have time limits, or one written before the column) reads as `false`.
+    #[serde(default)]
+    pub deterministic: bool,
 }
 
 /// The wall-clock planning time of a run (not deterministic).
@@ -124,11 +139,27 @@ impl Results {
     /// `records.csv`.
     pub fn records_csv(&self) -> String {
         let mut out = String::from(
-            "run,scenario,ladder,policy_a,policy_b,budget,seed,outcome,finish_time,steps,lower_bound,pair_bound,ratio,max_offset,expansions_per_move\n",
+            "run,scenario,ladder,policy_a,policy_b,budget,seed,outcome,finish_time,steps,lower_bound,pair_bound,ratio,max_offset,expansions_per_move",
         );
+        // The fault columns only in a sweep with faults (the fault study).
+        let faults = self.records.iter().any(|r| r.fault.is_some());
+        out.push_str(if faults {
+            ",fault,fault_level,deterministic\n"
+        } else {
+            ",deterministic\n"
+        });
         for r in &self.records {
+            let fault = if faults {
+                format!(
+                    "{},{},",
+                    r.fault.as_deref().map_or(String::new(), csv_field),
+                    opt(&r.fault_level)
+                )
+            } else {
+                String::new()
+            };
             out.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{fault}{}\n",
                 r.run,
                 csv_field(&r.scenario),
                 r.ladder,
@@ -144,6 +175,7 @@ impl Results {
                 opt(&r.ratio),
                 r.max_offset,
                 opt(&r.expansions_per_move),
+                r.deterministic,
             ));
         }
         out

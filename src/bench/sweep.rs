@@ -148,6 +148,9 @@ impl Sweep {
             ratio: r.ratio(),
             max_offset: r.summary.max_offset,
             expansions_per_move: r.expansions_per_move,
+            fault: None,
+            fault_level: None,
+            deterministic: r.deterministic(),
         };
         Ok((
             record,

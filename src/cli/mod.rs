@@ -521,6 +521,9 @@ pub struct RunReport {
     pub clamps: [u64; 2],
     /// Planning statistics per robot (search robots only).
     pub planning: [Option<PlanningSummary>; 2],
+    /// Whether the run is reproducible: `false` exactly when a robot plans
+    /// under a wall-clock deadline (`deadline_ms`).
+    pub deterministic: bool,
 }
 
 impl RunConfig {
@@ -552,6 +555,7 @@ impl RunConfig {
                     specs: self.policies.clone().map(|p| p.to_string()),
                     clamps: s.clamps,
                     planning: [None, None],
+                    deterministic: true,
                 },
                 run.trace.clone(),
                 Some(run),
@@ -560,6 +564,7 @@ impl RunConfig {
         let mut trace = Trace::default();
         let r = bench::run_pair(&self.scenario, &self.policies, &self.sim, &mut trace)?;
         let ratio = r.ratio();
+        let deterministic = r.deterministic();
         Ok((
             RunReport {
                 scenario: self.scenario.name.clone(),
@@ -575,6 +580,7 @@ impl RunConfig {
                 specs: self.policies.clone().map(|p| p.to_string()),
                 clamps: r.summary.clamps,
                 planning: r.planning,
+                deterministic,
             },
             trace,
             None,
