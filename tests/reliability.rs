@@ -558,6 +558,8 @@ fn a_success_the_simulator_gets_wrong_is_recorded_invalid() {
         seeds: 1,
         noise: 0.0,
         step_limit: None,
+        faults: vec![],
+        skip: vec![],
     };
     let res = sweep
         .run(ladder::bench::Shard { index: 1, count: 1 }, 1, &|| {})
@@ -601,6 +603,8 @@ fn records_say_whether_a_run_is_deterministic() {
         seeds: 1,
         noise: 0.0,
         step_limit: Some(20),
+        faults: vec![],
+        skip: vec![],
     };
     let res = sweep
         .run(ladder::bench::Shard { index: 1, count: 1 }, 2, &|| {})

@@ -24,8 +24,10 @@
 //! | [`records`] | the record files (`records.csv`, `records.jsonl`, `timings.csv`, the manifest): write, read, merge |
 //! | [`summary`] | `summary.md` and the plots of a sweep |
 //! | [`suites`] | the built-in suites and policy pairs `A[+B]` |
+//! | [`faults`] | the fault study's cases (`ladder bench faults`) |
 //! | [`grid`] | `ladder grid`: planners on Moving AI grid problems |
 
+pub mod faults;
 pub mod grid;
 pub mod records;
 pub mod run;

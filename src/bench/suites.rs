@@ -19,6 +19,11 @@ pub struct Suite {
     pub seeds: u64,
     /// Velocity noise.
     pub noise: f64,
+    /// Whether the suite is the fault study: every run of it under each
+    /// case of [`crate::bench::faults::FaultCase::study`].
+    pub faults: bool,
+    /// (scenario, pair `A+B`) combinations the suite does not run.
+    pub skip: &'static [(&'static str, &'static str)],
 }
 
 /// The built-in suites.
@@ -37,6 +42,8 @@ pub const SUITES: &[Suite] = &[
         budgets: &[8, 32],
         seeds: 1,
         noise: 0.0,
+        faults: false,
+        skip: &[],
     },
     Suite {
         name: "corridor",
@@ -51,6 +58,8 @@ pub const SUITES: &[Suite] = &[
         budgets: &[],
         seeds: 1,
         noise: 0.0,
+        faults: false,
+        skip: &[],
     },
     Suite {
         name: "search-vs-vector",
@@ -71,6 +80,8 @@ pub const SUITES: &[Suite] = &[
         budgets: &[4, 16, 64],
         seeds: 1,
         noise: 0.0,
+        faults: false,
+        skip: &[],
     },
     Suite {
         name: "smoke",
@@ -80,6 +91,37 @@ pub const SUITES: &[Suite] = &[
         budgets: &[4, 8],
         seeds: 2,
         noise: 0.05,
+        faults: false,
+        skip: &[],
+    },
+    Suite {
+        name: "faults",
+        about: "the fault study (docs/faults.md): sensing noise, slip, a stalled robot and a slower partner at 4 levels each and none, 20 seeds, on fig3-L200, fig8, fig8-rotate and corridor-460-past; ALG1, ALG2, ALG3 (corridor) and LSS-LRTA* (on fig3-L200 only, for time: with fig8 added the study ran over 22 minutes on 2 cores; about 4 minutes)",
+        scenarios: &["fig3-L200", "fig8", "fig8-rotate", "corridor-460-past"],
+        policies: &[
+            "alg1",
+            "alg2",
+            "alg3:out-high-low-high+alg3:out-low-low-nonlinear",
+            "lss-lrta",
+        ],
+        budgets: &[],
+        seeds: 20,
+        noise: 0.0,
+        faults: true,
+        skip: &[
+            (
+                "fig3-L200",
+                "alg3:out-high-low-high+alg3:out-low-low-nonlinear",
+            ),
+            ("fig8", "alg3:out-high-low-high+alg3:out-low-low-nonlinear"),
+            (
+                "fig8-rotate",
+                "alg3:out-high-low-high+alg3:out-low-low-nonlinear",
+            ),
+            ("fig8", "lss-lrta+lss-lrta"),
+            ("fig8-rotate", "lss-lrta+lss-lrta"),
+            ("corridor-460-past", "lss-lrta+lss-lrta"),
+        ],
     },
 ];
 

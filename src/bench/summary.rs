@@ -5,7 +5,15 @@ use crate::output::render::{LineChart, Series, line_chart_svg};
 use crate::policy::spec::PolicySpec;
 use std::collections::BTreeMap;
 
+use super::faults::FaultKind;
 use super::records::{Record, Results};
+
+/// A fault study's success rate below which a policy counts as broken by
+/// a fault, for the threshold table of `summary.md` and docs/faults.md.
+pub const FAULT_SUCCESS_BAR: f64 = 0.9;
+
+/// Per fault kind, (scenario, pair) and level: the records' indices.
+type FaultCells = BTreeMap<FaultKind, BTreeMap<(String, String), Vec<(f64, Vec<usize>)>>>;
 
 /// Policy A, policy B and budget: one configuration of a sweep.
 type PairKey = (String, String, Option<u64>);
@@ -36,8 +44,18 @@ impl Results {
         g
     }
 
-    /// `summary.md`: one row per scenario, pair and budget.
+    /// `summary.md`: one row per scenario, pair and budget (for a fault
+    /// study: [`Results::faults_md`] instead).
     pub fn summary_md(&self) -> String {
+        if self.records.iter().any(|r| r.fault.is_some()) {
+            return format!(
+                "# Fault study\n\n{} runs of {} (shard {}).\n\n{}",
+                self.records.len(),
+                self.manifest.sweep,
+                self.manifest.shard,
+                self.faults_md()
+            );
+        }
         let mut out = format!(
             "# Benchmark summary\n\n{} runs of {} (shard {}).\nTimes are wall-clock and vary between runs.\n\n\
 | scenario | policy A | policy B | budget | runs | success | mean finish time | mean ratio | max offset | expansions/move | ms/move |\n\
@@ -145,9 +163,196 @@ impl Results {
         out
     }
 
+    /// A fault study's records by kind, (scenario, pair) and level, in
+    /// increasing severity (the baseline, `none`, is level 0 of every kind).
+    fn fault_cells(&self) -> FaultCells {
+        let mut cells: FaultCells = BTreeMap::new();
+        let pair = |r: &Record| {
+            if r.policy_a == r.policy_b {
+                r.policy_a.clone()
+            } else {
+                format!("{}+{}", r.policy_a, r.policy_b)
+            }
+        };
+        for (i, r) in self.records.iter().enumerate() {
+            let Some(kind) = r.fault.as_deref().and_then(FaultKind::parse) else {
+                continue;
+            };
+            let kinds: Vec<FaultKind> = if kind == FaultKind::None {
+                FaultKind::ALL.to_vec()
+            } else {
+                vec![kind]
+            };
+            for k in kinds {
+                let level = if kind == FaultKind::None {
+                    k.baseline()
+                } else {
+                    r.fault_level.unwrap_or(f64::NAN)
+                };
+                let row = cells
+                    .entry(k)
+                    .or_default()
+                    .entry((r.scenario.clone(), pair(r)))
+                    .or_default();
+                match row.iter_mut().find(|(l, _)| *l == level) {
+                    Some((_, v)) => v.push(i),
+                    None => row.push((level, vec![i])),
+                }
+            }
+        }
+        for (kind, rows) in cells.iter_mut() {
+            // Slower is worse: the speed ratio's levels decrease.
+            let decreasing = *kind == FaultKind::SlowPartner;
+            for row in rows.values_mut() {
+                row.sort_by(|a, b| {
+                    if decreasing {
+                        b.0.total_cmp(&a.0)
+                    } else {
+                        a.0.total_cmp(&b.0)
+                    }
+                });
+            }
+        }
+        cells
+    }
+
+    /// The fault study's tables: for each kind, per (scenario, pair) and
+    /// level, the success rate, the mean finish time of the reached runs
+    /// and the causes of failure; then the level at which each success
+    /// rate first drops below [`FAULT_SUCCESS_BAR`].
+    pub fn faults_md(&self) -> String {
+        let cells = self.fault_cells();
+        let mut out = String::from(
+            "Each cell: success rate over the seeds, mean finish time of the reached runs, and the failures by cause (o offset, c collision, s step limit, i invalid).\n",
+        );
+        let rate = |idx: &[usize]| {
+            idx.iter()
+                .filter(|&&i| self.records[i].finish_time.is_some())
+                .count() as f64
+                / idx.len().max(1) as f64
+        };
+        for (kind, rows) in &cells {
+            let levels: Vec<f64> = rows
+                .values()
+                .next()
+                .map(|r| r.iter().map(|(l, _)| *l).collect())
+                .unwrap_or_default();
+            out.push_str(&format!(
+                "\n## {} ({})\n\n| scenario | policy |",
+                kind.name(),
+                kind.level_label()
+            ));
+            for l in &levels {
+                out.push_str(&format!(" {l} |"));
+            }
+            out.push_str("\n|---|---|");
+            out.push_str(&"---|".repeat(levels.len()));
+            out.push('\n');
+            for ((scn, pair), row) in rows {
+                out.push_str(&format!("| {scn} | `{pair}` |"));
+                for (_, idx) in row {
+                    let recs: Vec<&Record> = idx.iter().map(|&i| &self.records[i]).collect();
+                    let t: Vec<f64> = recs
+                        .iter()
+                        .filter_map(|r| r.finish_time.map(|t| t as f64))
+                        .collect();
+                    let mut cell = format!("{:.0}%", 100.0 * rate(idx));
+                    if !t.is_empty() {
+                        cell.push_str(&format!(" {:.0}", t.iter().sum::<f64>() / t.len() as f64));
+                    }
+                    let causes: Vec<String> = [
+                        ("offset", "o"),
+                        ("collision", "c"),
+                        ("step-limit", "s"),
+                        ("invalid", "i"),
+                    ]
+                    .iter()
+                    .filter_map(|(label, short)| {
+                        let n = recs.iter().filter(|r| r.outcome == *label).count();
+                        (n > 0).then(|| format!("{n}{short}"))
+                    })
+                    .collect();
+                    if !causes.is_empty() {
+                        cell.push_str(&format!(" ({})", causes.join(" ")));
+                    }
+                    out.push_str(&format!(" {cell} |"));
+                }
+                out.push('\n');
+            }
+        }
+        out.push_str(&format!(
+            "\n## Where the success rate drops below {:.0}%\n\nThe first level (in increasing severity) at which the rate is below {:.0}%: `baseline` if it already is without faults, `-` if it never is up to the largest level.\n\n| scenario | policy |",
+            100.0 * FAULT_SUCCESS_BAR,
+            100.0 * FAULT_SUCCESS_BAR
+        ));
+        for kind in cells.keys() {
+            out.push_str(&format!(" {} |", kind.name()));
+        }
+        out.push_str("\n|---|---|");
+        out.push_str(&"---|".repeat(cells.len()));
+        out.push('\n');
+        let keys: Vec<&(String, String)> = cells
+            .values()
+            .next()
+            .map_or(Vec::new(), |r| r.keys().collect());
+        for key in keys {
+            out.push_str(&format!("| {} | `{}` |", key.0, key.1));
+            for rows in cells.values() {
+                let cell = rows.get(key).map_or("?".to_string(), |row| {
+                    match row
+                        .iter()
+                        .position(|(_, idx)| rate(idx) < FAULT_SUCCESS_BAR)
+                    {
+                        Some(0) => "baseline".to_string(),
+                        Some(k) => format!("{}", row[k].0),
+                        None => "-".to_string(),
+                    }
+                });
+                out.push_str(&format!(" {cell} |"));
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// One plot per fault kind: the success rate against the level, a
+    /// series per scenario and pair.
+    fn fault_plots(&self) -> Vec<(String, String)> {
+        self.fault_cells()
+            .into_iter()
+            .map(|(kind, rows)| {
+                let series = rows
+                    .into_iter()
+                    .map(|((scn, pair), row)| Series {
+                        name: format!("{pair} on {scn}"),
+                        points: row
+                            .iter()
+                            .map(|(l, idx)| {
+                                let ok = idx
+                                    .iter()
+                                    .filter(|&&i| self.records[i].finish_time.is_some())
+                                    .count();
+                                (*l, 100.0 * ok as f64 / idx.len().max(1) as f64)
+                            })
+                            .collect(),
+                    })
+                    .collect();
+                (
+                    format!("faults_{}.svg", kind.name()),
+                    line_chart_svg(&LineChart {
+                        title: format!("Success rate under {} faults", kind.name()),
+                        x_label: kind.level_label().into(),
+                        y_label: "reached (%)".into(),
+                        series,
+                    }),
+                )
+            })
+            .collect()
+    }
+
     /// The plots: (file name, SVG).
     pub fn plots(&self) -> Vec<(String, String)> {
-        let mut plots = Vec::new();
+        let mut plots = self.fault_plots();
         // One series per policy pair (budget stripped), averaged over the
         // scenarios: the finish time relative to each scenario's pair bound,
         // and the planning time per move.

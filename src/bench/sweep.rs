@@ -6,6 +6,7 @@ use crate::scenario::file::Scenario;
 use crate::sim::{Perturbation, SimError};
 use rayon::prelude::*;
 
+use super::faults::FaultCase;
 use super::records::{Manifest, Record, Results, Timing};
 use super::run::{run_pair, sim_config};
 
@@ -22,6 +23,8 @@ pub struct Job {
     pub budget: Option<u64>,
     /// The seed.
     pub seed: u64,
+    /// The fault case, in a sweep with faults.
+    pub fault: Option<FaultCase>,
 }
 
 /// A sweep: the product of its lists.
@@ -39,6 +42,12 @@ pub struct Sweep {
     pub noise: f64,
     /// Step limit (default: each scenario's, or [`DEFAULT_STEP_LIMIT`]).
     pub step_limit: Option<u64>,
+    /// Fault cases, each run for every seed (empty: no faults, the runs
+    /// and records of a sweep without them).
+    pub faults: Vec<FaultCase>,
+    /// (scenario name, pair `A+B`) combinations not run, e.g. ALG3 outside
+    /// the corridor in the fault study (empty: the whole product).
+    pub skip: Vec<(String, String)>,
 }
 
 /// A shard `I/N`: the runs `i` with `i mod N = I - 1`.
@@ -75,8 +84,17 @@ impl Sweep {
     /// Every run, in the sweep's order.
     pub fn jobs(&self) -> Vec<Job> {
         let mut out = Vec::new();
-        for (si, _) in self.scenarios.iter().enumerate() {
+        let cases: Vec<Option<FaultCase>> = if self.faults.is_empty() {
+            vec![None]
+        } else {
+            self.faults.iter().copied().map(Some).collect()
+        };
+        for (si, scn) in self.scenarios.iter().enumerate() {
             for pair in &self.policies {
+                let name = format!("{}+{}", pair[0], pair[1]);
+                if self.skip.iter().any(|(s, p)| *s == scn.name && *p == name) {
+                    continue;
+                }
                 let budgets: Vec<Option<u64>> =
                     if self.budgets.is_empty() || !pair.iter().any(PolicySpec::has_budget) {
                         vec![pair.iter().find_map(PolicySpec::budget)]
@@ -88,14 +106,17 @@ impl Sweep {
                         (Some(b), false) => [pair[0].with_budget(b), pair[1].with_budget(b)],
                         _ => pair.clone(),
                     };
-                    for seed in 0..self.seeds.max(1) {
-                        out.push(Job {
-                            index: out.len(),
-                            scenario: si,
-                            policies: policies.clone(),
-                            budget,
-                            seed,
-                        });
+                    for fault in &cases {
+                        for seed in 0..self.seeds.max(1) {
+                            out.push(Job {
+                                index: out.len(),
+                                scenario: si,
+                                policies: policies.clone(),
+                                budget,
+                                seed,
+                                fault: *fault,
+                            });
+                        }
                     }
                 }
             }
@@ -111,7 +132,7 @@ impl Sweep {
             .iter()
             .map(|p| format!("{}+{}", p[0], p[1]))
             .collect();
-        format!(
+        let mut text = format!(
             "scenarios={} policies={} budgets={:?} seeds={} noise={} step_limit={:?}",
             scen.join(","),
             pol.join(","),
@@ -119,7 +140,20 @@ impl Sweep {
             self.seeds,
             self.noise,
             self.step_limit
-        )
+        );
+        if !self.faults.is_empty() {
+            let f: Vec<String> = self
+                .faults
+                .iter()
+                .map(|c| format!("{}:{}", c.kind.name(), c.level))
+                .collect();
+            text.push_str(&format!(" faults={}", f.join(",")));
+        }
+        if !self.skip.is_empty() {
+            let s: Vec<String> = self.skip.iter().map(|(s, p)| format!("{s}/{p}")).collect();
+            text.push_str(&format!(" skip={}", s.join(",")));
+        }
+        text
     }
 
     /// Runs one job.
@@ -130,7 +164,10 @@ impl Sweep {
             slip: 0.0,
             seed: job.seed,
         };
-        let sim = sim_config(scn, self.step_limit, pert);
+        let mut sim = sim_config(scn, self.step_limit, pert);
+        if let Some(case) = job.fault {
+            sim.faults = case.faults(job.seed);
+        }
         let r = run_pair(scn, &job.policies, &sim, &mut crate::sim::NoObserver)?;
         let record = Record {
             run: job.index,
@@ -148,8 +185,8 @@ impl Sweep {
             ratio: r.ratio(),
             max_offset: r.summary.max_offset,
             expansions_per_move: r.expansions_per_move,
-            fault: None,
-            fault_level: None,
+            fault: job.fault.map(|c| c.kind.name().to_string()),
+            fault_level: job.fault.map(|c| c.level),
             deterministic: r.deterministic(),
         };
         Ok((

@@ -797,6 +797,19 @@ impl BenchArgs {
             seeds,
             noise,
             step_limit: self.step_limit,
+            faults: if suite.is_some_and(|s| s.faults) {
+                bench::faults::FaultCase::study()
+            } else {
+                Vec::new()
+            },
+            skip: suite
+                .map(|s| {
+                    s.skip
+                        .iter()
+                        .map(|(a, b)| (a.to_string(), b.to_string()))
+                        .collect()
+                })
+                .unwrap_or_default(),
         })
     }
 }

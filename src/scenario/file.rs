@@ -697,6 +697,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
         include_str!("../../scenarios/corridor-460.toml"),
     ),
     (
+        "corridor-460-past",
+        include_str!("../../scenarios/corridor-460-past.toml"),
+    ),
+    (
         "den312d-room",
         include_str!("../../scenarios/den312d-room.toml"),
     ),
