@@ -25,8 +25,10 @@
 //! | [`summary`] | `summary.md` and the plots of a sweep |
 //! | [`suites`] | the built-in suites and policy pairs `A[+B]` |
 //! | [`ompl`] | OMPL's benchmark log format (`--format ompl`), for Planner Arena |
+//! | [`faults`] | the fault study's cases (`ladder bench faults`) |
 //! | [`grid`] | `ladder grid`: planners on Moving AI grid problems |
 
+pub mod faults;
 pub mod grid;
 pub mod ompl;
 pub mod records;

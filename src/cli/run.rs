@@ -170,10 +170,7 @@ fn flag(e: ModelError) -> ModelError {
 /// Fails when no motion of the pair reaches the goal of `scn` (its pair
 /// bound is infinite: the workspace separates a robot's start from its
 /// goal), before anything runs.
-fn check_reachable(
-    scn: &Scenario,
-    sim: &ladder::sim::SimConfig,
-) -> Result<(), CliError> {
+fn check_reachable(scn: &Scenario, sim: &ladder::sim::SimConfig) -> Result<(), CliError> {
     match bench::bounds(&scn.instance, sim).1 {
         Some(b) if b.is_infinite() => Err(CliError::Scenario(FileError::field(
             scn.source.clone(),
@@ -398,6 +395,9 @@ pub struct RunReport {
     pub clamps: [u64; 2],
     /// Planning statistics per robot (search robots only).
     pub planning: [Option<PlanningSummary>; 2],
+    /// Whether the run is reproducible: `false` exactly when a robot plans
+    /// under a wall-clock deadline (`deadline_ms`).
+    pub deterministic: bool,
 }
 
 impl RunConfig {
@@ -429,6 +429,7 @@ impl RunConfig {
                     specs: self.policies.clone().map(|p| p.to_string()),
                     clamps: s.clamps,
                     planning: [None, None],
+                    deterministic: true,
                 },
                 run.trace.clone(),
                 Some(run),
@@ -437,6 +438,7 @@ impl RunConfig {
         let mut trace = Trace::default();
         let r = bench::run_pair(&self.scenario, &self.policies, &self.sim, &mut trace)?;
         let ratio = r.ratio();
+        let deterministic = r.deterministic();
         Ok((
             RunReport {
                 scenario: self.scenario.name.clone(),
@@ -452,6 +454,7 @@ impl RunConfig {
                 specs: self.policies.clone().map(|p| p.to_string()),
                 clamps: r.summary.clamps,
                 planning: r.planning,
+                deterministic,
             },
             trace,
             None,
