@@ -5,7 +5,8 @@
 //! |---|---|
 //! | [`fig2`] | the obstacle-free instances of the paper's Fig. 2 (Sec. 3) |
 //! | [`corridor`] | the corridor with a 90-degree corner of Sec. 4 |
-//! | [`file`](mod@file) | scenario files (TOML or JSON): workspace, pair, start, goal, run defaults; the built-in scenarios |
+//! | [`file`](mod@file) | scenario files (TOML or JSON): workspace, pair, start, goal, run defaults |
+//! | [`builtin`] | the built-in scenarios and maps (embedded), `corridor-L`, resolving a name or a file (re-exported by `file`) |
 //! | [`movingai`] | the Moving AI `.map` and `.scen` formats |
 //!
 //! ```
@@ -16,6 +17,7 @@
 //! assert_eq!(fig8.name, "fig8");
 //! ```
 
+pub mod builtin;
 pub mod corridor;
 pub mod fig2;
 pub mod file;

@@ -6,10 +6,12 @@
 //! [`planners::RealTimePlanner`] every step.
 
 pub mod bound;
+pub mod central;
 pub mod clearance;
 pub mod ctg;
 pub mod heuristic;
 pub mod model;
+pub mod offline;
 pub mod partner;
 pub mod policy;
 pub mod stall;

@@ -17,15 +17,13 @@
 
 use super::heuristic::{HeuristicParams, PairHeuristic};
 use super::model::{LadderModel, ModelParams, PairAction};
-use crate::model::{Pair, PairState, Robot, Side, Vector};
+use crate::model::{Pair, PairState, Robot, Vector};
 use crate::policy::{Observation, PlanningStats, Policy};
-use crate::sim::Instance;
 use planners::{
     Budget, Deadline, Either, Expansions, Lookahead, PlannerConfig, PlannerId, RealTimePlanner,
     Status,
 };
 use serde::{Deserialize, Serialize};
-use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 /// Which real-time planner a robot runs: the real-time rows of the planner
@@ -249,7 +247,7 @@ impl SearchConfig {
 }
 
 /// What a planning robot builds at its first step.
-struct Mind {
+pub(super) struct Mind {
     model: LadderModel,
     heuristic: PairHeuristic,
     planner: Box<dyn RealTimePlanner<LadderModel> + Send>,
@@ -259,7 +257,12 @@ struct Mind {
     prepared_ms: f64,
 }
 
-fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: PairState) -> Mind {
+pub(super) fn build_mind(
+    config: &SearchConfig,
+    pair: Pair,
+    obs: &Observation<'_>,
+    start: PairState,
+) -> Mind {
     let goal = PairState { pos: obs.goals() };
     let t0 = Instant::now();
     let heuristic = PairHeuristic::new(
@@ -294,7 +297,11 @@ fn build_mind(config: &SearchConfig, pair: Pair, obs: &Observation<'_>, start: P
     }
 }
 
-fn plan_once(mind: &mut Mind, config: &SearchConfig, s: &PairState) -> planners::Plan<PairAction> {
+pub(super) fn plan_once(
+    mind: &mut Mind,
+    config: &SearchConfig,
+    s: &PairState,
+) -> planners::Plan<PairAction> {
     let mut expansions = Expansions(config.expansions_per_move);
     match config.deadline_ms {
         Some(ms) => {
@@ -316,7 +323,7 @@ fn plan_once(mind: &mut Mind, config: &SearchConfig, s: &PairState) -> planners:
 /// pair that can be wrong (the partner did not move as the model
 /// predicted, and quantized keys merge states), so the planner forgets what
 /// it learned and plans once more before the robot stands still.
-fn plan(
+pub(super) fn plan(
     mind: &mut Mind,
     config: &SearchConfig,
     s: &PairState,
@@ -720,184 +727,5 @@ impl Policy for SearchPolicy {
     }
 }
 
-struct Central {
-    config: SearchConfig,
-    mind: Option<Mind>,
-    last: Option<(u64, PairState, Option<PairAction>)>,
-    stats: PlanningStats,
-}
-
-/// One robot's handle on a centralized planner (see [`central_pair`]).
-pub struct CentralHandle {
-    shared: Arc<Mutex<Central>>,
-    speeds: [f64; 2],
-    stats: PlanningStats,
-}
-
-/// Two handles on one planner that knows both true speeds: the first robot
-/// to ask at a step plans the pair action, the other executes its half.
-pub fn central_pair(config: SearchConfig, speeds: [f64; 2]) -> (CentralHandle, CentralHandle) {
-    let shared = Arc::new(Mutex::new(Central {
-        config,
-        mind: None,
-        last: None,
-        stats: PlanningStats::default(),
-    }));
-    let h = |shared| CentralHandle {
-        shared,
-        speeds,
-        stats: PlanningStats::default(),
-    };
-    (h(shared.clone()), h(shared))
-}
-
-impl Policy for CentralHandle {
-    fn name(&self) -> String {
-        let c = self.shared.lock().expect("planner lock");
-        format!("central[{}]", c.config.planner_name())
-    }
-
-    fn decide(&mut self, obs: &Observation<'_>) -> Vector {
-        let s = PairState {
-            pos: obs.positions(),
-        };
-        let mut guard = self.shared.lock().expect("planner lock");
-        let c = &mut *guard;
-        let action = match &c.last {
-            Some((t, st, a)) if *t == obs.t && *st == s => *a,
-            _ => {
-                let robots = [0, 1].map(|i| Robot {
-                    radius: obs.radius,
-                    max_speed: self.speeds[i],
-                });
-                let config = &c.config;
-                let mind = c.mind.get_or_insert_with(|| {
-                    build_mind(
-                        config,
-                        Pair {
-                            robots,
-                            ladder_length: obs.ladder_length,
-                        },
-                        obs,
-                        s,
-                    )
-                });
-                let before = c.stats.moves();
-                let a = plan(mind, config, &s, &mut c.stats);
-                if c.stats.moves() > before {
-                    let (e, ms) = c.stats.last().expect("recorded");
-                    self.stats.record(e, ms);
-                }
-                c.last = Some((obs.t, s, a));
-                a
-            }
-        };
-        action.map_or(Vector::zeros(), |a| a[obs.side.index()])
-    }
-
-    fn planning_stats(&self) -> Option<&PlanningStats> {
-        Some(&self.stats)
-    }
-}
-
-/// The result of offline A* on the model.
-#[derive(Debug, Clone)]
-pub struct OfflinePlan {
-    /// The actions from the start, if a plan was found within the budget.
-    pub actions: Option<Vec<PairAction>>,
-    /// Nodes expanded.
-    pub expanded: u64,
-    /// Planning time in milliseconds.
-    pub millis: f64,
-}
-
-/// Parameters of [`offline_plan`].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct OfflineParams {
-    /// Expansion limit (default: `400000`).
-    pub max_expansions: u64,
-    /// Weight of the heuristic: `1` is A*, larger is weighted A* (default: `1`).
-    pub weight: f64,
-    /// Key quantization of the offline search; A* keeps every node's first
-    /// path (see [`planners::AStar::set_keep_first_path`]), so merging
-    /// nearby states prunes without breaking the plan (default: as the
-    /// real-time planners').
-    pub key: super::model::KeyParams,
-}
-
-impl Default for OfflineParams {
-    fn default() -> Self {
-        OfflineParams {
-            max_expansions: 400_000,
-            weight: 1.0,
-            key: super::model::KeyParams::default(),
-        }
-    }
-}
-
-/// A* on the same model as the search robots (true speeds, the same
-/// actions, validity and heuristic), from the instance's start.
-pub fn offline_plan(
-    instance: &Instance,
-    config: &SearchConfig,
-    offline: &OfflineParams,
-) -> OfflinePlan {
-    let goal = instance.goal;
-    let mut params = config.model.clone();
-    params.key = offline.key;
-    let max_expansions = offline.max_expansions;
-    let t0 = Instant::now();
-    let h = PairHeuristic::new(
-        &instance.pair,
-        &instance.world,
-        &goal,
-        config.model.finish_tolerance,
-        &instance.start.pos,
-        &config.heuristic,
-    );
-    let model = LadderModel {
-        pair: instance.pair,
-        world: instance.world.clone(),
-        goal,
-        params,
-        guide: h.field.clone(),
-        clearance: h
-            .field
-            .as_ref()
-            .filter(|_| config.model.fast_accept)
-            .map(|f| f.clearance().clone()),
-    };
-    let mut engine = planners::AStar::with_weight(offline.weight);
-    // Keys merge continuous states: keep every node's first path, so the
-    // plan is a valid action sequence from the start.
-    engine.set_keep_first_path(true);
-    let out = engine.solve(&model, instance.start, &h, &mut Expansions(max_expansions));
-    OfflinePlan {
-        actions: (out.status == Status::Reached).then_some(out.actions),
-        expanded: out.stats.expanded,
-        millis: t0.elapsed().as_secs_f64() * 1e3,
-    }
-}
-
-/// Executes a fixed plan open loop: at step t the robot on `side` outputs
-/// its part of action t, and stands still after the plan.
-#[derive(Debug, Clone)]
-pub struct OpenLoop {
-    /// The plan.
-    pub actions: Arc<Vec<PairAction>>,
-    /// Which robot.
-    pub side: Side,
-}
-
-impl Policy for OpenLoop {
-    fn name(&self) -> String {
-        format!("offline-A*[{} steps]", self.actions.len())
-    }
-
-    fn decide(&mut self, obs: &Observation<'_>) -> Vector {
-        usize::try_from(obs.t)
-            .ok()
-            .and_then(|t| self.actions.get(t))
-            .map_or(Vector::zeros(), |a| a[self.side.index()])
-    }
-}
+pub use super::central::{CentralHandle, central_pair};
+pub use super::offline::{OfflineParams, OfflinePlan, OpenLoop, offline_plan};
