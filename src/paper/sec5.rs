@@ -309,7 +309,7 @@ const FIG5_DEVIATION: &str = "the bar is the figure of rotation_gain 2.5, tuned 
 /// robot can steer ALG1 only through the offset. No partner model
 /// (`search::partner`: Plan, Observed, Known(ALG1), Detect) gets out of it;
 /// the other order meets the bar.
-const MIXED_DEVIATION: &str = "search (A) + ALG1 (B) jams at the square's corner under every partner model (ALG1 turns the ladder into it; the search can steer ALG1 only through the offset); ALG1 (A) + search (B) meets the bar";
+const MIXED_DEVIATION: &str = "search (A) + ALG1 (B) does not reach: ALG1 turns the ladder into the square's corner, and with the any-angle field the pair collides there (the search can steer ALG1 only through the offset); ALG1 (A) + search (B) meets the bar";
 
 fn finish_or_nan(t: Option<u64>) -> f64 {
     t.map_or(f64::NAN, |t| t as f64)
