@@ -127,58 +127,73 @@ fn opt<T: std::fmt::Display>(v: &Option<T>) -> String {
     v.as_ref().map_or(String::new(), T::to_string)
 }
 
-fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
+/// CSV text of `rows` through the `csv` crate: a field is quoted only when
+/// it holds a comma, a quote or a line break (quotes doubled), lines end
+/// in `\n`. So a scenario or policy name with a comma or a quote reads back
+/// as written (tests/records_csv.rs).
+fn csv_text(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> String {
+    let mut w = csv::WriterBuilder::new()
+        .terminator(csv::Terminator::Any(b'\n'))
+        .from_writer(Vec::new());
+    w.write_record(header).expect("writing to memory");
+    for row in rows {
+        w.write_record(&row).expect("writing to memory");
     }
+    String::from_utf8(w.into_inner().expect("writing to memory")).expect("UTF-8 fields")
 }
 
 impl Results {
     /// `records.csv`.
     pub fn records_csv(&self) -> String {
-        let mut out = String::from(
-            "run,scenario,ladder,policy_a,policy_b,budget,seed,outcome,finish_time,steps,lower_bound,pair_bound,ratio,max_offset,expansions_per_move",
-        );
+        let mut header = vec![
+            "run",
+            "scenario",
+            "ladder",
+            "policy_a",
+            "policy_b",
+            "budget",
+            "seed",
+            "outcome",
+            "finish_time",
+            "steps",
+            "lower_bound",
+            "pair_bound",
+            "ratio",
+            "max_offset",
+            "expansions_per_move",
+        ];
         // The fault columns only in a sweep with faults (the fault study).
         let faults = self.records.iter().any(|r| r.fault.is_some());
-        out.push_str(if faults {
-            ",fault,fault_level,deterministic\n"
-        } else {
-            ",deterministic\n"
-        });
-        for r in &self.records {
-            let fault = if faults {
-                format!(
-                    "{},{},",
-                    r.fault.as_deref().map_or(String::new(), csv_field),
-                    opt(&r.fault_level)
-                )
-            } else {
-                String::new()
-            };
-            out.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{fault}{}\n",
-                r.run,
-                csv_field(&r.scenario),
-                r.ladder,
-                csv_field(&r.policy_a),
-                csv_field(&r.policy_b),
+        if faults {
+            header.extend(["fault", "fault_level"]);
+        }
+        header.push("deterministic");
+        let rows = self.records.iter().map(|r| {
+            let mut row = vec![
+                r.run.to_string(),
+                r.scenario.clone(),
+                r.ladder.to_string(),
+                r.policy_a.clone(),
+                r.policy_b.clone(),
                 opt(&r.budget),
-                r.seed,
-                r.outcome,
+                r.seed.to_string(),
+                r.outcome.clone(),
                 opt(&r.finish_time),
-                r.steps,
+                r.steps.to_string(),
                 opt(&r.lower_bound),
                 opt(&r.pair_bound),
                 opt(&r.ratio),
-                r.max_offset,
+                r.max_offset.to_string(),
                 opt(&r.expansions_per_move),
-                r.deterministic,
-            ));
-        }
-        out
+            ];
+            if faults {
+                row.push(r.fault.clone().unwrap_or_default());
+                row.push(opt(&r.fault_level));
+            }
+            row.push(r.deterministic.to_string());
+            row
+        });
+        csv_text(&header, rows)
     }
 
     /// `records.jsonl`.
@@ -191,11 +206,12 @@ impl Results {
 
     /// `timings.csv`.
     pub fn timings_csv(&self) -> String {
-        let mut out = String::from("run,ms_per_move\n");
-        for t in &self.timings {
-            out.push_str(&format!("{},{}\n", t.run, opt(&t.ms_per_move)));
-        }
-        out
+        csv_text(
+            &["run", "ms_per_move"],
+            self.timings
+                .iter()
+                .map(|t| vec![t.run.to_string(), opt(&t.ms_per_move)]),
+        )
     }
 
     /// Writes every file into `dir`, whole or not at all: through a
