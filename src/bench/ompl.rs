@@ -43,7 +43,8 @@ const OUTCOMES: [&str; 5] = ["reached", "offset", "collision", "step-limit", "in
 ///     policy_b: "alg1".into(), budget: None, seed, outcome: outcome.into(),
 ///     finish_time: (outcome == "reached").then_some(500), steps: 500,
 ///     lower_bound: Some(400.0), pair_bound: Some(472.8), ratio: Some(1.06),
-///     max_offset: 0.5, expansions_per_move: None,
+///     max_offset: 0.5, expansions_per_move: None, fault: None, fault_level: None,
+///     deterministic: true,
 /// };
 /// let results = Results {
 ///     manifest: Manifest { sweep: "fig8".into(), runs: 2, shard: "1/1".into(), fingerprint: None },
