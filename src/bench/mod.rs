@@ -38,6 +38,6 @@ pub mod summary;
 pub mod sweep;
 
 pub use records::{Manifest, MergeError, Record, Results, Staging, Timing};
-pub use run::{DEFAULT_STEP_LIMIT, RunRecord, bounds, run_pair, sim_config};
+pub use run::{DEFAULT_STEP_LIMIT, RunRecord, bounds, check_reachable, run_pair, sim_config};
 pub use suites::{SUITES, Suite, parse_pair};
-pub use sweep::{Job, Shard, Sweep, SweepError};
+pub use sweep::{Job, MAX_THREADS, Shard, Sweep, SweepError};

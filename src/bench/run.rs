@@ -2,6 +2,7 @@
 //! one [`RunRecord`] out. The command line's `run`, the sweeps of `bench`
 //! and the paper's sections all run pairs through it.
 
+use crate::error::FileError;
 use crate::output::validate::{CheckRunParams, check_run};
 use crate::policy::spec::PolicySpec;
 use crate::policy::{PlanningStats, PlanningSummary, Policy};
@@ -231,6 +232,21 @@ pub fn run_pair(
     observer: &mut dyn Observer,
 ) -> Result<RunRecord, SimError> {
     Ok(run_specs(&scn.instance, specs, sim, observer)?.with_bounds(&scn.instance, sim))
+}
+
+/// Fails when no motion of the pair reaches the goal of `scn` under `sim`
+/// (its pair bound is infinite: the workspace separates a robot's start
+/// from its goal), so that a run or a sweep refuses it before anything
+/// runs; the error names the scenario's file and its `goal` field.
+pub fn check_reachable(scn: &Scenario, sim: &SimConfig) -> Result<(), FileError> {
+    match bounds(&scn.instance, sim).1 {
+        Some(b) if b.is_infinite() => Err(FileError::field(
+            scn.source.clone(),
+            "goal",
+            "unreachable: no path of the robots' disks joins the start to the goal in this workspace",
+        )),
+        _ => Ok(()),
+    }
 }
 
 /// The bounds a record holds for a run of `inst` under `sim`: the

@@ -81,6 +81,12 @@ impl std::str::FromStr for Shard {
     }
 }
 
+/// The most worker threads a sweep takes (`ladder bench --threads`,
+/// `ladder_py.bench(threads=...)`; default limit: `256`): more threads than
+/// that only add memory and scheduling on any machine this runs on (each
+/// run is single-threaded).
+pub const MAX_THREADS: usize = 256;
+
 /// Bad input to [`Sweep::from_items`].
 #[derive(Debug, thiserror::Error)]
 pub enum SweepError {
@@ -236,18 +242,7 @@ impl Sweep {
         }
         let mut seen = std::collections::BTreeSet::new();
         for s in &scenarios {
-            if let Some(b) = super::bounds(
-                &s.instance,
-                &super::sim_config(s, step_limit, Default::default()),
-            )
-            .1 && b.is_infinite()
-            {
-                return Err(SweepError::File(FileError::field(
-                    s.source.clone(),
-                    "goal",
-                    "unreachable: no path of the robots' disks joins the start to the goal in this workspace",
-                )));
-            }
+            super::check_reachable(s, &super::sim_config(s, step_limit, Default::default()))?;
             if !seen.insert(s.name.clone()) {
                 return Err(SweepError::Flag(format!(
                     "scenario name `{}` given twice ({}): the summary's rows are keyed by name; give each scenario once, or rename one (its `name` field)",

@@ -166,10 +166,7 @@ fn require_at_most(flag: &str, v: f64, max: f64) -> Result<(), CliError> {
     }
 }
 
-/// The most worker threads `ladder bench --threads` takes (default limit:
-/// `256`): more threads than that only add memory and scheduling on any
-/// machine this runs on (each run is single-threaded).
-pub const MAX_THREADS: usize = 256;
+pub use ladder::bench::MAX_THREADS;
 
 /// Arguments of `ladder render`.
 #[derive(Debug, Clone, Args)]

@@ -167,20 +167,6 @@ fn flag(e: ModelError) -> ModelError {
     }
 }
 
-/// Fails when no motion of the pair reaches the goal of `scn` (its pair
-/// bound is infinite: the workspace separates a robot's start from its
-/// goal), before anything runs.
-fn check_reachable(scn: &Scenario, sim: &ladder::sim::SimConfig) -> Result<(), CliError> {
-    match bench::bounds(&scn.instance, sim).1 {
-        Some(b) if b.is_infinite() => Err(CliError::Scenario(FileError::field(
-            scn.source.clone(),
-            "goal",
-            "unreachable: no path of the robots' disks joins the start to the goal in this workspace",
-        ))),
-        _ => Ok(()),
-    }
-}
-
 /// Sets `--estimate` (ALG2) and `--c1`, `--c2`, `--s` (ALG1 and ALG2) on a
 /// parsed policy, unless its string gave them already.
 fn set_vector_flags(
@@ -308,7 +294,7 @@ impl RunArgs {
             },
         );
         sim.validate().map_err(flag)?;
-        check_reachable(&scenario, &sim)?;
+        bench::check_reachable(&scenario, &sim)?;
         Ok(RunConfig {
             scenario,
             fig2,
