@@ -111,10 +111,10 @@ fn main() {
             .map(String::from)
             .to_vec();
     }
-    let models = ["plan", "observed", "detect", "alg1"];
+    let models = ["plan", "observed", "detect", "identify", "alg1"];
     let mut jobs: Vec<(String, [Robot; 2])> = Vec::new();
     for s in &scenes {
-        jobs.push((s.clone(), [Robot::Search("detect"); 2]));
+        jobs.push((s.clone(), [Robot::Search("identify"); 2]));
         for m in models {
             jobs.push((s.clone(), [Robot::Alg1, Robot::Search(m)]));
             jobs.push((s.clone(), [Robot::Search(m), Robot::Alg1]));
@@ -127,7 +127,7 @@ fn main() {
     );
     let mut pair_finish = None;
     for r in &rows {
-        if r.pair.starts_with("search(detect) + search") {
+        if r.pair.starts_with("search(identify) + search") {
             pair_finish = r.finish;
         }
         let ratio = match (r.finish, pair_finish) {

@@ -174,6 +174,61 @@ fn detect_leaves_the_search_pair_as_plan_does() {
     assert_eq!(t1.steps, t2.steps);
 }
 
+/// The default, `Identify`, leaves a search pair exactly as `Plan` does:
+/// the partner follows the plans, so the known policy is never consulted.
+#[test]
+fn identify_leaves_the_search_pair_as_plan_does() {
+    for scene in ["fig8-rotate", "corridor-460"] {
+        let inst = file::resolve(scene).unwrap().instance;
+        let identify = PartnerModel::Identify(Default::default());
+        assert_eq!(PartnerModel::default(), identify);
+        let (s1, t1) = run_pair(&inst, [Some(PartnerModel::Plan); 2], 3000);
+        let (s2, t2) = run_pair(&inst, [Some(identify); 2], 3000);
+        assert!(
+            s1.outcome.finish_time().is_some(),
+            "{scene}: {}",
+            s1.outcome
+        );
+        assert_eq!(s1.outcome, s2.outcome, "{scene}");
+        assert_eq!(t1.steps, t2.steps, "{scene}");
+    }
+}
+
+/// A search robot (A) and a partner of another policy (B) on fig8-rotate:
+/// the search robot's switch time, the outcome and the finish time.
+fn search_with(partner: &mut dyn Policy) -> (Option<u64>, RunSummary) {
+    let inst = file::resolve("fig8-rotate").unwrap().instance;
+    let mut a = SearchPolicy::new(SearchConfig::default(), inst.pair.robots[1].max_speed);
+    let config = SimConfig {
+        step_limit: 3000,
+        ..SimConfig::default()
+    };
+    let (sum, _) = simulate(&inst, &config, [&mut a, partner]).unwrap();
+    (a.partner_switched_at(), sum)
+}
+
+/// Under the default, an ALG1 partner is recognized within its first
+/// window (8 steps) and predicted by ALG1's own rule from then on; under
+/// `Plan` the same pair collides with the square (docs/search.md, "Mixed
+/// pairs").
+#[test]
+fn identify_recognizes_alg1_and_the_mixed_pair_reaches() {
+    let mut b = Alg1::new(Alg1Params::default(), 1.0);
+    let (switched, sum) = search_with(&mut b);
+    let t = switched.expect("ALG1 identified");
+    assert!((8..=12).contains(&t), "identified at t = {t}");
+    assert!(sum.outcome.finish_time().is_some(), "{}", sum.outcome);
+}
+
+/// A partner that does not follow the plans and is not ALG1 (the greedy
+/// baseline, straight to its goal at full speed) is not taken for ALG1.
+#[test]
+fn identify_does_not_take_another_policy_for_alg1() {
+    let mut b = ladder::policy::spec::Greedy;
+    let (switched, _) = search_with(&mut b);
+    assert_eq!(switched, None);
+}
+
 /// The bar of issue 11: a mixed pair with ALG1 on fig8-rotate reaches
 /// within 1.2 times the search pair's finish time and is stalled at most 5 %
 /// of its steps. `search` is the search robot's side.
@@ -206,7 +261,7 @@ fn alg1_then_search_on_fig8_rotate_is_within_the_bar() {
 }
 
 #[test]
-#[ignore = "deviation (README, docs/search.md \"Mixed pairs\"): search (A) + ALG1 (B) collides with the default partner model (1077 before the any-angle field), the bar is 571"]
+#[ignore = "deviation (README, docs/search.md \"Mixed pairs\"): search (A) + ALG1 (B) reaches at 715 with the default partner model (Identify; Plan collides), the bar is 571"]
 fn search_then_alg1_on_fig8_rotate_is_within_the_bar() {
     mixed_pair_within_the_bar(Side::A, PartnerModel::default());
     mixed_pair_within_the_bar(Side::A, known_alg1());

@@ -304,12 +304,12 @@ pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 
 const FIG5_DEVIATION: &str = "the bar is the figure of rotation_gain 2.5, tuned on this grid; calibrated apart (2.6) the free-space search gives 1.0147 / 180, unchanged by the cost-to-go";
 
 /// Why the mixed pair misses its bar (docs/search.md, "Mixed pairs"): in
-/// the order search (A) + ALG1 (B), ALG1 slows B and turns the ladder the
-/// short way over the square; the pair jams at its corner, where the search
-/// robot can steer ALG1 only through the offset. No partner model
-/// (`search::partner`: Plan, Observed, Known(ALG1), Detect) gets out of it;
-/// the other order meets the bar.
-const MIXED_DEVIATION: &str = "search (A) + ALG1 (B) does not reach: ALG1 turns the ladder into the square's corner, and with the any-angle field the pair collides there (the search can steer ALG1 only through the offset); ALG1 (A) + search (B) meets the bar";
+/// the order search (A) + ALG1 (B), ALG1 slows B by its own rule and turns
+/// the ladder the short way over the square; the default partner model
+/// recognizes ALG1 and predicts it exactly, but the cost-to-go the search
+/// robot follows is that of a cooperating pair at full speed, and it can
+/// steer ALG1 only through the offset; the other order meets the bar.
+const MIXED_DEVIATION: &str = "search (A) + ALG1 (B) reaches at about 1.5 x the search pair: the default partner model (identify) predicts ALG1 exactly, but ALG1's rule slows its robot and the search robot follows a cooperating pair's cost-to-go (it can steer ALG1 only through the offset); ALG1 (A) + search (B) meets the bar";
 
 fn finish_or_nan(t: Option<u64>) -> f64 {
     t.map_or(f64::NAN, |t| t as f64)

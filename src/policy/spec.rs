@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | `alg1` | `c1`, `c2`, `s` | the true maximum speed (paper Sec. 3.1) |
 //! | `alg2` | `c1`, `c2`, `s`, `estimate` (k* = v_B / v_A, default: the true ratio), `partner_speed` | an estimate (paper Sec. 3.1, Fig. 6) |
-//! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms`, `partner` (`plan` (default), `observed`, `detect`, `alg1`: [`crate::search::PartnerModel`]) | the true speed as its first belief, or `partner_speed` |
+//! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms`, `partner` (`identify` (default), `plan`, `observed`, `detect`, `alg1`: [`crate::search::PartnerModel`]) | the true speed as its first belief, or `partner_speed` |
 //! | `lrta`, `rta` | `depth` (alias `budget`, default 16), `expansions` (a cap on the expansions per move, default [`DEPTH_EXPANSION_CAP`](crate::search::DEPTH_EXPANSION_CAP)), as above | as above |
 //! | `tba` | `budget` (expansions per move of Time-Bounded A*, default 16), as `lss-lrta` | as above |
 //! | `alg3:TYPE` | the robot type `path-speed-adherence-reaction`, e.g. `alg3:out-high-low-nonlinear` | nothing (paper Sec. 4) |
@@ -196,6 +196,7 @@ fn partner_name(m: &PartnerModel) -> &'static str {
         PartnerModel::Plan => "plan",
         PartnerModel::Observed { .. } => "observed",
         PartnerModel::Detect(_) => "detect",
+        PartnerModel::Identify(_) => "identify",
         PartnerModel::Known(k) => k.name(),
     }
 }
@@ -842,7 +843,7 @@ mod tests {
         let e = PolicySpec::parse("lss-lrta:partner=psychic").unwrap_err();
         assert_eq!(
             e.to_string(),
-            "lss-lrta:partner=psychic: partner: expected one of plan, observed, detect, alg1, got `psychic`"
+            "lss-lrta:partner=psychic: partner: expected one of plan, observed, detect, identify, alg1, got `psychic`"
         );
     }
 

@@ -26,15 +26,25 @@
 //!   rest of the run. Two identical search robots follow each other's plans,
 //!   so for them this is `Plan`, and their runs are exactly those of `Plan`.
 //!
-//! **The default is `Plan`**, chosen by measurement (docs/search.md, "Mixed
-//! pairs"; `cargo run --release --example mixed_pairs`): with an ALG1
-//! partner, `Observed` and `Detect` are worse than `Plan` (fig8-rotate,
-//! search robot A: 1287 and 2176 against 1077; corridor-460: collisions
-//! against 1186), because a partner that keeps its velocity is a poor
-//! prediction of ALG1, whose velocity turns with the ladder; `Known(ALG1)`
-//! predicts ALG1 exactly and is the model to use when the partner is known
-//! to run it, but it is no better than `Plan` by much (1109 and 1148), and
-//! a default cannot assume the partner's algorithm.
+//! - [`PartnerModel::Identify`]: `Plan` until the partner is seen not to
+//!   follow the plans; then, if over the same window its steps were those
+//!   of a known policy (ALG1 with the paper's constants, evaluated on the
+//!   observation the partner had), `Known(ALG1)` for the rest of the run,
+//!   with the partner's speed back at the given belief (ALG1's speeds are
+//!   known: paper Sec. 3.1); a partner that is neither is still planned for
+//!   under `Plan`.
+//!
+//! **The default is `Identify`**, chosen by measurement (docs/search.md,
+//! "Mixed pairs"; `cargo run --release --example mixed_pairs`). Two
+//! identical search robots follow each other's plans exactly, so for them
+//! it is `Plan`, run for run (every record of `ladder reproduce` and the
+//! bench suites is unchanged). With an ALG1 partner, `Plan` collides on
+//! fig8-rotate with the search robot as A (the any-angle field leads the
+//! pair to the square's corner, where ALG1 drives into it) and `Identify`
+//! reaches; `Observed` and `Detect` are worse than `Plan` (a partner that
+//! keeps its velocity is a poor prediction of ALG1, whose velocity turns
+//! with the ladder). An identification rather than `Known(ALG1)` as the
+//! default, because a default cannot assume the partner's algorithm.
 
 use super::model::{LadderModel, PairAction, StateKey};
 use crate::model::{PairState, Point, Side, Vector};
@@ -133,6 +143,53 @@ impl Default for DetectParams {
     }
 }
 
+/// When a robot under [`PartnerModel::Identify`] takes its partner to run
+/// a known policy.
+///
+/// The paper is silent (its Sec. 5 pairs only search robots); the values
+/// are chosen so that two identical search robots never switch (their plan
+/// error is exactly 0) and an ALG1 partner is recognized within the first
+/// window (its steps equal ALG1's output on the partner's observation, to
+/// rounding, while they miss the plan by more than a quarter of its speed).
+///
+/// ```
+/// let p = ladder::search::partner::IdentifyParams::default();
+/// assert_eq!((p.window, p.threshold, p.tolerance, p.in_free_space), (8, 0.25, 0.05, false));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IdentifyParams {
+    /// Steps over which both errors are averaged (default: `8`).
+    pub window: usize,
+    /// Mean distance between the partner's planned and observed step, as a
+    /// fraction of its believed speed, above which the partner is taken not
+    /// to follow the plans (default: `0.25`, as [`DetectParams`]).
+    pub threshold: f64,
+    /// Mean distance between the step a known policy would have taken and
+    /// the observed step, as a fraction of the believed speed, at or below
+    /// which the partner is taken to run that policy (default: `0.05`:
+    /// sensing noise or slip of a few percent still matches, a partner that
+    /// does something else does not).
+    pub tolerance: f64,
+    /// Whether to identify at all in a workspace with neither obstacles
+    /// nor bounds (default: `false`). There the own half of the pair's plan
+    /// was measured better with an ALG1 partner than planning against
+    /// ALG1's predicted motion (ALG1 (A) + search (B), `ladder bench
+    /// default`: fig3-L200 205/206 against 215, fig6 219 against 320), and
+    /// there is nothing ALG1 could drive the pair into.
+    pub in_free_space: bool,
+}
+
+impl Default for IdentifyParams {
+    fn default() -> Self {
+        IdentifyParams {
+            window: 8,
+            threshold: 0.25,
+            tolerance: 0.05,
+            in_free_space: false,
+        }
+    }
+}
+
 /// What a search robot assumes its partner does (see the [module
 /// docs](self)).
 ///
@@ -140,7 +197,7 @@ impl Default for DetectParams {
 /// use ladder::search::{PartnerModel, SearchConfig};
 /// let c = SearchConfig { partner: PartnerModel::parse("alg1").unwrap(), ..SearchConfig::default() };
 /// assert!(matches!(c.partner, PartnerModel::Known(_)));
-/// assert_eq!(SearchConfig::default().partner, PartnerModel::Plan);
+/// assert!(matches!(SearchConfig::default().partner, PartnerModel::Identify(_)));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -160,23 +217,31 @@ pub enum PartnerModel {
     Known(KnownPolicy),
     /// `Plan` until the partner is seen not to follow it, then `Observed`.
     Detect(DetectParams),
+    /// `Plan` until the partner is seen not to follow it; then, if its
+    /// steps over the same window were those of a known policy
+    /// ([`KnownPolicy`]: ALG1 with the paper's constants), `Known(that
+    /// policy)` for the rest of the run, and otherwise `Plan` still (see
+    /// [`IdentifyParams`]).
+    Identify(IdentifyParams),
 }
 
 impl Default for PartnerModel {
-    /// `Plan` (see the [module docs](self) for why).
+    /// `Identify` with its default parameters (see the [module docs](self)
+    /// for why).
     ///
     /// ```
-    /// use ladder::search::partner::PartnerModel;
-    /// assert_eq!(PartnerModel::default(), PartnerModel::Plan);
+    /// use ladder::search::partner::{IdentifyParams, PartnerModel};
+    /// assert_eq!(PartnerModel::default(), PartnerModel::Identify(IdentifyParams::default()));
     /// ```
     fn default() -> Self {
-        PartnerModel::Plan
+        PartnerModel::Identify(IdentifyParams::default())
     }
 }
 
 impl PartnerModel {
     /// Parses the registry's form: `plan` (the default), `observed`
-    /// (blend 1), `detect` (with [`DetectParams::default`]), `alg1` (known
+    /// (blend 1), `detect` (with [`DetectParams::default`]), `identify`
+    /// (with [`IdentifyParams::default`]), `alg1` (known
     /// ALG1 with the paper's constants).
     ///
     /// ```
@@ -190,6 +255,7 @@ impl PartnerModel {
             "plan" => Some(PartnerModel::Plan),
             "observed" => Some(PartnerModel::Observed { blend: 1.0 }),
             "detect" => Some(PartnerModel::Detect(DetectParams::default())),
+            "identify" => Some(PartnerModel::Identify(IdentifyParams::default())),
             "alg1" => Some(PartnerModel::Known(
                 KnownPolicy::Alg1(Alg1Params::default()),
             )),
@@ -203,7 +269,7 @@ impl PartnerModel {
     /// use ladder::search::partner::PartnerModel;
     /// assert!(PartnerModel::NAMES.iter().all(|n| PartnerModel::parse(n).is_some()));
     /// ```
-    pub const NAMES: &'static [&'static str] = &["plan", "observed", "detect", "alg1"];
+    pub const NAMES: &'static [&'static str] = &["plan", "observed", "detect", "identify", "alg1"];
 }
 
 /// The observation the partner (on side `partner`) receives in state `s`,
@@ -508,6 +574,24 @@ impl FollowDetector {
     pub fn largest_mean(&self) -> f64 {
         self.largest_mean
     }
+
+    /// The mean error of the last full window, as a fraction of `speed`
+    /// (`None` before the window is full).
+    ///
+    /// ```
+    /// use ladder::search::partner::{DetectParams, FollowDetector};
+    /// use ladder::model::Vector;
+    /// let mut d = FollowDetector::new(DetectParams { window: 2, ..Default::default() });
+    /// d.observe(Vector::zeros(), Vector::new(0.2, 0.0), 1.0);
+    /// assert_eq!(d.window_mean(1.0), None);
+    /// d.observe(Vector::zeros(), Vector::zeros(), 1.0);
+    /// assert!((d.window_mean(2.0).unwrap() - 0.05).abs() < 1e-12);
+    /// ```
+    pub fn window_mean(&self, speed: f64) -> Option<f64> {
+        let w = self.params.window.max(1);
+        (self.errors.len() >= w)
+            .then(|| self.errors.iter().sum::<f64>() / w as f64 / speed.max(1e-12))
+    }
 }
 
 /// A search robot's state of its partner model: the detector, the
@@ -515,7 +599,9 @@ impl FollowDetector {
 pub(crate) struct PartnerTracker {
     pub(crate) model: PartnerModel,
     pub(crate) detector: Option<FollowDetector>,
-    /// The time of the switch from `Plan` (under `Detect`).
+    /// Under `Identify`: the errors of the known policy's predicted steps.
+    pub(crate) known_errors: Option<FollowDetector>,
+    /// The time of the switch from `Plan` (under `Detect` and `Identify`).
     pub(crate) switched_at: Option<u64>,
     /// The partner's estimated velocity (for `Observed`).
     pub(crate) estimate: Option<Vector>,
@@ -532,6 +618,19 @@ impl PartnerTracker {
             model,
             detector: match model {
                 PartnerModel::Detect(p) => Some(FollowDetector::new(p)),
+                PartnerModel::Identify(p) => Some(FollowDetector::new(DetectParams {
+                    window: p.window,
+                    threshold: p.threshold,
+                    blend: 1.0,
+                })),
+                _ => None,
+            },
+            known_errors: match model {
+                PartnerModel::Identify(p) => Some(FollowDetector::new(DetectParams {
+                    window: p.window,
+                    threshold: p.tolerance,
+                    blend: 1.0,
+                })),
                 _ => None,
             },
             switched_at: None,
@@ -540,9 +639,31 @@ impl PartnerTracker {
         }
     }
 
+    /// The known policy whose step [`PartnerTracker::observe`] wants
+    /// (under `Identify`, until the partner is identified).
+    /// `free_space`: the workspace has neither obstacles nor bounds.
+    pub(crate) fn wants_known_step(&self, free_space: bool) -> Option<KnownPolicy> {
+        match self.model {
+            PartnerModel::Identify(p)
+                if self.switched_at.is_none() && (p.in_free_space || !free_space) =>
+            {
+                Some(KnownPolicy::Alg1(Alg1Params::default()))
+            }
+            _ => None,
+        }
+    }
+
     /// Records the partner's last step (`planned`: what this robot's model
-    /// predicted; `observed`: what it did).
-    pub(crate) fn observe(&mut self, t: u64, planned: Vector, observed: Vector, speed: f64) {
+    /// predicted; `observed`: what it did; `known`: the step the known
+    /// policy of [`PartnerTracker::wants_known_step`] would have taken).
+    pub(crate) fn observe(
+        &mut self,
+        t: u64,
+        planned: Vector,
+        observed: Vector,
+        known: Option<Vector>,
+        speed: f64,
+    ) {
         let blend = match self.model {
             PartnerModel::Observed { blend } => blend,
             PartnerModel::Detect(p) => p.blend,
@@ -552,11 +673,22 @@ impl PartnerTracker {
             Some(e) => observed * blend + e * (1.0 - blend),
             None => observed,
         });
+        if let (Some(k), Some(e)) = (known, &mut self.known_errors) {
+            e.observe(k, observed, speed);
+        }
         if self.switched_at.is_none()
             && let Some(d) = &mut self.detector
             && d.observe(planned, observed, speed)
         {
-            self.switched_at = Some(t);
+            match (self.model, &self.known_errors) {
+                (PartnerModel::Identify(p), Some(e)) => {
+                    // Identified only if the known policy explains the same window.
+                    if e.window_mean(speed).is_some_and(|m| m <= p.tolerance) {
+                        self.switched_at = Some(t);
+                    }
+                }
+                _ => self.switched_at = Some(t),
+            }
         }
     }
 
@@ -571,6 +703,9 @@ impl PartnerTracker {
             PartnerModel::Detect(_) => self
                 .switched_at
                 .map(|_| Prediction::Velocity(self.estimate.unwrap_or_else(Vector::zeros))),
+            PartnerModel::Identify(_) => self
+                .switched_at
+                .map(|_| Prediction::Policy(KnownPolicy::Alg1(Alg1Params::default()))),
         }
     }
 }

@@ -419,6 +419,9 @@ fn own_move(mind: &Mind, s: &PairState, me: usize) -> Option<PairAction> {
 pub struct SearchPolicy {
     config: SearchConfig,
     partner_speed: f64,
+    /// The belief of the partner's speed given at construction (what a
+    /// known policy's speeds are taken to be, see [`super::partner`]).
+    initial_partner_speed: f64,
     mind: Option<Mind>,
     stats: PlanningStats,
     /// The partner's position and the planned partner velocity of the last step.
@@ -448,6 +451,7 @@ impl SearchPolicy {
     pub fn new(config: SearchConfig, partner_speed: f64) -> SearchPolicy {
         SearchPolicy {
             partner_speed,
+            initial_partner_speed: partner_speed,
             mind: None,
             stats: PlanningStats::default(),
             last: None,
@@ -565,8 +569,10 @@ impl SearchPolicy {
     }
 
     /// The time at which this robot stopped assuming that its partner
-    /// follows its plans (under [`super::partner::PartnerModel::Detect`];
-    /// `None` while it still does, and under the other models).
+    /// follows its plans (under [`super::partner::PartnerModel::Detect`],
+    /// and under [`super::partner::PartnerModel::Identify`] the time the
+    /// partner was identified; `None` while it still does, and under the
+    /// other models).
     ///
     /// ```
     /// use ladder::search::{SearchConfig, SearchPolicy};
@@ -637,10 +643,45 @@ impl Policy for SearchPolicy {
     fn decide(&mut self, obs: &Observation<'_>) -> Vector {
         if let Some((prev, planned)) = self.last {
             let observed = obs.partner_position - prev;
+            // The step a known policy would have taken from the last state
+            // (under `PartnerModel::Identify`), from this robot's beliefs.
+            let known = self
+                .partner
+                .wants_known_step(
+                    obs.world.obstacles.as_slice().is_empty() && obs.world.bounds.is_none(),
+                )
+                .zip(self.last_state)
+                .map(|(k, last)| {
+                    let side = obs.side.partner();
+                    let po = super::partner::partner_observation(
+                        side,
+                        &last,
+                        &obs.goals(),
+                        self.initial_partner_speed,
+                        obs.radius,
+                        obs.ladder_length,
+                        obs.world,
+                    );
+                    let v = k.velocity(&po, obs.max_speed);
+                    let j = side.index();
+                    crate::sim::step_robot(last.pos[j], v, obs.partner_goal) - last.pos[j]
+                });
+            let was = self.partner.prediction();
             self.partner
-                .observe(obs.t, planned, observed, self.partner_speed);
+                .observe(obs.t, planned, observed, known, self.partner_speed);
+            if was.is_none()
+                && matches!(self.partner.prediction(), Some(Prediction::Policy(_)))
+                && self.partner_speed != self.initial_partner_speed
+            {
+                // Identified as a known policy, whose speeds are known:
+                // back to the given belief, with a model built for it.
+                self.partner_speed = self.initial_partner_speed;
+                self.mind = None;
+            }
         }
-        if self.config.adapt_partner_speed {
+        // A known policy's speeds are known: no revision under it.
+        let known = matches!(self.partner.prediction(), Some(Prediction::Policy(_)));
+        if self.config.adapt_partner_speed && !known {
             self.revise_belief(obs);
         }
         let s = PairState {
@@ -729,3 +770,4 @@ impl Policy for SearchPolicy {
 
 pub use super::central::{CentralHandle, central_pair};
 pub use super::offline::{OfflineParams, OfflinePlan, OpenLoop, offline_plan};
+use super::partner::Prediction;
