@@ -9,9 +9,9 @@
 //!   scenario file, `corridor-L`, `cal-N` (calibration scene of seed N), or
 //!   the groups `shipped`, `corridors` (400..530 step 10), `cal` (seeds
 //!   1..=16), `tune` (the calibration set: fig8, fig8-rotate, both den312d
-//!   scenes, the corridors and `cal`), `unseen` and `unseen2` (30 seeded
+//!   scenes, the corridors and `cal`), `unseen`, `unseen2`, `unseen3` and `unseen4` (30 seeded
 //!   scenes each, never used to tune: rooms, bends and doors, seeds
-//!   101..=130 and 201..=230; `rand-N` is one of them) (default:
+//!   101..=130, 201..=230, 301..=330 and 401..=430; `rand-N` is one of them) (default:
 //!   `shipped,corridors`).
 //! - `--write DIR` also writes the `rand-N` scenes as scenario files into
 //!   `DIR` (for `peers/ompl/run.py`).
@@ -21,7 +21,8 @@
 //!   `default+budget=32+cell=8` (keys: `budget`, `cell`, `nodes` (the field's
 //!   target nodes), `maxcell`, `reps`, `dirs`, `da`, `anyangle`, `seg`
 //!   (any-angle segment cap), `along` (read the field along its paths),
-//!   `descent`, `pursuit`, `track`, `fast`, `escape`, `kind`, `planner`,
+//!   `descent`, `pursuit`, `track`, `fast`, `escape`, `hold` (steps read at the
+//!   nodes after a stall), `kind`, `planner`,
 //!   `gain`, `stretch`, `tie`). `lattice` is the default before the
 //!   any-angle field: `default+anyangle=false+along=false`.
 //! - `--threads N`: runs in parallel (default: 0, rayon's choice); the
@@ -188,7 +189,13 @@ fn calibration(seed: u64) -> Scene {
 const UNSEEN_FIRST: u64 = 101;
 /// The first seed of the second unseen set (`unseen2`).
 const UNSEEN2_FIRST: u64 = 201;
-/// How many scenes the `unseen` and `unseen2` groups have.
+/// The first seed of the third unseen set (`unseen3`), drawn after the
+/// partner-model change of issue 11's last round.
+const UNSEEN3_FIRST: u64 = 301;
+/// The first seed of the fourth unseen set (`unseen4`), drawn to measure
+/// `angle_steps` 2 after `unseen3` had shown the jams it removes.
+const UNSEEN4_FIRST: u64 = 401;
+/// How many scenes the `unseen`, `unseen2`, `unseen3` and `unseen4` groups have.
 const UNSEEN_COUNT: u64 = 30;
 
 /// Clips the convex polygon `poly` to the half-plane `n . p <= c`
@@ -459,6 +466,15 @@ fn scene(name: &str) -> Vec<Scene> {
         "unseen2" => (UNSEEN2_FIRST..UNSEEN2_FIRST + UNSEEN_COUNT)
             .map(unseen)
             .collect(),
+        // A third, drawn for the last round of issue 11: seeds 301..=330.
+        "unseen3" => (UNSEEN3_FIRST..UNSEEN3_FIRST + UNSEEN_COUNT)
+            .map(unseen)
+            .collect(),
+        // A fourth, drawn after `unseen3` had been used to find a fault:
+        // seeds 401..=430.
+        "unseen4" => (UNSEEN4_FIRST..UNSEEN4_FIRST + UNSEEN_COUNT)
+            .map(unseen)
+            .collect(),
         _ if name.starts_with("rand-") => {
             vec![unseen(name[5..].parse().expect("rand-N: N a seed"))]
         }
@@ -531,6 +547,7 @@ fn variant(spec: &str) -> SearchConfig {
             "stretch" => c.heuristic.stretch_weight = v.parse().expect("stretch"),
             "tie" => c.heuristic.tie_break = v.parse().expect("tie"),
             "escape" => c.stall.escape = v.parse().expect("escape"),
+            "hold" => c.stall.plain_hold = v.parse().expect("hold"),
             "kind" => {
                 c.heuristic.kind = match v {
                     "field" => HeuristicKind::Field,

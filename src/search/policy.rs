@@ -444,6 +444,9 @@ pub struct SearchPolicy {
     escape_steps: u32,
     /// The partner model's state ([`super::partner`]).
     partner: super::partner::PartnerTracker,
+    /// The field is read at its nodes until this time (after a stall, see
+    /// [`super::stall::StallParams::plain_hold`]).
+    plain_until: u64,
 }
 
 impl SearchPolicy {
@@ -464,6 +467,7 @@ impl SearchPolicy {
             detector: super::stall::StallDetector::new(config.stall),
             escape_steps: 0,
             partner: super::partner::PartnerTracker::new(config.partner),
+            plain_until: 0,
             config,
         }
     }
@@ -734,9 +738,13 @@ impl Policy for SearchPolicy {
             self.last = Some((obs.partner_position, a[1 - me_i]));
             return a[me_i];
         }
+        // After a stall, read the field at its nodes for a while.
+        mind.heuristic.along = config.heuristic.along && obs.t >= self.plain_until;
         let mut action = plan(mind, config, &s, &mut self.stats);
         if let Some(field) = &mind.heuristic.field {
-            self.detector.observe(field.estimate(&s));
+            if self.detector.observe(field.estimate(&s)) && config.stall.plain_hold > 0 {
+                self.plain_until = obs.t + 1 + config.stall.plain_hold as u64;
+            }
             let escape = self
                 .detector
                 .escaping()

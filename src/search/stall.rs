@@ -48,6 +48,25 @@ pub struct StallParams {
     /// How many nodes of the lattice path an escape step may aim ahead
     /// (default: `4`).
     pub lookahead: usize,
+    /// Steps after a detected stall during which the robot reads the field
+    /// at its nodes instead of along its paths (`along` of
+    /// [`super::heuristic::HeuristicParams`] off; `0`: never) (default:
+    /// `0`). The along-path reading does not test the straight motion to a
+    /// nearby path point, so next to a door post it can promise a way
+    /// through the post, and the pair jams there (docs/search.md, "What is
+    /// weak"). 32 removes most of such jams where they were found (seeded
+    /// scenes 302, 311 and 113: 1324, 1911 and 891 steps become 1232, 1854
+    /// and 835) but was slightly worse on the calibration set (geometric
+    /// mean over the field's start value 1.0250 against 1.0243) and on 30
+    /// held-out scenes drawn afterwards (`unseen4`: finish over
+    /// `PairLowerBound` 1.0249 against 1.0232, later on 17 of the 18 runs
+    /// it changed), so it is not the default.
+    #[serde(default = "default_plain_hold")]
+    pub plain_hold: usize,
+}
+
+fn default_plain_hold() -> usize {
+    StallParams::default().plain_hold
 }
 
 impl Default for StallParams {
@@ -58,6 +77,7 @@ impl Default for StallParams {
             progress: 0.25,
             escape_steps: 8,
             lookahead: 4,
+            plain_hold: 0,
         }
     }
 }
