@@ -643,3 +643,55 @@ fn records_say_whether_a_run_is_deterministic() {
         );
     }
 }
+
+/// `ladder validate` judges a trace by the harness's independent check, the
+/// same code that re-checks every success in the pipeline: the simulator's
+/// own run past the post (a success by its rules) saved as a trace is
+/// reported invalid (exit 1, a collision of the ladder at t = 1); the same
+/// motion without the post is valid.
+#[test]
+fn validate_refuses_a_success_the_simulator_gets_wrong() {
+    use ladder::sim::{Outcome, SimConfig};
+    let d = scratch("validate-exact");
+    for post in [true, false] {
+        let scn = turn_past_a_post(post);
+        let mut trace = ladder::sim::Trace::default();
+        let mut a = ladder::policy::spec::Greedy;
+        let mut b = ladder::policy::spec::Greedy;
+        let sim_says = ladder::sim::run(
+            &scn.instance,
+            &SimConfig::default(),
+            [&mut a, &mut b],
+            &mut trace,
+        )
+        .unwrap();
+        assert_eq!(sim_says.outcome, Outcome::Reached { finish_time: 1 });
+        let saved = ladder::output::trace::SavedRun {
+            scenario: scn.name.clone(),
+            policies: "greedy + greedy".into(),
+            outcome: sim_says.outcome.to_string(),
+            instance: scn.instance.clone(),
+            trace,
+        };
+        let path = d.join(format!("{}.csv", scn.name));
+        std::fs::write(&path, saved.to_csv()).unwrap();
+        let (code, out, err) = ladder(&["validate", s(&path), "--json"]);
+        let v: serde_json::Value =
+            serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}: {out} {err}"));
+        if post {
+            assert_eq!(code, 1, "{v}");
+            assert_eq!(v["valid"], false);
+            assert_eq!(v["violation"]["kind"], "collision", "{v}");
+            assert_eq!(v["violation"]["t"], 1, "{v}");
+            let msg = v["violation"]["message"].as_str().unwrap();
+            assert!(
+                msg.contains("the ladder goes") && msg.contains("obstacle 0"),
+                "{msg}"
+            );
+        } else {
+            assert_eq!(code, 0, "{v}");
+            assert_eq!(v["valid"], true);
+            assert_eq!(v["finish_time"], 1);
+        }
+    }
+}

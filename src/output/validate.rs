@@ -1,20 +1,25 @@
-//! `ladder validate`: replays a saved trace under the simulator's rules, so
-//! that a motion planned outside `ladder` (for instance by OMPL, see
-//! `peers/ompl/`) is judged exactly as a simulated run is.
+//! `ladder validate`: replays a saved trace under the rules of a simulated
+//! run, so that a motion planned outside `ladder` (for instance by OMPL, see
+//! `peers/ompl/`) is judged exactly as a simulated run is: by the harness's
+//! independent check [`check_run`] (its own geometry, exact to `1e-9`), the
+//! one copy of the rules that also re-checks every success in
+//! [`crate::bench::run::run_policies`].
 //!
 //! A trace (format in [`crate::output::trace`]) is valid when, in order:
 //!
 //! 1. its times are `0, 1, 2, ...` and its first state is the instance's
 //!    start (to within [`ValidateParams::slack`]);
 //! 2. in every unit step each robot moves at most its maximum speed (to
-//!    within [`ValidateParams::slack`], for the rounding of coordinates: the
-//!    simulator itself clamps at `max_speed (1 + 1e-12)`);
-//! 3. no step collides, by the simulator's own swept test
-//!    ([`crate::world::World::check_step`] with the instance's check
-//!    parameters), and, if [`ValidateParams::substeps`] is set, also by the
-//!    same test with that many sub-steps (a finer check of the ladder);
-//! 4. the offset never exceeds the smaller robot radius (strictly, as in
-//!    [`crate::sim::run`]);
+//!    within [`ValidateParams::slack`], for the rounding of coordinates, and
+//!    the simulator's clamp of `max_speed (1 + 1e-12)`);
+//! 3. the offset never exceeds the smaller robot radius (to within `1e-9`);
+//! 4. no step collides: each robot's disk (an exact capsule against each
+//!    convex obstacle) and the ladder's sweep (an adaptive bisection with a
+//!    proven bound on its motion) stay out of the obstacles and inside the
+//!    bounds, to within `1e-9` ([`CheckRunParams`]), however thin the wall;
+//!    if [`ValidateParams::substeps`] is set, also by the simulator's own
+//!    swept test ([`crate::world::World::check_step`]) with that many
+//!    sub-steps, a cross-check of the simulator's geometry;
 //! 5. it ends at its first finish: both robots within
 //!    [`ValidateParams::finish_tolerance`] of their goals, or both in the
 //!    finish region. A trace that goes on after it is invalid (the simulator
@@ -66,9 +71,9 @@ pub struct ValidateParams {
     /// The run also finishes when both robot centres are in this region
     /// (default: `None`; `ladder validate --scenario` takes the scenario's).
     pub finish_region: Option<Bounds>,
-    /// If set, every step is also checked with this many sub-steps of the
-    /// ladder's swept test, a finer check than the simulator's own
-    /// (default: `None`).
+    /// If set, every step is also checked by the simulator's own swept test
+    /// ([`crate::world::World::check_step`]) with this many sub-steps, a
+    /// cross-check beside the exact one (default: `None`).
     pub substeps: Option<u32>,
 }
 
@@ -144,7 +149,6 @@ pub struct Verdict {
 pub fn validate(instance: &Instance, trace: &Trace, params: &ValidateParams) -> Verdict {
     let pair = &instance.pair;
     let l = pair.ladder_length;
-    let radius = pair.robots[0].radius.min(pair.robots[1].radius);
     let sim = SimConfig {
         finish_tolerance: params.finish_tolerance,
         finish_region: params.finish_region,
@@ -156,12 +160,6 @@ pub fn validate(instance: &Instance, trace: &Trace, params: &ValidateParams) -> 
         w.check.substeps = n.max(1);
         w
     });
-    let arrived = |s: &PairState| {
-        (0..2).all(|i| (instance.goal.pos[i] - s.pos[i]).norm() <= params.finish_tolerance)
-            || params
-                .finish_region
-                .is_some_and(|r| s.pos.iter().all(|p| r.contains_point(*p)))
-    };
     let mut verdict = Verdict {
         valid: false,
         steps: trace.steps.last().map_or(0, |s| s.t),
@@ -200,84 +198,45 @@ pub fn validate(instance: &Instance, trace: &Trace, params: &ValidateParams) -> 
             return verdict;
         }
     }
-    for side in Side::BOTH {
-        let i = side.index();
-        let d = (first.pos[i] - instance.start.pos[i]).norm();
-        if d > params.slack {
+    let exact_params = CheckRunParams {
+        slack: params.slack,
+        ..CheckRunParams::default()
+    };
+    let check = ExactCheck::new(instance, &sim, &exact_params);
+    if let Err(v) = check.start(&PairState { pos: first.pos }) {
+        verdict.violation = Some(v);
+        return verdict;
+    }
+    for k in 0..trace.steps.len() {
+        let t = k as u64;
+        let s = state(k);
+        let prev = if k == 0 { s } else { state(k - 1) };
+        for i in 0..2 {
+            let d = (s.pos[i] - prev.pos[i]).norm();
+            verdict.max_speed_ratio[i] =
+                verdict.max_speed_ratio[i].max(d / pair.robots[i].max_speed);
+        }
+        verdict.max_offset = verdict.max_offset.max(s.offset(l));
+        if let Err(v) = check.step(t, &prev, &s) {
+            verdict.violation = Some(v);
+            return verdict;
+        }
+        if k > 0
+            && let Some(c) = finer.as_ref().and_then(|w| w.check_step(pair, &prev, &s))
+        {
             fail(
                 &mut verdict,
-                0,
-                ViolationKind::Start,
+                t,
+                ViolationKind::Collision,
                 format!(
-                    "robot {side:?} starts at ({}, {}), {d:.3e} from the instance's start ({}, {})",
-                    first.pos[i].x,
-                    first.pos[i].y,
-                    instance.start.pos[i].x,
-                    instance.start.pos[i].y
+                    "in the step from t = {} to t = {t} (the simulator's swept test, {} sub-steps): {c}",
+                    t - 1,
+                    params.substeps.unwrap_or(1)
                 ),
             );
             return verdict;
         }
-    }
-    verdict.max_offset = state(0).offset(l);
-    for k in 0..trace.steps.len() {
-        let t = k as u64;
-        let s = state(k);
-        if k > 0 {
-            let prev = state(k - 1);
-            for side in Side::BOTH {
-                let i = side.index();
-                let vmax = pair.robots[i].max_speed;
-                let d = (s.pos[i] - prev.pos[i]).norm();
-                verdict.max_speed_ratio[i] = verdict.max_speed_ratio[i].max(d / vmax);
-                if d > vmax + params.slack {
-                    fail(
-                        &mut verdict,
-                        t,
-                        ViolationKind::Speed,
-                        format!(
-                            "robot {side:?} moved {d} in the step from t = {} to t = {t}, more than its maximum speed {vmax}",
-                            t - 1
-                        ),
-                    );
-                    return verdict;
-                }
-            }
-            if let Some(c) = instance.world.check_step(pair, &prev, &s) {
-                fail(
-                    &mut verdict,
-                    t,
-                    ViolationKind::Collision,
-                    format!("in the step from t = {} to t = {t}: {c}", t - 1),
-                );
-                return verdict;
-            }
-            if let Some(c) = finer.as_ref().and_then(|w| w.check_step(pair, &prev, &s)) {
-                fail(
-                    &mut verdict,
-                    t,
-                    ViolationKind::Collision,
-                    format!(
-                        "in the step from t = {} to t = {t} (the finer check, {} sub-steps): {c}",
-                        t - 1,
-                        params.substeps.unwrap_or(1)
-                    ),
-                );
-                return verdict;
-            }
-            let offset = s.offset(l);
-            verdict.max_offset = verdict.max_offset.max(offset);
-            if offset > radius {
-                fail(
-                    &mut verdict,
-                    t,
-                    ViolationKind::Offset,
-                    format!("the offset {offset} exceeds the robot radius {radius}"),
-                );
-                return verdict;
-            }
-        }
-        if arrived(&s) {
+        if check.arrived(&s) {
             verdict.finish_time = Some(t);
             if k + 1 < trace.steps.len() {
                 fail(
@@ -332,8 +291,9 @@ pub struct ValidateArgs {
     /// its instance must equal the trace's, and its finish region, if any, counts.
     #[cfg_attr(feature = "cli", arg(long, value_name = "SCENARIO"))]
     pub scenario: Option<String>,
-    /// Also check every step with this many sub-steps of the ladder's swept
-    /// test (finer than the simulator's own).
+    /// Also check every step by the simulator's own swept test with this
+    /// many sub-steps (a cross-check; the verdict's collision rule is the
+    /// harness's exact check either way).
     #[cfg_attr(feature = "cli", arg(long, value_name = "N"))]
     pub substeps: Option<u32>,
     /// Slack in length units on each step's displacement over the maximum speed.
@@ -686,10 +646,6 @@ pub fn check_run(
     params: &CheckRunParams,
 ) -> Result<(), Violation> {
     let fail = |t: u64, kind: ViolationKind, message: String| Err(Violation { t, kind, message });
-    let pair = &instance.pair;
-    let l = pair.ladder_length;
-    let radius = pair.robots[0].radius.min(pair.robots[1].radius);
-    let tol = params.tolerance;
     let steps = &trace.steps;
     if steps.len() as u64 != finish_time + 1 {
         return fail(
@@ -708,155 +664,15 @@ pub fn check_run(
             format!("state {k} has t = {}", s.t),
         );
     }
-    for i in 0..2 {
-        let d = (steps[0].pos[i] - instance.start.pos[i]).norm();
-        if d > params.slack {
-            return fail(
-                0,
-                ViolationKind::Start,
-                format!("robot {:?} starts {d:e} from its start", Side::BOTH[i]),
-            );
-        }
-    }
-    let polys: Vec<Poly> = instance
-        .world
-        .obstacles
-        .as_slice()
-        .iter()
-        .map(|o| {
-            let v = o.vertices().to_vec();
-            let lo = v
-                .iter()
-                .fold(v[0], |m, p| Point::new(m.x.min(p.x), m.y.min(p.y)));
-            let hi = v
-                .iter()
-                .fold(v[0], |m, p| Point::new(m.x.max(p.x), m.y.max(p.y)));
-            Poly { v, lo, hi }
-        })
-        .collect();
-    let bounds = instance.world.bounds;
-    let ladder_out = |e: &[Point; 2]| -> f64 {
-        let b = bounds.expect("only called with bounds");
-        e.iter()
-            .map(|p| {
-                (p.x - b.min.x)
-                    .min(b.max.x - p.x)
-                    .min(p.y - b.min.y)
-                    .min(b.max.y - p.y)
-            })
-            .fold(f64::INFINITY, f64::min)
-    };
-    let arrived = |s: &PairState| {
-        (0..2).all(|i| (instance.goal.pos[i] - s.pos[i]).norm() <= sim.finish_tolerance)
-            || sim
-                .finish_region
-                .is_some_and(|r| s.pos.iter().all(|p| r.contains_point(*p)))
-    };
-    let allowed = [0, 1].map(|i| max_step(instance, sim, i) + params.slack);
+    let check = ExactCheck::new(instance, sim, params);
+    check.start(&PairState { pos: steps[0].pos })?;
     let state = |k: usize| PairState { pos: steps[k].pos };
     for k in 0..steps.len() {
         let t = k as u64;
         let to = state(k);
         let from = if k == 0 { to } else { state(k - 1) };
-        for side in Side::BOTH {
-            let i = side.index();
-            let d = (to.pos[i] - from.pos[i]).norm();
-            if d > allowed[i] {
-                return fail(
-                    t,
-                    ViolationKind::Speed,
-                    format!(
-                        "robot {side:?} moved {d} in one step, more than the {} the simulator can execute",
-                        allowed[i] - params.slack
-                    ),
-                );
-            }
-        }
-        let offset = ((to.pos[1] - to.pos[0]).norm() - l).abs() / 2.0;
-        if offset > radius + tol {
-            return fail(
-                t,
-                ViolationKind::Offset,
-                format!("the offset {offset} exceeds the robot radius {radius}"),
-            );
-        }
-        // Robot disks: the bounds at the step's end (a disk moving on a
-        // line stays in a box that holds both ends), obstacles by capsule.
-        for side in Side::BOTH {
-            let i = side.index();
-            let r = pair.robots[i].radius;
-            let (a, b) = (from.pos[i], to.pos[i]);
-            if let Some(bx) = bounds {
-                let c = (b.x - r - bx.min.x)
-                    .min(bx.max.x - b.x - r)
-                    .min(b.y - r - bx.min.y)
-                    .min(bx.max.y - b.y - r);
-                if c < -tol {
-                    return fail(
-                        t,
-                        ViolationKind::Collision,
-                        format!("robot {side:?}'s disk is {} outside the bounds", -c),
-                    );
-                }
-            }
-            let lo = Point::new(a.x.min(b.x) - r, a.y.min(b.y) - r);
-            let hi = Point::new(a.x.max(b.x) + r, a.y.max(b.y) + r);
-            for (j, p) in polys.iter().enumerate().filter(|(_, p)| p.near(lo, hi)) {
-                let c = p.segment_clearance(a, b);
-                if c < r - tol {
-                    return fail(
-                        t,
-                        ViolationKind::Collision,
-                        format!(
-                            "robot {side:?}'s disk (radius {r}) comes within {c} of obstacle {j} in the step to t = {t}"
-                        ),
-                    );
-                }
-            }
-        }
-        // The ladder: bisected sweeps against the bounds and each obstacle near the step.
-        let lad = |s: f64| {
-            ends(
-                from.pos[0] + (to.pos[0] - from.pos[0]) * s,
-                from.pos[1] + (to.pos[1] - from.pos[1]) * s,
-                l,
-            )
-        };
-        let m = ladder_motion(&from, &to, l, 0.0, 1.0);
-        let e0 = lad(0.0);
-        let lo = Point::new(e0[0].x.min(e0[1].x) - m, e0[0].y.min(e0[1].y) - m);
-        let hi = Point::new(e0[0].x.max(e0[1].x) + m, e0[0].y.max(e0[1].y) + m);
-        let depth = params.max_depth;
-        if bounds.is_some() {
-            let c = |s: f64| ladder_out(&lad(s));
-            if let Some(s) = sweep_ladder(&c, &from, &to, l, 0.0, 1.0, depth, params) {
-                return fail(
-                    t,
-                    ViolationKind::Collision,
-                    format!(
-                        "the ladder leaves the bounds at {s:.6} of the step to t = {t}, by {}",
-                        -c(s)
-                    ),
-                );
-            }
-        }
-        for (j, p) in polys.iter().enumerate().filter(|(_, p)| p.near(lo, hi)) {
-            let c = |s: f64| {
-                let [a, b] = lad(s);
-                p.segment_clearance(a, b)
-            };
-            if let Some(s) = sweep_ladder(&c, &from, &to, l, 0.0, 1.0, depth, params) {
-                return fail(
-                    t,
-                    ViolationKind::Collision,
-                    format!(
-                        "the ladder goes {} into obstacle {j} at {s:.6} of the step to t = {t}",
-                        -c(s)
-                    ),
-                );
-            }
-        }
-        let done = arrived(&to);
+        check.step(t, &from, &to)?;
+        let done = check.arrived(&to);
         if done && k + 1 < steps.len() {
             return fail(
                 t,
@@ -877,6 +693,205 @@ pub fn check_run(
         }
     }
     Ok(())
+}
+
+/// The rules of one step of [`check_run`], with its own geometry: the one
+/// copy of the independent check, used by the harness ([`check_run`]) and by
+/// `ladder validate` ([`validate`]).
+struct ExactCheck<'a> {
+    instance: &'a Instance,
+    sim: &'a SimConfig,
+    params: &'a CheckRunParams,
+    polys: Vec<Poly>,
+    /// Per robot, the largest displacement of one step the simulator can
+    /// execute, plus the slack.
+    allowed: [f64; 2],
+}
+
+impl<'a> ExactCheck<'a> {
+    fn new(instance: &'a Instance, sim: &'a SimConfig, params: &'a CheckRunParams) -> Self {
+        let polys: Vec<Poly> = instance
+            .world
+            .obstacles
+            .as_slice()
+            .iter()
+            .map(|o| {
+                let v = o.vertices().to_vec();
+                let lo = v
+                    .iter()
+                    .fold(v[0], |m, p| Point::new(m.x.min(p.x), m.y.min(p.y)));
+                let hi = v
+                    .iter()
+                    .fold(v[0], |m, p| Point::new(m.x.max(p.x), m.y.max(p.y)));
+                Poly { v, lo, hi }
+            })
+            .collect();
+        let allowed = [0, 1].map(|i| max_step(instance, sim, i) + params.slack);
+        ExactCheck {
+            instance,
+            sim,
+            params,
+            polys,
+            allowed,
+        }
+    }
+
+    /// The first state must be the start, to within the slack.
+    fn start(&self, s: &PairState) -> Result<(), Violation> {
+        for side in Side::BOTH {
+            let i = side.index();
+            let st = self.instance.start.pos[i];
+            let d = (s.pos[i] - st).norm();
+            if d > self.params.slack {
+                return Err(Violation {
+                    t: 0,
+                    kind: ViolationKind::Start,
+                    message: format!(
+                        "robot {side:?} starts at ({}, {}), {d:.3e} from the instance's start ({}, {})",
+                        s.pos[i].x, s.pos[i].y, st.x, st.y
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether the pair has finished in `s`: both robots within the finish
+    /// tolerance of their goals, or both in the finish region.
+    fn arrived(&self, s: &PairState) -> bool {
+        (0..2).all(|i| (self.instance.goal.pos[i] - s.pos[i]).norm() <= self.sim.finish_tolerance)
+            || self
+                .sim
+                .finish_region
+                .is_some_and(|r| s.pos.iter().all(|p| r.contains_point(*p)))
+    }
+
+    /// The step from `from` to `to`, ending at time `t` (`from == to` for
+    /// the first state): speed, offset, robot disks and the ladder's sweep.
+    fn step(&self, t: u64, from: &PairState, to: &PairState) -> Result<(), Violation> {
+        let fail = |kind: ViolationKind, message: String| Err(Violation { t, kind, message });
+        let instance = self.instance;
+        let params = self.params;
+        let pair = &instance.pair;
+        let l = pair.ladder_length;
+        let radius = pair.robots[0].radius.min(pair.robots[1].radius);
+        let tol = params.tolerance;
+        let bounds = instance.world.bounds;
+        let ladder_out = |e: &[Point; 2]| -> f64 {
+            let b = bounds.expect("only called with bounds");
+            e.iter()
+                .map(|p| {
+                    (p.x - b.min.x)
+                        .min(b.max.x - p.x)
+                        .min(p.y - b.min.y)
+                        .min(b.max.y - p.y)
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        for side in Side::BOTH {
+            let i = side.index();
+            let d = (to.pos[i] - from.pos[i]).norm();
+            if d > self.allowed[i] {
+                return fail(
+                    ViolationKind::Speed,
+                    format!(
+                        "robot {side:?} moved {d} in the step to t = {t}, more than the {} the simulator can execute",
+                        self.allowed[i] - params.slack
+                    ),
+                );
+            }
+        }
+        let offset = ((to.pos[1] - to.pos[0]).norm() - l).abs() / 2.0;
+        if offset > radius + tol {
+            return fail(
+                ViolationKind::Offset,
+                format!("the offset {offset} exceeds the robot radius {radius}"),
+            );
+        }
+        // Robot disks: the bounds at the step's end (a disk moving on a
+        // line stays in a box that holds both ends), obstacles by capsule.
+        for side in Side::BOTH {
+            let i = side.index();
+            let r = pair.robots[i].radius;
+            let (a, b) = (from.pos[i], to.pos[i]);
+            if let Some(bx) = bounds {
+                let c = (b.x - r - bx.min.x)
+                    .min(bx.max.x - b.x - r)
+                    .min(b.y - r - bx.min.y)
+                    .min(bx.max.y - b.y - r);
+                if c < -tol {
+                    return fail(
+                        ViolationKind::Collision,
+                        format!("robot {side:?}'s disk is {} outside the bounds", -c),
+                    );
+                }
+            }
+            let lo = Point::new(a.x.min(b.x) - r, a.y.min(b.y) - r);
+            let hi = Point::new(a.x.max(b.x) + r, a.y.max(b.y) + r);
+            for (j, p) in self
+                .polys
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.near(lo, hi))
+            {
+                let c = p.segment_clearance(a, b);
+                if c < r - tol {
+                    return fail(
+                        ViolationKind::Collision,
+                        format!(
+                            "robot {side:?}'s disk (radius {r}) comes within {c} of obstacle {j} in the step to t = {t}"
+                        ),
+                    );
+                }
+            }
+        }
+        // The ladder: bisected sweeps against the bounds and each obstacle near the step.
+        let lad = |s: f64| {
+            ends(
+                from.pos[0] + (to.pos[0] - from.pos[0]) * s,
+                from.pos[1] + (to.pos[1] - from.pos[1]) * s,
+                l,
+            )
+        };
+        let m = ladder_motion(from, to, l, 0.0, 1.0);
+        let e0 = lad(0.0);
+        let lo = Point::new(e0[0].x.min(e0[1].x) - m, e0[0].y.min(e0[1].y) - m);
+        let hi = Point::new(e0[0].x.max(e0[1].x) + m, e0[0].y.max(e0[1].y) + m);
+        let depth = params.max_depth;
+        if bounds.is_some() {
+            let c = |s: f64| ladder_out(&lad(s));
+            if let Some(s) = sweep_ladder(&c, from, to, l, 0.0, 1.0, depth, params) {
+                return fail(
+                    ViolationKind::Collision,
+                    format!(
+                        "the ladder leaves the bounds at {s:.6} of the step to t = {t}, by {}",
+                        -c(s)
+                    ),
+                );
+            }
+        }
+        for (j, p) in self
+            .polys
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.near(lo, hi))
+        {
+            let c = |s: f64| {
+                let [a, b] = lad(s);
+                p.segment_clearance(a, b)
+            };
+            if let Some(s) = sweep_ladder(&c, from, to, l, 0.0, 1.0, depth, params) {
+                return fail(
+                    ViolationKind::Collision,
+                    format!(
+                        "the ladder goes {} into obstacle {j} at {s:.6} of the step to t = {t}",
+                        -c(s)
+                    ),
+                );
+            }
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -973,7 +988,7 @@ mod tests {
     }
 
     #[test]
-    fn a_finer_check_catches_what_four_substeps_miss() {
+    fn the_exact_check_catches_what_four_substeps_miss() {
         // Fast robots of radius 1 turn a ladder of 100 by 90 degrees about
         // its midpoint in one step. The ladder's end sweeps an arc of radius
         // 50; the simulator's test (the hull of the ends at 4 sub-steps) cuts
@@ -1001,14 +1016,33 @@ mod tests {
                 step(1, (0.0, -50.0), (0.0, 50.0)),
             ],
         };
-        assert!(validate(&inst, &trace, &ValidateParams::default()).valid);
+        // The simulator's own test at its 4 sub-steps lets the step through.
+        let pair = &inst.pair;
+        let s = |k: usize| PairState {
+            pos: trace.steps[k].pos,
+        };
+        assert!(inst.world.check_step(pair, &s(0), &s(1)).is_none());
+        // The replay uses the harness's exact check and refuses it.
+        let v = validate(&inst, &trace, &ValidateParams::default())
+            .violation
+            .unwrap();
+        assert_eq!((v.t, v.kind), (1, ViolationKind::Collision));
+        assert!(v.message.contains("ladder goes"), "{}", v.message);
+        // The simulator's test with 64 sub-steps, as a cross-check, finds it
+        // too; without the post, neither does.
+        let mut finer = inst.world.clone();
+        finer.check.substeps = 64;
+        assert!(finer.check_step(pair, &s(0), &s(1)).is_some());
+        let mut free = inst.clone();
+        free.world = World::with_obstacles(vec![
+            crate::world::Obstacle::rectangle(Point::new(500.0, 500.0), Point::new(501.0, 501.0))
+                .unwrap(),
+        ]);
         let params = ValidateParams {
             substeps: Some(64),
             ..ValidateParams::default()
         };
-        let v = validate(&inst, &trace, &params).violation.unwrap();
-        assert_eq!((v.t, v.kind), (1, ViolationKind::Collision));
-        assert!(v.message.contains("finer check"), "{}", v.message);
+        assert!(validate(&free, &trace, &params).valid);
     }
 
     fn checked(inst: &Instance, trace: &Trace) -> Option<(u64, ViolationKind)> {
