@@ -101,12 +101,43 @@ fn man(command: Option<&str>) -> anyhow::Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// Fails unless `dir` is a directory or can be made one, naming it and
+/// the reason; leaves nothing behind (a directory made for the probe is
+/// removed again).
+fn probe_out_dir(dir: &std::path::Path) -> anyhow::Result<()> {
+    if dir.is_dir() {
+        return Ok(());
+    }
+    if dir.exists() {
+        anyhow::bail!(
+            "{}: exists and is not a directory; expected a directory for the tables and figures",
+            dir.display()
+        );
+    }
+    // The outermost missing directory of the path, removed after the probe.
+    let mut first_missing = dir;
+    while let Some(parent) = first_missing.parent() {
+        if parent.as_os_str().is_empty() || parent.exists() {
+            break;
+        }
+        first_missing = parent;
+    }
+    std::fs::create_dir_all(dir)
+        .map_err(|e| anyhow::anyhow!("{}: cannot create the directory: {e}", dir.display()))?;
+    let _ = std::fs::remove_dir_all(first_missing);
+    Ok(())
+}
+
 fn reproduce(args: &ReproduceArgs) -> anyhow::Result<ExitCode> {
     let sections = match &args.sections {
         Some(list) => ladder::paper::reproduce::Sections::parse(list)
             .map_err(|e| anyhow::anyhow!("--sections: {e}"))?,
         None => ladder::paper::reproduce::Sections::ALL,
     };
+    // Where the tables go is checked before the experiments run.
+    if let Some(dir) = &args.out {
+        probe_out_dir(dir)?;
+    }
     let report = match ladder::paper::reproduce::reproduce_sections(sections) {
         Ok(r) => r,
         // A run the independent check rejects fails the reproduction (exit 1).
@@ -205,6 +236,7 @@ fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
 fn bench(args: &BenchArgs) -> anyhow::Result<ExitCode> {
     use ladder::bench::Results;
     if let Some(BenchAction::Merge(m)) = &args.action {
+        m.check_out()?;
         let mut parts = Vec::new();
         for d in &m.dirs {
             parts.push((d.clone(), Results::read(d)?));
@@ -280,9 +312,16 @@ fn render(args: &RenderArgs) -> anyhow::Result<ExitCode> {
         );
     }
     let title = format!("{}: {}: {}", saved.scenario, saved.policies, saved.outcome);
-    let is_html = out
+    let ext = out
         .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm"));
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    let is_html = matches!(ext.as_deref(), Some("html" | "htm"));
+    if !is_html && ext.as_deref() != Some("svg") {
+        anyhow::bail!(
+            "--out: {}: expected a file ending in .svg (a picture) or .html (an animation)",
+            out.display()
+        );
+    }
     let text = if is_html {
         ladder::output::animate::motion_html(&title, &saved.instance, &saved.trace)
     } else {

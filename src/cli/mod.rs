@@ -166,6 +166,19 @@ fn require_at_most(flag: &str, v: f64, max: f64) -> Result<(), CliError> {
     }
 }
 
+/// Fails on a step limit of 0 (a run must be allowed at least one step),
+/// naming the flag, as a scenario file's `run.step_limit = 0` is refused.
+fn require_step_limit(limit: Option<u64>) -> Result<(), CliError> {
+    if limit == Some(0) {
+        Err(CliError::Usage(
+            "--step-limit: expected an integer >= 1 (the number of unit steps a run may take), got 0"
+                .into(),
+        ))
+    } else {
+        Ok(())
+    }
+}
+
 pub use ladder::bench::MAX_THREADS;
 
 /// Arguments of `ladder render`.
@@ -174,8 +187,8 @@ pub struct RenderArgs {
     /// A run saved with `ladder run --trace FILE.csv`.
     #[arg(value_name = "TRACE")]
     pub trace: PathBuf,
-    /// Output file: `.svg` draws the motion, `.html` animates it
-    /// (default: TRACE with the extension `.svg`).
+    /// Output file: `.svg` draws the motion, `.html` animates it; any other
+    /// extension is refused (default: TRACE with the extension `.svg`).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
 }

@@ -105,7 +105,7 @@ pub struct RunArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub s: Option<f64>,
     /// Stop after this many steps (default: the scenario's, else 100000).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub step_limit: Option<u64>,
     /// Radius of uniform additive velocity noise (0 = off).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
@@ -114,7 +114,7 @@ pub struct RunArgs {
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub slip: f64,
     /// Seed of the perturbations.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
     pub seed: u64,
     /// Print the result as a JSON object.
     #[arg(long)]
@@ -208,6 +208,7 @@ impl RunArgs {
     /// Validates the flags and the scenario; errors name the flag, or the
     /// file and the field or line, and what was expected.
     pub fn validate(&self) -> Result<RunConfig, CliError> {
+        super::require_step_limit(self.step_limit)?;
         if self.family == Some(ScenarioName::Corridor) {
             return self.validate_corridor();
         }

@@ -22,20 +22,26 @@ pub struct BenchArgs {
     /// (B defaults to A), e.g. `alg1,alg1+lss-lrta,rtaa:budget=8`.
     #[arg(long, value_name = "LIST")]
     pub policies: Option<String>,
-    /// Search budgets to sweep, comma-separated (replace each search robot's budget).
-    #[arg(long, value_name = "LIST", value_delimiter = ',')]
+    /// Search budgets to sweep, comma-separated (replace each search robot's
+    /// budget); each from 1 to 1000000 (`ladder::policy::spec::MAX_BUDGET`).
+    #[arg(
+        long,
+        value_name = "LIST",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
     pub budgets: Option<Vec<u64>>,
     /// Seeds 0..N of the velocity noise.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub seeds: Option<u64>,
     /// Radius of uniform velocity noise in every run.
     #[arg(long, allow_negative_numbers = true)]
     pub noise: Option<f64>,
     /// Step limit of every run (default: each scenario's).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub step_limit: Option<u64>,
     /// Worker threads (default: the number of cores). Results do not depend on it.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub threads: Option<usize>,
     /// Run only the slice I of N (1-based): runs i with i mod N = I - 1.
     /// `env` reads I and N from a Slurm job array (`SLURM_ARRAY_TASK_ID`,
@@ -132,6 +138,59 @@ pub struct MergeArgs {
     pub format: Format,
 }
 
+/// Checks the shape of `--policies`: comma-separated pairs, none empty,
+/// each one policy or two joined by `+` (the policies themselves are
+/// parsed by [`bench::parse_pair`]).
+fn check_policy_list(list: &str) -> Result<(), CliError> {
+    if list.trim().is_empty() {
+        return Ok(()); // "expected at least one policy", from the sweep
+    }
+    for (i, p) in list.split(',').enumerate() {
+        if p.trim().is_empty() {
+            return Err(CliError::Usage(format!(
+                "--policies: item {} of `{list}` is empty; expected comma-separated pairs A[+B]",
+                i + 1
+            )));
+        }
+        if p.split('+').any(|x| x.trim().is_empty()) {
+            return Err(CliError::Usage(format!(
+                "--policies: `{}` has an empty policy; expected a pair A[+B] with both named",
+                p.trim()
+            )));
+        }
+        let n = p.split('+').count();
+        if n > 2 {
+            return Err(CliError::Usage(format!(
+                "--policies: `{}` names {n} policies; expected a pair A[+B] (robot A's policy, then robot B's)",
+                p.trim()
+            )));
+        }
+    }
+    Ok(())
+}
+
+impl MergeArgs {
+    /// Fails if `--out` is one of the directories to merge: the merged
+    /// result would replace a shard's own (the same path, or the same
+    /// directory by another name).
+    pub fn check_out(&self) -> Result<(), CliError> {
+        let same = |d: &PathBuf| {
+            d == &self.out
+                || matches!(
+                    (d.canonicalize(), self.out.canonicalize()),
+                    (Ok(a), Ok(b)) if a == b
+                )
+        };
+        if let Some(d) = self.dirs.iter().find(|d| same(d)) {
+            return Err(CliError::Usage(format!(
+                "--out: {} is one of the directories to merge, and the merged result would replace it; give --out another directory",
+                d.display()
+            )));
+        }
+        Ok(())
+    }
+}
+
 impl BenchArgs {
     /// The shard to run (`1/1` without `--shard`), from the flag or, with
     /// `--shard env`, from the environment read through `var`.
@@ -161,6 +220,16 @@ impl BenchArgs {
     /// Validates the items and flags into a sweep
     /// ([`bench::Sweep::from_items`], then the thread count).
     pub fn sweep(&self) -> Result<bench::Sweep, CliError> {
+        super::require_step_limit(self.step_limit)?;
+        let max = ladder::policy::spec::MAX_BUDGET;
+        if let Some(b) = self.budgets.iter().flatten().find(|b| **b > max) {
+            return Err(CliError::Usage(format!(
+                "--budgets: expected integers from 1 to {max}, got {b}"
+            )));
+        }
+        if let Some(p) = &self.policies {
+            check_policy_list(p)?;
+        }
         let sweep = bench::Sweep::from_items(
             &self.items,
             self.policies.as_deref(),

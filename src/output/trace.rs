@@ -86,10 +86,17 @@ impl SavedRun {
     pub fn parse(text: &str, file: &Path) -> Result<SavedRun, FileError> {
         let err = |line: usize, message: String| FileError::line(file, line, message);
         let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
+        // The number of the last line read: a header cut short is reported
+        // at the line after it (line 1 of an empty file).
+        let mut read = 0;
         let mut header = |key: &str| -> Result<(usize, String), FileError> {
-            let (n, l) = lines
-                .next()
-                .ok_or_else(|| err(0, format!("expected `{key}`, found the end of the file")))?;
+            let (n, l) = lines.next().ok_or_else(|| {
+                err(
+                    read + 1,
+                    format!("expected `{key}`, found the end of the file"),
+                )
+            })?;
+            read = n;
             l.strip_prefix(key)
                 .map(|rest| (n, rest.trim().to_string()))
                 .ok_or_else(|| err(n, format!("expected `{key}`, found {:?}", truncate(l))))

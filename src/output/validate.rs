@@ -294,10 +294,16 @@ pub struct ValidateArgs {
     /// Also check every step by the simulator's own swept test with this
     /// many sub-steps (a cross-check; the verdict's collision rule is the
     /// harness's exact check either way).
-    #[cfg_attr(feature = "cli", arg(long, value_name = "N"))]
+    #[cfg_attr(
+        feature = "cli",
+        arg(long, value_name = "N", allow_negative_numbers = true)
+    )]
     pub substeps: Option<u32>,
     /// Slack in length units on each step's displacement over the maximum speed.
-    #[cfg_attr(feature = "cli", arg(long, default_value_t = ValidateParams::default().slack))]
+    #[cfg_attr(
+        feature = "cli",
+        arg(long, default_value_t = ValidateParams::default().slack, allow_negative_numbers = true)
+    )]
     pub slack: f64,
     /// Print the verdict as JSON.
     #[cfg_attr(feature = "cli", arg(long))]

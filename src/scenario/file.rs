@@ -415,8 +415,8 @@ impl ScenarioSpec {
                 field(
                     name,
                     format!(
-                        "expected min < max in both axes, got min {:?} max {:?}",
-                        b.min, b.max
+                        "expected min < max in both axes, got min [{}, {}] max [{}, {}]",
+                        b.min[0], b.min[1], b.max[0], b.max[1]
                     ),
                 )
             })
