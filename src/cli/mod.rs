@@ -82,6 +82,10 @@ pub enum Command {
     /// Replay a saved trace under the simulator's rules (speed, offset,
     /// collision, finish), e.g. a motion planned by another tool.
     ///
+    /// Collisions are judged by the harness's independent check (exact
+    /// disk capsules and a bisected sweep of the ladder, to 1e-9), the one
+    /// that re-checks every success of `run`, `bench` and `reproduce`.
+    ///
     /// Exits 0 if the trace is valid, 1 if not (naming the first offending
     /// step and what), 2 on bad input.
     ///
