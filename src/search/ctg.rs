@@ -1497,6 +1497,11 @@ struct Builder<'a> {
     parent: Vec<u8>,
     /// Per node slot: the slot of the parent (`NONE` for a seed).
     anchor: Vec<u32>,
+    /// Per node slot with a representative: the index of its midpoint and
+    /// half-ladder vector in `rep_mu` (computed once: the edge costs and
+    /// segments of the search read them many times, each a `sin_cos`).
+    rep_idx: Vec<u32>,
+    rep_mu: Vec<(Point, Vector)>,
     any_angle: bool,
     /// The longest any-angle segment (largest body displacement).
     max_segment: f64,
@@ -1547,6 +1552,8 @@ impl<'a> Builder<'a> {
             slack: Vec::new(),
             parent: Vec::new(),
             anchor: Vec::new(),
+            rep_idx: Vec::new(),
+            rep_mu: Vec::new(),
             any_angle: params.any_angle,
             max_segment: params.max_segment * f.cell,
             max_slots: params.max_nodes,
@@ -1582,6 +1589,7 @@ impl<'a> Builder<'a> {
             self.slack.resize(n, 0.0);
             self.parent.resize(n, SEED);
             self.anchor.resize(n, NONE);
+            self.rep_idx.resize(n, NONE);
         }
         b as usize * BLOCK + CtgField::offset(ix, iy, ia)
     }
@@ -1627,6 +1635,8 @@ impl<'a> Builder<'a> {
             self.flags[i] = TOUCHED | VALID | REP;
             self.slack[i] = s as f32;
             self.f.rep[i] = off;
+            self.rep_idx[i] = self.rep_mu.len() as u32;
+            self.rep_mu.push(self.f.conf_u(i));
             return true;
         }
         self.flags[i] = TOUCHED;
@@ -1723,6 +1733,17 @@ impl<'a> Builder<'a> {
         Some(left.min(right))
     }
 
+    /// [`CtgField::conf_u`] of slot `i`, a representative's from `rep_mu`.
+    #[inline]
+    fn conf_u(&self, i: usize) -> (Point, Vector) {
+        let r = self.rep_idx[i];
+        if r == NONE {
+            self.f.conf_u(i)
+        } else {
+            self.rep_mu[r as usize]
+        }
+    }
+
     /// The neighbour of slot `i` by move `k`, if inside the lattice
     /// (allocating its block).
     #[inline]
@@ -1743,8 +1764,8 @@ impl<'a> Builder<'a> {
         if (self.flags[i] | self.flags[j]) & REP == 0 {
             self.cost[k * self.f.na + ia]
         } else {
-            let (mi, ui) = self.f.conf_u(i);
-            let (mj, uj) = self.f.conf_u(j);
+            let (mi, ui) = self.conf_u(i);
+            let (mj, uj) = self.conf_u(j);
             self.f.time_u(mi, ui, mj, uj) as f32
         }
     }
@@ -1775,8 +1796,8 @@ impl<'a> Builder<'a> {
     fn path_time(&self, g: usize, t: usize) -> f32 {
         let plain = (self.flags[g] | self.flags[t]) & REP == 0;
         let (ga, ta) = (self.f.coords(g).2, self.f.coords(t).2);
-        let (ma, ua) = self.f.conf_u(g);
-        let (mb, ub) = self.f.conf_u(t);
+        let (ma, ua) = self.conf_u(g);
+        let (mb, ub) = self.conf_u(t);
         let chord = self.f.time_u(ma, ua, mb, ub);
         if plain {
             // Lattice angles: the pieces end at the angle table's entries.
@@ -1967,7 +1988,7 @@ impl<'a> Builder<'a> {
             // Lazy Theta*: the anchor a successor may take instead of j.
             let theta_anchor = (self.any_angle && self.anchor[j] != NONE).then(|| {
                 let g = self.anchor[j] as usize;
-                let (m, u) = self.f.conf_u(g);
+                let (m, u) = self.conf_u(g);
                 let plain = self.flags[g] & REP == 0;
                 (g, m, u, self.f.value[g], self.f.coords(g).2 as i64, plain)
             });
@@ -2002,7 +2023,7 @@ impl<'a> Builder<'a> {
                             self.units[ta as usize],
                         )
                     } else {
-                        self.f.conf_u(t)
+                        self.conf_u(t)
                     };
                     let chord_time = self.f.time_u(ma, ua, mb, ub);
                     let chord = vg + chord_time as f32;
