@@ -73,6 +73,9 @@ use std::time::Instant;
 /// small or the ladder tightly constrained (the corridor's legs admit few
 /// directions: `f` is small) and coarse in large open rooms, at about the
 /// same preparation time.
+/// A workspace too large for `target_nodes` at `max_cell` (the rule's cell
+/// above it) gets the cell for [`CtgParams::large_nodes`] instead of
+/// `max_cell`: a coarser lattice, so that the preparation stays bounded.
 ///
 /// ```
 /// use ladder::search::ctg::CtgParams;
@@ -81,6 +84,7 @@ use std::time::Instant;
 /// // The rule's cell for 250,000 nodes; a fixed cell bypasses the rule.
 /// let fixed = CtgParams { cell: Some(5.0), ..p };
 /// assert_eq!(fixed.target_nodes, 250_000.0);
+/// assert_eq!(p.large_nodes, 150_000.0); // large workspaces only
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CtgParams {
@@ -91,8 +95,40 @@ pub struct CtgParams {
     pub target_nodes: f64,
     /// Smallest cell of the rule (default: `2`).
     pub min_cell: f64,
-    /// Largest cell of the rule (default: `10`).
+    /// Largest cell of the rule (default: `10`), except on a large
+    /// workspace (see [`CtgParams::large_nodes`]).
     pub max_cell: f64,
+    /// The valid nodes a *large* workspace's lattice aims at: one whose
+    /// lattice at `max_cell` would hold more than `target_nodes` valid nodes
+    /// (the rule's cell is above `max_cell`). There the cell is not clamped
+    /// to `max_cell` but is the rule's cell for `large_nodes` nodes,
+    /// `(A pi l f / large_nodes)^(1/3)` (never below `max_cell`), so that
+    /// the preparation stays bounded on large maps instead of growing with
+    /// their area; `INFINITY` keeps the clamp. Every workspace whose rule
+    /// cell is at most `max_cell` (all shipped scenes but the two large map
+    /// crossings) is unaffected. The choice and its calibration (generated
+    /// maps; measured on `den520d-crossing` and `brc202d-crossing`):
+    /// docs/performance.md (default: `150000`).
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(200.0, 150.0)).unwrap());
+    /// let goal = PairState::new(Point::new(60.0, 75.0), Point::new(160.0, 75.0));
+    /// // A target the room exceeds at the largest cell: a "large" workspace.
+    /// let p = CtgParams { target_nodes: 2000.0, large_nodes: 1000.0, ..CtgParams::default() };
+    /// let f = CtgField::new(&Pair::default(), &room, &goal, None, &p);
+    /// let st = f.stats();
+    /// let rule = |n: f64| (st.free_area * std::f64::consts::PI * 100.0 * st.valid_share / n).cbrt();
+    /// assert!(rule(2000.0) > 10.0);
+    /// assert!((st.cell - rule(1000.0)).abs() < 1e-9, "{}", st.cell);
+    /// // Without it the cell is clamped to `max_cell`.
+    /// let clamped = CtgParams { large_nodes: f64::INFINITY, ..p };
+    /// assert_eq!(CtgField::new(&Pair::default(), &room, &goal, None, &clamped).cell(), 10.0);
+    /// ```
+    #[serde(default = "large_nodes")]
+    pub large_nodes: f64,
     /// How far a robot moves in one angle step, in cells: `dtheta` is the
     /// nearest divisor of a full turn to `angle_factor * 2 c / l`, and at
     /// least 16 steps make a turn (default: `1`).
@@ -143,6 +179,7 @@ impl Default for CtgParams {
             target_nodes: 250_000.0,
             min_cell: 2.0,
             max_cell: 10.0,
+            large_nodes: 150_000.0,
             angle_factor: 1.0,
             directions: 32,
             angle_steps: 1,
@@ -154,6 +191,10 @@ impl Default for CtgParams {
             clearance: ClearanceParams::default(),
         }
     }
+}
+
+fn large_nodes() -> f64 {
+    150_000.0
 }
 
 fn one_step() -> i64 {
@@ -1482,8 +1523,19 @@ fn cell_rule(
     // At least one valid configuration in a hundred: a sampling that finds
     // (almost) none would otherwise ask for a needlessly fine cell.
     let share = (valid as f64 / SAMPLES as f64).max(0.01);
-    let c = (area * std::f64::consts::PI * l * share / params.target_nodes.max(1.0)).cbrt()
-        / params.angle_factor.max(1e-9).cbrt();
+    let for_nodes = |n: f64| {
+        (area * std::f64::consts::PI * l * share / n.max(1.0)).cbrt()
+            / params.angle_factor.max(1e-9).cbrt()
+    };
+    let c = for_nodes(params.target_nodes);
+    if c > params.max_cell && params.min_cell <= params.max_cell {
+        // A large workspace (see `CtgParams::large_nodes`).
+        return (
+            for_nodes(params.large_nodes).max(params.max_cell),
+            area,
+            share,
+        );
+    }
     (c.clamp(params.min_cell, params.max_cell), area, share)
 }
 
