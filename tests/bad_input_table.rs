@@ -2554,7 +2554,7 @@ const EXPECTED: &[(&str, &str)] = &[
     ),
     (
         "policy partner model unknown",
-        "error: --policy: lss-lrta:partner=psychic: partner: expected one of plan, observed, detect, alg1, got `psychic`",
+        "error: --policy: lss-lrta:partner=psychic: partner: expected one of plan, observed, detect, identify, alg1, got `psychic`",
     ),
     (
         "policy partner_speed zero",
@@ -2758,7 +2758,7 @@ const EXPECTED: &[(&str, &str)] = &[
     ),
     (
         "run unknown built-in",
-        "error: fig9: cannot read the file: No such file or directory (os error 2)",
+        "error: fig9: not a scenario file or a built-in scenario; expected a path to a TOML or JSON file, corridor-L, or one of fig3-L200, fig3-L400",
     ),
     (
         "run missing file",
@@ -2910,7 +2910,7 @@ const EXPECTED: &[(&str, &str)] = &[
     ),
     (
         "scenarios --instance unknown",
-        "error: fig9: cannot read the file: No such file or directory (os error 2)",
+        "error: fig9: not a scenario file or a built-in scenario; expected a path to a TOML or JSON file, corridor-L, or one of fig3-L200, fig3-L400",
     ),
     (
         "scenarios unknown flag",
@@ -3006,7 +3006,7 @@ const EXPECTED: &[(&str, &str)] = &[
     ),
     (
         "validate --scenario unknown",
-        "error: fig9: cannot read the file: No such file or directory (os error 2)",
+        "error: fig9: not a scenario file or a built-in scenario; expected a path to a TOML or JSON file, corridor-L, or one of fig3-L200, fig3-L400",
     ),
     (
         "validate --scenario of another instance",

@@ -269,7 +269,9 @@ fn every_class_of_bad_scenario_is_an_error_naming_file_and_line_or_field() {
     let (code, _, err) = ladder(&["run", "no-such-scenario"]);
     assert_eq!(code, 2);
     assert!(
-        err.starts_with("error: no-such-scenario: cannot read the file"),
+        err.starts_with(
+            "error: no-such-scenario: not a scenario file or a built-in scenario; expected a path to a TOML or JSON file, corridor-L, or one of fig3-L200"
+        ),
         "{err}"
     );
 }

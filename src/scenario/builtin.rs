@@ -216,6 +216,17 @@ pub fn resolve(arg: &str) -> Result<Scenario, FileError> {
         {
             return corridor(l);
         }
+        // A bare word that is no file: a mistyped name, most likely.
+        if !arg.contains(['/', '\\']) && !arg.ends_with(".toml") && !arg.ends_with(".json") {
+            let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
+            return Err(FileError::file(
+                arg,
+                format!(
+                    "not a scenario file or a built-in scenario; expected a path to a TOML or JSON file, corridor-L, or one of {}",
+                    names.join(", ")
+                ),
+            ));
+        }
     }
     load(path)
 }
