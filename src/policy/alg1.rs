@@ -30,16 +30,26 @@ pub struct Alg1Params {
 }
 
 impl Default for Alg1Params {
+    /// [`Alg1Params::PAPER`].
     fn default() -> Self {
-        Alg1Params {
-            c1: 3.0,
-            c2: 0.5,
-            s: 0.1,
-        }
+        Alg1Params::PAPER
     }
 }
 
 impl Alg1Params {
+    /// The paper's constants (Sec. 3.2): c1 = 3, c2 = 0.5, s = 0.1.
+    ///
+    /// ```
+    /// use ladder::policy::Alg1Params;
+    /// assert_eq!(Alg1Params::PAPER, Alg1Params::default());
+    /// assert_eq!((Alg1Params::PAPER.c1, Alg1Params::PAPER.c2, Alg1Params::PAPER.s), (3.0, 0.5, 0.1));
+    /// ```
+    pub const PAPER: Alg1Params = Alg1Params {
+        c1: 3.0,
+        c2: 0.5,
+        s: 0.1,
+    };
+
     /// Checks that the constants are finite and not negative (the paper
     /// requires s >= 0; negative c1 or c2 would invert the algorithm's intent).
     ///

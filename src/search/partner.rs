@@ -96,6 +96,45 @@ impl KnownPolicy {
         clamp_length(v, obs.max_speed)
     }
 
+    /// The velocity of the partner on side `partner` in state `s` when it
+    /// runs this policy, from what this robot believes (`pair`: the robots'
+    /// radii and speeds, the ladder; `goals`: A's and B's): the policy's
+    /// output on the observation the partner receives there
+    /// ([`partner_observation`]).
+    ///
+    /// ```
+    /// use ladder::search::partner::KnownPolicy;
+    /// use ladder::model::{Pair, PairState, Point, Side};
+    /// use ladder::world::World;
+    /// let pair = Pair::new(1.0, 1.0, 100.0).unwrap();
+    /// let s = PairState::new(Point::new(0.0, 0.0), Point::new(0.0, 100.0));
+    /// let goals = [Point::new(200.0, 0.0), Point::new(200.0, 100.0)];
+    /// let k = KnownPolicy::Alg1(Default::default());
+    /// // ALG1's B translates straight to its goal at full speed.
+    /// let v = k.predict(&pair, Side::B, &s, &goals, &World::free());
+    /// assert!((v.x - 1.0).abs() < 1e-12 && v.y.abs() < 1e-12);
+    /// ```
+    pub fn predict(
+        &self,
+        pair: &crate::model::Pair,
+        partner: Side,
+        s: &PairState,
+        goals: &[Point; 2],
+        world: &crate::world::World,
+    ) -> Vector {
+        let (j, i) = (partner.index(), partner.partner().index());
+        let obs = partner_observation(
+            partner,
+            s,
+            goals,
+            pair.robots[j].max_speed,
+            pair.robots[j].radius,
+            pair.ladder_length,
+            world,
+        );
+        self.velocity(&obs, pair.robots[i].max_speed)
+    }
+
     /// A short name, e.g. `alg1`.
     ///
     /// ```
@@ -406,16 +445,13 @@ impl OwnModel {
             Prediction::Velocity(v) => clamp_length(v, speed),
             Prediction::Policy(k) => {
                 let side = if j == 0 { Side::A } else { Side::B };
-                let obs = partner_observation(
+                k.predict(
+                    &self.base.pair,
                     side,
                     s,
                     &self.base.goal.pos,
-                    speed,
-                    self.base.pair.robots[j].radius,
-                    self.base.pair.ladder_length,
                     &self.base.world,
-                );
-                k.velocity(&obs, self.base.pair.robots[self.me].max_speed)
+                )
             }
         }
     }
@@ -552,10 +588,9 @@ impl FollowDetector {
         if self.errors.len() > w {
             self.errors.pop_front();
         }
-        if self.errors.len() < w {
+        let Some(mean) = self.window_mean(speed) else {
             return false;
-        }
-        let mean = self.errors.iter().sum::<f64>() / w as f64 / speed.max(1e-12);
+        };
         self.largest_mean = self.largest_mean.max(mean);
         mean > self.params.threshold
     }
@@ -639,6 +674,9 @@ impl PartnerTracker {
         }
     }
 
+    /// The known policy `Identify` tests the partner against.
+    const CANDIDATE: KnownPolicy = KnownPolicy::Alg1(Alg1Params::PAPER);
+
     /// The known policy whose step [`PartnerTracker::observe`] wants
     /// (under `Identify`, until the partner is identified).
     /// `free_space`: the workspace has neither obstacles nor bounds.
@@ -647,7 +685,7 @@ impl PartnerTracker {
             PartnerModel::Identify(p)
                 if self.switched_at.is_none() && (p.in_free_space || !free_space) =>
             {
-                Some(KnownPolicy::Alg1(Alg1Params::default()))
+                Some(Self::CANDIDATE)
             }
             _ => None,
         }
@@ -655,7 +693,8 @@ impl PartnerTracker {
 
     /// Records the partner's last step (`planned`: what this robot's model
     /// predicted; `observed`: what it did; `known`: the step the known
-    /// policy of [`PartnerTracker::wants_known_step`] would have taken).
+    /// policy of [`PartnerTracker::wants_known_step`] would have taken);
+    /// `true` if by this step the partner was identified as running it.
     pub(crate) fn observe(
         &mut self,
         t: u64,
@@ -663,7 +702,7 @@ impl PartnerTracker {
         observed: Vector,
         known: Option<Vector>,
         speed: f64,
-    ) {
+    ) -> bool {
         let blend = match self.model {
             PartnerModel::Observed { blend } => blend,
             PartnerModel::Detect(p) => p.blend,
@@ -685,11 +724,19 @@ impl PartnerTracker {
                     // Identified only if the known policy explains the same window.
                     if e.window_mean(speed).is_some_and(|m| m <= p.tolerance) {
                         self.switched_at = Some(t);
+                        return true;
                     }
                 }
                 _ => self.switched_at = Some(t),
             }
         }
+        false
+    }
+
+    /// Whether the partner is predicted by a known policy (under `Known`,
+    /// or under `Identify` once identified): its speeds are then known.
+    pub(crate) fn by_known_policy(&self) -> bool {
+        matches!(self.prediction(), Some(Prediction::Policy(_)))
     }
 
     /// How the partner is predicted now; `None` under `Plan`.
@@ -705,7 +752,7 @@ impl PartnerTracker {
                 .map(|_| Prediction::Velocity(self.estimate.unwrap_or_else(Vector::zeros))),
             PartnerModel::Identify(_) => self
                 .switched_at
-                .map(|_| Prediction::Policy(KnownPolicy::Alg1(Alg1Params::default()))),
+                .map(|_| Prediction::Policy(Self::CANDIDATE)),
         }
     }
 }

@@ -379,6 +379,24 @@ fn own_move(mind: &Mind, s: &PairState, me: usize) -> Option<PairAction> {
         .map(|(_, a)| a)
 }
 
+/// The pair as a robot believes it: its own radius and speed from the
+/// observation, the partner of the same radius and of speed
+/// `partner_speed`.
+fn believed_pair(obs: &Observation<'_>, partner_speed: f64) -> Pair {
+    let me = Robot {
+        radius: obs.radius,
+        max_speed: obs.max_speed,
+    };
+    let partner = Robot {
+        radius: obs.radius,
+        max_speed: partner_speed,
+    };
+    Pair {
+        robots: obs.by_side(me, partner),
+        ladder_length: obs.ladder_length,
+    }
+}
+
 /// One robot planning with real-time search (distributed mode).
 ///
 /// # Beliefs about the partner's speed
@@ -648,7 +666,8 @@ impl Policy for SearchPolicy {
         if let Some((prev, planned)) = self.last {
             let observed = obs.partner_position - prev;
             // The step a known policy would have taken from the last state
-            // (under `PartnerModel::Identify`), from this robot's beliefs.
+            // (under `PartnerModel::Identify`), from this robot's beliefs
+            // with the partner's speed as given.
             let known = self
                 .partner
                 .wants_known_step(
@@ -657,26 +676,20 @@ impl Policy for SearchPolicy {
                 .zip(self.last_state)
                 .map(|(k, last)| {
                     let side = obs.side.partner();
-                    let po = super::partner::partner_observation(
+                    let j = side.index();
+                    let v = k.predict(
+                        &believed_pair(obs, self.initial_partner_speed),
                         side,
                         &last,
                         &obs.goals(),
-                        self.initial_partner_speed,
-                        obs.radius,
-                        obs.ladder_length,
                         obs.world,
                     );
-                    let v = k.velocity(&po, obs.max_speed);
-                    let j = side.index();
                     crate::sim::step_robot(last.pos[j], v, obs.partner_goal) - last.pos[j]
                 });
-            let was = self.partner.prediction();
-            self.partner
-                .observe(obs.t, planned, observed, known, self.partner_speed);
-            if was.is_none()
-                && matches!(self.partner.prediction(), Some(Prediction::Policy(_)))
-                && self.partner_speed != self.initial_partner_speed
-            {
+            let identified =
+                self.partner
+                    .observe(obs.t, planned, observed, known, self.partner_speed);
+            if identified && self.partner_speed != self.initial_partner_speed {
                 // Identified as a known policy, whose speeds are known:
                 // back to the given belief, with a model built for it.
                 self.partner_speed = self.initial_partner_speed;
@@ -684,21 +697,13 @@ impl Policy for SearchPolicy {
             }
         }
         // A known policy's speeds are known: no revision under it.
-        let known = matches!(self.partner.prediction(), Some(Prediction::Policy(_)));
-        if self.config.adapt_partner_speed && !known {
+        if self.config.adapt_partner_speed && !self.partner.by_known_policy() {
             self.revise_belief(obs);
         }
         let s = PairState {
             pos: obs.positions(),
         };
-        let me = Robot {
-            radius: obs.radius,
-            max_speed: obs.max_speed,
-        };
-        let partner = Robot {
-            radius: obs.radius,
-            max_speed: self.partner_speed,
-        };
+        let pair = believed_pair(obs, self.partner_speed);
         let config = &self.config;
         let prep = &mut self.preparation_ms;
         if self.mind.is_none() {
@@ -706,16 +711,7 @@ impl Policy for SearchPolicy {
             self.partner.own = None;
         }
         let mind = self.mind.get_or_insert_with(|| {
-            let robots = obs.by_side(me, partner);
-            let m = build_mind(
-                config,
-                Pair {
-                    robots,
-                    ladder_length: obs.ladder_length,
-                },
-                obs,
-                s,
-            );
+            let m = build_mind(config, pair, obs, s);
             *prep += m.prepared_ms;
             m
         });
@@ -778,4 +774,3 @@ impl Policy for SearchPolicy {
 
 pub use super::central::{CentralHandle, central_pair};
 pub use super::offline::{OfflineParams, OfflinePlan, OpenLoop, offline_plan};
-use super::partner::Prediction;
