@@ -229,14 +229,10 @@ impl Sweep {
                 scenarios.push(crate::scenario::file::resolve(item)?);
             } else {
                 let suites: Vec<&str> = super::SUITES.iter().map(|s| s.name).collect();
-                let builtins: Vec<&str> = crate::scenario::file::BUILTIN
-                    .iter()
-                    .map(|(n, _)| *n)
-                    .collect();
                 return Err(SweepError::Flag(format!(
                     "`{item}`: not a suite, a built-in scenario or a file; suites: {}; scenarios: {}, corridor-L, or a path to a scenario file",
                     suites.join(", "),
-                    builtins.join(", ")
+                    crate::scenario::file::builtin_names()
                 )));
             }
         }

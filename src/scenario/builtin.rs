@@ -182,24 +182,38 @@ pub fn corridor(l: f64) -> Result<Scenario, FileError> {
 /// assert!(e.to_string().contains("unknown scenario `fig9`"), "{e}");
 /// ```
 pub fn named(name: &str) -> Result<Scenario, FileError> {
-    if let Some(s) = builtin(name) {
-        return s;
-    }
-    if let Some(l) = name
-        .strip_prefix("corridor-")
-        .and_then(|l| l.parse::<f64>().ok())
-    {
-        return corridor(l);
-    }
-    let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
-    Err(FileError::field(
-        name,
-        "name",
-        format!(
-            "unknown scenario `{name}`; expected one of {} or corridor-L",
-            names.join(", ")
-        ),
-    ))
+    by_name(name).unwrap_or_else(|| {
+        Err(FileError::field(
+            name,
+            "name",
+            format!(
+                "unknown scenario `{name}`; expected one of {} or corridor-L",
+                builtin_names()
+            ),
+        ))
+    })
+}
+
+/// A built-in name or `corridor-L`, if `name` is one.
+fn by_name(name: &str) -> Option<Result<Scenario, FileError>> {
+    builtin(name).or_else(|| {
+        name.strip_prefix("corridor-")
+            .and_then(|l| l.parse::<f64>().ok())
+            .map(corridor)
+    })
+}
+
+/// The built-in scenarios' names, comma-separated, for messages.
+///
+/// ```
+/// assert!(ladder::scenario::file::builtin_names().starts_with("fig3-L200, fig3-L400"));
+/// ```
+pub fn builtin_names() -> String {
+    BUILTIN
+        .iter()
+        .map(|(n, _)| *n)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// A scenario given on the command line: a file path, a built-in name, or
@@ -207,23 +221,16 @@ pub fn named(name: &str) -> Result<Scenario, FileError> {
 pub fn resolve(arg: &str) -> Result<Scenario, FileError> {
     let path = Path::new(arg);
     if !path.exists() {
-        if let Some(s) = builtin(arg) {
+        if let Some(s) = by_name(arg) {
             return s;
-        }
-        if let Some(l) = arg
-            .strip_prefix("corridor-")
-            .and_then(|l| l.parse::<f64>().ok())
-        {
-            return corridor(l);
         }
         // A bare word that is no file: a mistyped name, most likely.
         if !arg.contains(['/', '\\']) && !arg.ends_with(".toml") && !arg.ends_with(".json") {
-            let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
             return Err(FileError::file(
                 arg,
                 format!(
                     "not a scenario file or a built-in scenario; expected a path to a TOML or JSON file, corridor-L, or one of {}",
-                    names.join(", ")
+                    builtin_names()
                 ),
             ));
         }

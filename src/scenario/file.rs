@@ -693,7 +693,9 @@ pub fn load(path: &Path) -> Result<Scenario, FileError> {
 
 // The built-in scenarios live in `super::builtin`; their names stay
 // reachable from here, where the format's users look for them.
-pub use super::builtin::{BUILTIN, BUILTIN_MAPS, builtin, builtin_dir, corridor, named, resolve};
+pub use super::builtin::{
+    BUILTIN, BUILTIN_MAPS, builtin, builtin_dir, builtin_names, corridor, named, resolve,
+};
 
 #[cfg(test)]
 mod tests {
