@@ -15,8 +15,7 @@
 
 use ladder::policy::{Alg1, Alg1Params, Policy};
 use ladder::scenario::file;
-use ladder::search::ctg::{CtgField, CtgParams};
-use ladder::search::stall::{StallParams, stalled_share};
+use ladder::search::stall::{StallParams, instrument, stalled_share};
 use ladder::search::{PartnerModel, SearchConfig, SearchPolicy};
 use ladder::sim::{SimConfig, simulate};
 use rayon::prelude::*;
@@ -76,13 +75,7 @@ fn run(name: &str, robots: [Robot; 2]) -> Row {
         None => a1,
     };
     let (sum, trace) = simulate(inst, &sim, [p0, p1]).expect("valid instance");
-    let field = CtgField::shared(
-        &inst.pair,
-        &inst.world,
-        &inst.goal,
-        Some(&inst.start),
-        &CtgParams::default(),
-    );
+    let field = instrument(inst);
     let switched = search
         .iter()
         .flatten()

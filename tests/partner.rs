@@ -5,7 +5,6 @@ use ladder::model::{PairState, Point, Side};
 use ladder::policy::{Alg1, Alg1Params, Policy};
 use ladder::scenario::Fig2;
 use ladder::scenario::file;
-use ladder::search::ctg::{CtgField, CtgParams};
 use ladder::search::partner::{OwnModel, Prediction, partner_observation};
 use ladder::search::{
     KnownPolicy, LadderModel, ModelParams, PartnerModel, SearchConfig, SearchPolicy,
@@ -151,13 +150,7 @@ fn run_pair(inst: &Instance, robots: [Option<PartnerModel>; 2], limit: u64) -> (
 /// field falls by less than a quarter of a unit of time per step over a
 /// window of 8 steps around the step (the definition of `ctg_study`).
 fn stalled_share(inst: &Instance, trace: &Trace) -> f64 {
-    let f = CtgField::shared(
-        &inst.pair,
-        &inst.world,
-        &inst.goal,
-        Some(&inst.start),
-        &CtgParams::default(),
-    );
+    let f = ladder::search::stall::instrument(inst);
     ladder::search::stall::stalled_share(&f, trace, &ladder::search::stall::StallParams::default())
 }
 

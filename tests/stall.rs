@@ -2,8 +2,7 @@
 //! field at its nodes after a stall (`StallParams::plain_hold`).
 
 use ladder::scenario::file;
-use ladder::search::ctg::{CtgField, CtgParams};
-use ladder::search::stall::{StallParams, stalled_share};
+use ladder::search::stall::{StallParams, instrument, stalled_share};
 use ladder::search::{SearchConfig, SearchPolicy};
 use ladder::sim::{SimConfig, simulate};
 
@@ -21,13 +20,7 @@ fn run(hold: usize) -> (u64, f64) {
         ..SimConfig::default()
     };
     let (sum, trace) = simulate(inst, &sim, [&mut a, &mut b]).unwrap();
-    let field = CtgField::shared(
-        &inst.pair,
-        &inst.world,
-        &inst.goal,
-        Some(&inst.start),
-        &CtgParams::default(),
-    );
+    let field = instrument(inst);
     let share = stalled_share(&field, &trace, &StallParams::default());
     (sum.outcome.finish_time().expect("the pair reaches"), share)
 }

@@ -23,7 +23,7 @@ use crate::policy::spec::{PolicySpec, SearchSpec, VectorParams};
 use crate::scenario::Fig2;
 use crate::scenario::file;
 use crate::search::bound::{BoundParams, PairLowerBound};
-use crate::search::ctg::{CtgField, CtgParams};
+use crate::search::ctg::CtgField;
 use crate::search::heuristic::PairBound;
 use crate::search::policy::{OfflineParams, PlannerKind, SearchConfig, SearchPolicy};
 use crate::search::stall::{StallParams, stalled_share};
@@ -198,15 +198,10 @@ impl Case {
         if i.world.obstacles.is_empty() {
             return None;
         }
-        Some(self.field.get_or_init(|| {
-            CtgField::shared(
-                &i.pair,
-                &i.world,
-                &i.goal,
-                Some(&i.start),
-                &CtgParams::default(),
-            )
-        }))
+        Some(
+            self.field
+                .get_or_init(|| crate::search::stall::instrument(i)),
+        )
     }
 
     /// The admissible lower bound on the finish time from the start that

@@ -242,9 +242,28 @@ pub fn stalled_steps(hs: &[f64], params: &StallParams) -> Vec<bool> {
         .collect()
 }
 
+/// The field the stalled share of a run on `inst` is measured with: the
+/// instance's default cost-to-go field (true speeds, from its start),
+/// shared with any robot that built the same.
+///
+/// ```
+/// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
+/// let f = ladder::search::stall::instrument(&inst);
+/// assert!(f.estimate(&inst.start).is_finite());
+/// ```
+pub fn instrument(inst: &crate::sim::Instance) -> std::sync::Arc<super::ctg::CtgField> {
+    super::ctg::CtgField::shared(
+        &inst.pair,
+        &inst.world,
+        &inst.goal,
+        Some(&inst.start),
+        &super::ctg::CtgParams::default(),
+    )
+}
+
 /// The share of stalled steps ([`stalled_steps`]) of a run, measured with
-/// `field` (the default field of the instance, true speeds): 0 for a run
-/// without steps.
+/// `field` (the default field of the instance, true speeds:
+/// [`instrument`]): 0 for a run without steps.
 ///
 /// ```
 /// use ladder::search::ctg::{CtgField, CtgParams};
