@@ -760,10 +760,12 @@ impl CtgField {
         self.best_of(&q, x0 as i64, y0 as i64, a0 as i64, -1, 2)
     }
 
-    /// The least `value + time to it` over the nodes `x0 + lo ..= x0 + hi` (and so on).
-    fn best_of(&self, q: &Conf, x0: i64, y0: i64, a0: i64, lo: i64, hi: i64) -> f64 {
-        let mut best = f64::INFINITY;
-        let uq = unit(q.theta) * self.half;
+    /// Calls `f` with every stored node whose cell is `(x0, y0)` offset by
+    /// `lo ..= hi` in each coordinate and whose angle step is `a0` offset
+    /// the same (wrapping), in the order y, x, angle; cells outside the
+    /// lattice are skipped.
+    #[inline]
+    fn for_each_near(&self, x0: i64, y0: i64, a0: i64, lo: i64, hi: i64, mut f: impl FnMut(usize)) {
         for dy in lo..=hi {
             let iy = y0 + dy;
             if iy < 0 || iy >= self.ny as i64 {
@@ -776,17 +778,25 @@ impl CtgField {
                 }
                 for da in lo..=hi {
                     let ia = (a0 + da).rem_euclid(self.na as i64) as usize;
-                    let Some(i) = self.slot(ix as usize, iy as usize, ia) else {
-                        continue;
-                    };
-                    let v = self.value[i];
-                    if v.is_finite() {
-                        let (m, u) = self.conf_u(i);
-                        best = best.min(f64::from(v) + self.time_u(q.m, uq, m, u));
+                    if let Some(i) = self.slot(ix as usize, iy as usize, ia) {
+                        f(i);
                     }
                 }
             }
         }
+    }
+
+    /// The least `value + time to it` over the nodes `x0 + lo ..= x0 + hi` (and so on).
+    fn best_of(&self, q: &Conf, x0: i64, y0: i64, a0: i64, lo: i64, hi: i64) -> f64 {
+        let mut best = f64::INFINITY;
+        let uq = unit(q.theta) * self.half;
+        self.for_each_near(x0, y0, a0, lo, hi, |i| {
+            let v = self.value[i];
+            if v.is_finite() {
+                let (m, u) = self.conf_u(i);
+                best = best.min(f64::from(v) + self.time_u(q.m, uq, m, u));
+            }
+        });
         best
     }
 
@@ -923,27 +933,15 @@ impl CtgField {
         let mut start = None;
         for (lo, hi) in [(0, 1), (-1, 2)] {
             let mut best = (f64::INFINITY, 0usize);
-            for dy in lo..=hi {
-                for dx in lo..=hi {
-                    for da in lo..=hi {
-                        let (ix, iy) = (x0 + dx, y0 + dy);
-                        if ix < 0 || iy < 0 || ix >= self.nx as i64 || iy >= self.ny as i64 {
-                            continue;
-                        }
-                        let ia = (a0 + da).rem_euclid(self.na as i64) as usize;
-                        let Some(i) = self.slot(ix as usize, iy as usize, ia) else {
-                            continue;
-                        };
-                        let v = self.value[i];
-                        if v.is_finite() {
-                            let c = f64::from(v) + self.time(&q, &self.conf(i));
-                            if c < best.0 {
-                                best = (c, i);
-                            }
-                        }
+            self.for_each_near(x0, y0, a0, lo, hi, |i| {
+                let v = self.value[i];
+                if v.is_finite() {
+                    let c = f64::from(v) + self.time(&q, &self.conf(i));
+                    if c < best.0 {
+                        best = (c, i);
                     }
                 }
-            }
+            });
             if best.0.is_finite() {
                 start = Some(best.1);
                 break;
@@ -1227,35 +1225,19 @@ impl CtgField {
         let mut cands = [0u32; 64];
         for (lo, hi) in [(0, 1), (-1, 2)] {
             let mut n = 0;
-            for dy in lo..=hi {
-                let iy = y0 + dy;
-                if iy < 0 || iy >= self.ny as i64 {
-                    continue;
+            self.for_each_near(x0, y0, a0, lo, hi, |i| {
+                if !self.value[i].is_finite() {
+                    return;
                 }
-                for dx in lo..=hi {
-                    let ix = x0 + dx;
-                    if ix < 0 || ix >= self.nx as i64 {
-                        continue;
-                    }
-                    for da in lo..=hi {
-                        let ia = (a0 + da).rem_euclid(self.na as i64) as usize;
-                        let Some(i) = self.slot(ix as usize, iy as usize, ia) else {
-                            continue;
-                        };
-                        if !self.value[i].is_finite() {
-                            continue;
-                        }
-                        let c = match self.anchor.get(i) {
-                            Some(&a) if a != NONE => a,
-                            _ => i as u32,
-                        };
-                        if !cands[..n].contains(&c) {
-                            cands[n] = c;
-                            n += 1;
-                        }
-                    }
+                let c = match self.anchor.get(i) {
+                    Some(&a) if a != NONE => a,
+                    _ => i as u32,
+                };
+                if !cands[..n].contains(&c) {
+                    cands[n] = c;
+                    n += 1;
                 }
-            }
+            });
             if n == 0 {
                 continue;
             }
