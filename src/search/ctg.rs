@@ -141,7 +141,7 @@ pub struct CtgParams {
     /// The largest angle change of a move with a midpoint move, in angle
     /// steps: each midpoint move is combined with every angle step from
     /// `-angle_steps` to `+angle_steps` (default: `1`).
-    #[serde(default = "one_step")]
+    #[serde(default = "angle_steps")]
     pub angle_steps: i64,
     /// Any-angle values (Lazy Theta*, Nash, Koenig and Tovey 2010, in the
     /// configuration space): a node reached from a settled node may take
@@ -153,11 +153,11 @@ pub struct CtgParams {
     /// lattice's value at the start is 1.3 to 2.7 % above OMPL's best
     /// motions, the any-angle value below them (docs/search.md) (default:
     /// `true`).
-    #[serde(default = "yes")]
+    #[serde(default = "any_angle")]
     pub any_angle: bool,
     /// With `any_angle`: the longest segment, as the largest body
     /// displacement along it in cells (default: `16`).
-    #[serde(default = "sixteen")]
+    #[serde(default = "max_segment")]
     pub max_segment: f64,
     /// Whether a node whose own configuration collides may stand for a free
     /// configuration in its cell (default: `true`).
@@ -193,20 +193,22 @@ impl Default for CtgParams {
     }
 }
 
+// Serde's defaults of the fields added after the first format: the
+// values of `CtgParams::default`, stated there once.
 fn large_nodes() -> f64 {
-    150_000.0
+    CtgParams::default().large_nodes
 }
 
-fn one_step() -> i64 {
-    1
+fn angle_steps() -> i64 {
+    CtgParams::default().angle_steps
 }
 
-fn yes() -> bool {
-    true
+fn any_angle() -> bool {
+    CtgParams::default().any_angle
 }
 
-fn sixteen() -> f64 {
-    16.0
+fn max_segment() -> f64 {
+    CtgParams::default().max_segment
 }
 
 /// What a build did, for reports.
