@@ -928,6 +928,29 @@ mod tests {
         (inst, Trace { steps })
     }
 
+    /// `short`'s instance with the robots pulled apart by 1 per step for 21
+    /// steps (the offset is exceeded at t = 21).
+    fn pulled_apart() -> (Instance, Trace) {
+        let (mut inst, _) = short();
+        inst.goal = PairState::new(Point::new(100.0, 129.0), Point::new(100.0, 250.0));
+        let steps = (0..=21)
+            .map(|k| step(k, (100.0, 150.0 - k as f64), (100.0, 250.0)))
+            .collect();
+        (inst, Trace { steps })
+    }
+
+    /// `short`'s instance driven down through the bound y = 0 (touching a
+    /// bound is allowed, so robot A at y = 10 is inside and at y = 9 out:
+    /// the collision is at t = 141).
+    fn through_the_bound() -> (Instance, Trace) {
+        let (mut inst, _) = short();
+        inst.goal = PairState::new(Point::new(100.0, 5.0), Point::new(100.0, 105.0));
+        let steps = (0..=145)
+            .map(|k| step(k, (100.0, 150.0 - k as f64), (100.0, 250.0 - k as f64)))
+            .collect();
+        (inst, Trace { steps })
+    }
+
     fn kind(inst: &Instance, trace: &Trace) -> Option<(u64, ViolationKind)> {
         validate(inst, trace, &ValidateParams::default())
             .violation
@@ -956,24 +979,9 @@ mod tests {
         let mut t = trace.clone();
         t.steps[2].pos[1].x += 0.5; // B: 1.5 in step 2, then 0.5
         assert_eq!(kind(&inst, &t), Some((2, ViolationKind::Speed)));
-        // Offset: robots pulled apart by 1 per step for 21 steps.
-        let mut inst2 = inst.clone();
-        inst2.goal = PairState::new(Point::new(100.0, 129.0), Point::new(100.0, 250.0));
-        let apart = Trace {
-            steps: (0..=21)
-                .map(|k| step(k, (100.0, 150.0 - k as f64), (100.0, 250.0)))
-                .collect(),
-        };
+        let (inst2, apart) = pulled_apart();
         assert_eq!(kind(&inst2, &apart), Some((21, ViolationKind::Offset)));
-        // Collision: down to the bound y = 0 (touching a bound is allowed, so
-        // robot A at y = 10 is inside and at y = 9 out).
-        let mut inst3 = inst.clone();
-        inst3.goal = PairState::new(Point::new(100.0, 5.0), Point::new(100.0, 105.0));
-        let down = Trace {
-            steps: (0..=145)
-                .map(|k| step(k, (100.0, 150.0 - k as f64), (100.0, 250.0 - k as f64)))
-                .collect(),
-        };
+        let (inst3, down) = through_the_bound();
         assert_eq!(kind(&inst3, &down), Some((141, ViolationKind::Collision)));
         // Not at the goal, and past the finish.
         let mut t = trace.clone();
@@ -1079,23 +1087,9 @@ mod tests {
         let mut t = trace.clone();
         t.steps.push(step(4, (103.0, 150.0), (103.0, 250.0)));
         assert_eq!(checked(&inst, &t), Some((3, ViolationKind::AfterFinish)));
-        // Pulled apart: the offset.
-        let mut inst2 = inst.clone();
-        inst2.goal = PairState::new(Point::new(100.0, 129.0), Point::new(100.0, 250.0));
-        let apart = Trace {
-            steps: (0..=21)
-                .map(|k| step(k, (100.0, 150.0 - k as f64), (100.0, 250.0)))
-                .collect(),
-        };
+        let (inst2, apart) = pulled_apart();
         assert_eq!(checked(&inst2, &apart), Some((21, ViolationKind::Offset)));
-        // Down through the bound y = 0: robot A's disk leaves at y < 10.
-        let mut inst3 = inst.clone();
-        inst3.goal = PairState::new(Point::new(100.0, 5.0), Point::new(100.0, 105.0));
-        let down = Trace {
-            steps: (0..=145)
-                .map(|k| step(k, (100.0, 150.0 - k as f64), (100.0, 250.0 - k as f64)))
-                .collect(),
-        };
+        let (inst3, down) = through_the_bound();
         assert_eq!(
             checked(&inst3, &down),
             Some((141, ViolationKind::Collision))
