@@ -102,22 +102,19 @@ fn reproduce_out_writes_tables_and_figures() {
         ("search.corridor.worst_ratio", "<= 1.25"),
         ("search.stalled.max_share", "<= 0.05"),
         ("search.fig6.unknown_speed", "reached"),
+        ("search.fig5.mean_ratio", "<= 1.0126"),
+        ("search.fig5.at_most_alg1", ">= 182"),
     ] {
         let l = line(id);
         assert!(l.ends_with(&format!(" {bar:<16} yes")), "{l}");
     }
-    for id in [
-        "alg3.l480.noin_gain",
-        "search.fig8-rotate.mixed_alg1",
-        "search.fig5.mean_ratio",
-        "search.fig5.at_most_alg1",
-    ] {
+    for id in ["alg3.l480.noin_gain", "search.fig8-rotate.mixed_alg1"] {
         let l = line(id);
         assert!(l.contains(" no (known deviation: "), "{l}");
     }
     assert!(line("alg3.l480.noin_gain").contains("±0.15"));
     assert!(
-        out.contains("known deviations: 4, not as expected: 0"),
+        out.contains("known deviations: 2, not as expected: 0"),
         "{out}"
     );
     // The README's claims block is what `reproduce` prints up to the Sec. 4 tables.

@@ -165,6 +165,38 @@ fn two_search_robots_finish_with_a_partner_speed_off_by_nine() {
     validate(&inst, &trace);
 }
 
+/// In free space the default heuristic is the cost-to-go field
+/// (`HeuristicKind::Auto`, `free_nodes` 50,000): on instances of the short
+/// calibration grid where the ladder turns by 175 and 165 degrees within
+/// a path of 150 and 250 (k = 1), the default search finishes no later
+/// than ALG1. The heuristic of free space before (`PairBound` with the
+/// rotation gain) took 319 and 301 steps there (ALG1: 178 and 269), and
+/// does so here too.
+#[test]
+fn default_search_turns_the_ladder_within_a_short_path_no_later_than_alg1() {
+    use ladder::paper::sec5::fig5_pairs_on;
+    use ladder::search::heuristic::HeuristicKind;
+    let grid = [Fig2::paper(2.5, 150.0, 1.0), Fig2::paper(7.5, 250.0, 1.0)];
+    let rows = fig5_pairs_on(&grid, &SearchConfig::default()).unwrap();
+    let mut old = SearchConfig::default();
+    old.heuristic.kind = HeuristicKind::Admissible;
+    let old_rows = fig5_pairs_on(&grid, &old).unwrap();
+    for (r, o) in rows.iter().zip(&old_rows) {
+        let (alg1, search) = (r.alg1.unwrap(), r.search.unwrap());
+        assert!(
+            search <= alg1,
+            "L {} alpha {}: search {search}, ALG1 {alg1}",
+            r.length,
+            r.alpha_deg
+        );
+        assert!(
+            o.search.unwrap() > alg1 + 15,
+            "the old heuristic: {:?}",
+            o.search
+        );
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
 

@@ -290,14 +290,6 @@ pub struct Run {
 /// and the documents use.
 pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 1 (ALG3: 2 or 1), each knowing its partner's speed (ALG3: nothing of it), start and goal on the middle path (ALG3: each on its own path), a right leg of l + 150 (ALG3: 900), success = both at their goals (ALG3: both past the corner)";
 
-/// Why the Fig. 5 claims miss the figures issue 11 measured "today": those
-/// (1.0126, 182 of 190) came from `rotation_gain` 2.5, chosen on the Fig. 5
-/// grid itself; recalibrated on a grid apart from it (2.6, issue 9) the
-/// grid gives 1.0147 and 180, before and after the cost-to-go (which the
-/// default search uses only with obstacles). Tuning on the measuring grid
-/// again would make the bar, and is what the calibration rule forbids.
-const FIG5_DEVIATION: &str = "the bar is the figure of rotation_gain 2.5, tuned on this grid; calibrated apart (2.6) the free-space search gives 1.0147 / 180, unchanged by the cost-to-go";
-
 /// Why the mixed pair misses its bar (docs/search.md, "Mixed pairs"): in
 /// the order search (A) + ALG1 (B), ALG1 slows B by its own rule and turns
 /// the ladder the short way over the square; the default partner model
@@ -565,8 +557,14 @@ fn fig5_pairs() -> Result<Vec<Fig5Pair>, SimError> {
 /// assert!(g.iter().all(|f| f.alpha_deg % 5.0 == 2.5 && f.length != 200.0 && f.length != 400.0));
 /// ```
 pub fn calibration_grid() -> Vec<Fig2> {
+    offset_grid(&[300.0, 500.0])
+}
+
+/// The instances of the calibration grids: per L, alpha = 2.5, 7.5, ...,
+/// 87.5 (between the Fig. 5 grid's angles), per alpha k = 1..5.
+fn offset_grid(lengths: &[f64]) -> Vec<Fig2> {
     let mut v = Vec::new();
-    for length in [300.0, 500.0] {
+    for &length in lengths {
         for a in 0..18 {
             for k in 1..=5 {
                 v.push(Fig2::paper(2.5 + 5.0 * f64::from(a), length, f64::from(k)));
@@ -574,6 +572,23 @@ pub fn calibration_grid() -> Vec<Fig2> {
         }
     }
     v
+}
+
+/// The grid of short paths [`HeuristicParams::free_nodes`](crate::search::heuristic::HeuristicParams::free_nodes)
+/// is calibrated on beside [`calibration_grid`]: L in {150, 250}, alpha =
+/// 2.5, 7.5, ..., 87.5, k = 1..5 (180 instances, none on the Fig. 5 grid,
+/// whose L are 200 and 400). [`calibration_grid`] has no path shorter than
+/// 300, and the free-space heuristic's failure (the ladder turning far
+/// within a short distance, docs/search.md) fades from L = 300 on; this grid
+/// brackets the Fig. 5 grid's L = 200 from both sides.
+///
+/// ```
+/// let g = ladder::paper::sec5::short_calibration_grid();
+/// assert_eq!(g.len(), 2 * 18 * 5);
+/// assert!(g.iter().all(|f| f.alpha_deg % 5.0 == 2.5 && (f.length == 150.0 || f.length == 250.0)));
+/// ```
+pub fn short_calibration_grid() -> Vec<Fig2> {
+    offset_grid(&[150.0, 250.0])
 }
 
 /// What the `rotation_gain` calibration scores on a grid: the number of
@@ -884,7 +899,7 @@ pub fn compare() -> Result<Comparison, SimError> {
     claims.push(Claim::new(
         "search.fig5.mean_ratio",
         &format!(
-            "mean finish time over the lower bound max(L_A / v_A, L_B / v_B) of the default search on the Fig. 5 grid (ALG1: {:.4}; rotation_gain calibrated on another grid, docs/search.md)",
+            "mean finish time over the lower bound max(L_A / v_A, L_B / v_B) of the default search on the Fig. 5 grid (ALG1: {:.4}; the free-space field's free_nodes calibrated on two other grids, docs/search.md)",
             score.alg1_mean_ratio
         ),
         None,
@@ -892,19 +907,17 @@ pub fn compare() -> Result<Comparison, SimError> {
         // The figure issue 11 names as "today" (no worse than it); ALG1's
         // mean is in the detail.
         Bar::AtMost(1.0126),
-    )
-    .known_deviation(FIG5_DEVIATION));
+    ));
     claims.push(Claim::new(
         "search.fig5.at_most_alg1",
         &format!(
-            "Fig. 5 instances (of {}) where the default search finishes no later than ALG1 (the bar: the figure with rotation_gain 2.5)",
+            "Fig. 5 instances (of {}) where the default search finishes no later than ALG1 (the bar: the figure issue 11 measured, with rotation_gain 2.5 tuned on this grid)",
             score.instances
         ),
         None,
         score.at_most_alg1 as f64,
         Bar::AtLeast(182.0),
-    )
-    .known_deviation(FIG5_DEVIATION));
+    ));
     let fig6_search = fig6_runs
         .iter()
         .find(|r| r.record.driver.starts_with("LSS"))

@@ -556,9 +556,16 @@ pub enum HeuristicKind {
     Lattice,
     /// The larger of the configuration-space cost-to-go
     /// ([`super::ctg::CtgField`]) and [`PairBound`] without the rotation
-    /// gain (the field models turning itself).
+    /// gain (the field models turning itself), the field built with
+    /// [`HeuristicParams::field`] as given in every workspace.
     Field,
-    /// `Admissible` in a world without obstacles, `Field` otherwise.
+    /// `Field`, but in a workspace with neither obstacles nor bounds the
+    /// field aims at [`HeuristicParams::free_nodes`] nodes instead of
+    /// [`super::ctg::CtgParams::target_nodes`]. Until issue 11's last round
+    /// it was `Admissible` (with the rotation gain) in a world without
+    /// obstacles; that lost to ALG1 by up to 2.1x where the ladder turns
+    /// far within a short distance (docs/search.md, "The heuristic in free
+    /// space").
     Auto,
 }
 
@@ -581,7 +588,8 @@ pub struct HeuristicParams {
     /// time, ties broken by the lower mean ratio to the bound, among 1, 1.5,
     /// 2, 2.4, 2.5, 2.6, 2.75, 3: 2.6 with 179 of 180 (2.5: 178, 3: 175).
     /// `cargo run --release --example rotation_gain`; the record is in
-    /// `docs/search.md`.
+    /// `docs/search.md`. Only `Admissible` and `Lattice` apply it: with the
+    /// field (`Auto`, `Field`) the bound is consulted without it.
     pub rotation_gain: f64,
     /// Cell size of the per-robot and midpoint fields (default: `5`).
     pub field_cell: f64,
@@ -609,6 +617,19 @@ pub struct HeuristicParams {
     /// calibration scenes of docs/search.md, interpolated 1.0118).
     #[serde(default = "yes")]
     pub along: bool,
+    /// Under `Auto`, in a workspace with neither obstacles nor bounds: the
+    /// number of valid nodes the field's cell rule aims at (there the rule's
+    /// workspace is the start's and the goal's box with a margin, which a
+    /// coarser lattice covers well: a fifth of the nodes costs about a
+    /// tenth of the preparation). Calibrated on
+    /// [`crate::paper::sec5::calibration_grid`], measured on the Fig. 5
+    /// grid (docs/search.md) (default: `50000`).
+    #[serde(default = "free_nodes")]
+    pub free_nodes: f64,
+}
+
+fn free_nodes() -> f64 {
+    HeuristicParams::default().free_nodes
 }
 
 fn yes() -> bool {
@@ -630,6 +651,7 @@ impl Default for HeuristicParams {
             field: super::ctg::CtgParams::default(),
             stretch_weight: 1.0,
             along: true,
+            free_nodes: 50_000.0,
         }
     }
 }
@@ -691,10 +713,15 @@ impl PairHeuristic {
             region,
         ));
         let use_lattice = params.kind == HeuristicKind::Lattice;
-        let use_field = match params.kind {
-            HeuristicKind::Field => true,
-            HeuristicKind::Auto => !world.obstacles.is_empty(),
-            _ => false,
+        let use_field = matches!(params.kind, HeuristicKind::Field | HeuristicKind::Auto);
+        let free = world.obstacles.is_empty() && world.bounds.is_none();
+        let field_params = super::ctg::CtgParams {
+            target_nodes: if free && params.kind == HeuristicKind::Auto {
+                params.free_nodes
+            } else {
+                params.field.target_nodes
+            },
+            ..params.field
         };
         let field = match (use_field, region) {
             (true, [a, b, ..]) => Some(super::ctg::CtgField::shared(
@@ -702,14 +729,14 @@ impl PairHeuristic {
                 world,
                 goal,
                 Some(&PairState::new(*a, *b)),
-                &params.field,
+                &field_params,
             )),
             (true, _) => Some(super::ctg::CtgField::shared(
                 pair,
                 world,
                 goal,
                 None,
-                &params.field,
+                &field_params,
             )),
             _ => None,
         };
