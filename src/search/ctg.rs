@@ -387,9 +387,37 @@ fn unit(theta: f64) -> Vector {
     Vector::new(theta.cos(), theta.sin())
 }
 
+/// `x.rem_euclid(n)` for `n > 0`, bit for bit, without the division
+/// where `x` is within one period of `[0, n)` (the remainder of such an
+/// `x` is `x` itself, and `rem_euclid` adds `n` to a negative one).
+#[inline]
+fn rem_euclid_near(x: f64, n: f64) -> f64 {
+    if (0.0..n).contains(&x) {
+        x
+    } else if x < 0.0 && x > -n {
+        x + n
+    } else {
+        x.rem_euclid(n)
+    }
+}
+
+/// `(a + d).rem_euclid(n)` for `a` in `0..=n` and a small `d`, without the
+/// integer division where the sum is within one period of `0..n`.
+#[inline]
+fn wrap_index(a: i64, d: i64, n: i64) -> usize {
+    let i = a + d;
+    (if (0..n).contains(&i) {
+        i
+    } else if i < 0 && i >= -n {
+        i + n
+    } else {
+        i.rem_euclid(n)
+    }) as usize
+}
+
 /// The shortest signed angle from `a` to `b`.
 fn angle_diff(a: f64, b: f64) -> f64 {
-    let d = (b - a).rem_euclid(std::f64::consts::TAU);
+    let d = rem_euclid_near(b - a, std::f64::consts::TAU);
     if d > std::f64::consts::PI {
         d - std::f64::consts::TAU
     } else {
@@ -729,7 +757,7 @@ impl CtgField {
     pub fn value_at(&self, m: Point, theta: f64) -> f64 {
         let fx = ((m.x - self.origin.x) / self.cell).clamp(0.0, (self.nx - 1) as f64);
         let fy = ((m.y - self.origin.y) / self.cell).clamp(0.0, (self.ny - 1) as f64);
-        let fa = (angle_diff(self.theta0, theta) / self.dtheta).rem_euclid(self.na as f64);
+        let fa = rem_euclid_near(angle_diff(self.theta0, theta) / self.dtheta, self.na as f64);
         let x0 = (fx.floor() as usize).min(self.nx.saturating_sub(2));
         let y0 = (fy.floor() as usize).min(self.ny.saturating_sub(2));
         let a0 = (fa.floor() as usize) % self.na;
@@ -740,7 +768,12 @@ impl CtgField {
             let (dx, dy, da) = (d & 1, (d >> 1) & 1, d >> 2);
             let ix = (x0 + dx).min(self.nx - 1);
             let iy = (y0 + dy).min(self.ny - 1);
-            let ia = (a0 + da) % self.na;
+            // `a0 < na`, so the remainder is one subtraction at most.
+            let ia = if a0 + da >= self.na {
+                a0 + da - self.na
+            } else {
+                a0 + da
+            };
             let v = self.node_value(ix, iy, ia);
             if !v.is_finite() {
                 all = false;
@@ -779,7 +812,7 @@ impl CtgField {
                     continue;
                 }
                 for da in lo..=hi {
-                    let ia = (a0 + da).rem_euclid(self.na as i64) as usize;
+                    let ia = wrap_index(a0, da, self.na as i64);
                     if let Some(i) = self.slot(ix as usize, iy as usize, ia) {
                         f(i);
                     }
@@ -1215,9 +1248,8 @@ impl CtgField {
         let theta = ab.y.atan2(ab.x);
         let fx = ((m.x - self.origin.x) / self.cell).clamp(0.0, (self.nx - 1) as f64);
         let fy = ((m.y - self.origin.y) / self.cell).clamp(0.0, (self.ny - 1) as f64);
-        let fa = (angle_diff(self.theta0, theta) / self.dtheta).rem_euclid(self.na as f64);
+        let fa = rem_euclid_near(angle_diff(self.theta0, theta) / self.dtheta, self.na as f64);
         let (x0, y0, a0) = (fx.floor() as i64, fy.floor() as i64, fa.floor() as i64);
-        let uq = Vector::new(theta.cos(), theta.sin()) * self.half;
         // Candidates: the anchors of the reached nodes around s (a node is
         // a candidate itself only without an anchor: otherwise its anchor
         // is at least as good, by the triangle inequality of the times).
@@ -1243,9 +1275,9 @@ impl CtgField {
             if n == 0 {
                 continue;
             }
-            let mut best = (f64::INFINITY, cands[0] as usize);
-            for &c in &cands[..n] {
-                let c = c as usize;
+            // A candidate's configuration, as the anchors' own formula
+            // (its angle offset added in angle steps before the scaling).
+            let target = |c: usize| {
                 let (cx, cy, ca) = self.coords(c);
                 let o = self.rep[c];
                 let mut mt = Point::new(
@@ -1260,20 +1292,42 @@ impl CtgField {
                     let t = self.theta0 + (ca as f64 + f64::from(o[2]) / 254.0) * self.dtheta;
                     unit(t) * self.half
                 };
+                (mt, ut, ca as f64 + f64::from(o[2]) / 254.0)
+            };
+            let mut best = (f64::INFINITY, cands[0] as usize);
+            // The ladder's unit vector, for the pieces of a long turn only.
+            let mut uq = None;
+            for &c in &cands[..n] {
+                let c = c as usize;
                 let v = f64::from(self.value[c]);
-                let chord = v + self.chord_time(s, mt, ut);
+                // `v + chord_time` is at least `v` and at least `v` plus
+                // either robot's time (the sum grows with its term), so a
+                // candidate that one of these already puts at or above the
+                // best is skipped before the other square root: the same
+                // candidates are kept as by the whole `chord >= best`.
+                if v >= best.0 {
+                    continue;
+                }
+                let (mt, ut, steps) = target(c);
+                let ta = (mt - ut - s.pos[0]).norm() / self.speeds[0];
+                if v + ta >= best.0 {
+                    continue;
+                }
+                let chord = v + ta.max((mt + ut - s.pos[1]).norm() / self.speeds[1]);
                 if chord >= best.0 {
                     continue;
                 }
                 // The turn to it in angle steps decides the pieces.
                 let na = self.na as f64;
-                let mut steps = (ca as f64 + f64::from(o[2]) / 254.0 - fa).rem_euclid(na);
+                let mut steps = rem_euclid_near(steps - fa, na);
                 if steps > na / 2.0 {
                     steps -= na;
                 }
                 let t = if steps.abs() <= 4.0 {
                     chord
                 } else {
+                    let uq = *uq
+                        .get_or_insert_with(|| Vector::new(theta.cos(), theta.sin()) * self.half);
                     v + self.time_pieces(s, m, uq, mt, ut, steps * self.dtheta)
                 };
                 if t < best.0 {
@@ -2107,5 +2161,169 @@ impl<'a> Builder<'a> {
         self.f.stats.representatives = reps;
         self.f.stats.slack_evals = self.evals.get();
         true
+    }
+}
+
+#[cfg(test)]
+mod read_tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// [`CtgField::along_best`] as it was written before its candidates
+    /// were pruned before the square roots (the field's reading to compare
+    /// with, bit for bit).
+    #[allow(clippy::all)]
+    fn along_best_reference(f: &CtgField, s: &PairState) -> Option<(f64, usize)> {
+        let m = nalgebra::center(&s.pos[0], &s.pos[1]);
+        let ab = s.pos[1] - s.pos[0];
+        let theta = ab.y.atan2(ab.x);
+        let fx = ((m.x - f.origin.x) / f.cell).clamp(0.0, (f.nx - 1) as f64);
+        let fy = ((m.y - f.origin.y) / f.cell).clamp(0.0, (f.ny - 1) as f64);
+        let fa = (angle_diff(f.theta0, theta) / f.dtheta).rem_euclid(f.na as f64);
+        let (x0, y0, a0) = (fx.floor() as i64, fy.floor() as i64, fa.floor() as i64);
+        let uq = Vector::new(theta.cos(), theta.sin()) * f.half;
+        // Candidates: the anchors of the reached nodes around s (a node is
+        // a candidate itself only without an anchor: otherwise its anchor
+        // is at least as good, by the triangle inequality of the times).
+        // The straight motion from s to an anchor is not tested: next to an
+        // obstacle it may cut the corner, which makes a depression at
+        // contact (docs/search.md, rand-113).
+        let mut cands = [0u32; 64];
+        for (lo, hi) in [(0, 1), (-1, 2)] {
+            let mut n = 0;
+            f.for_each_near(x0, y0, a0, lo, hi, |i| {
+                if !f.value[i].is_finite() {
+                    return;
+                }
+                let c = match f.anchor.get(i) {
+                    Some(&a) if a != NONE => a,
+                    _ => i as u32,
+                };
+                if !cands[..n].contains(&c) {
+                    cands[n] = c;
+                    n += 1;
+                }
+            });
+            if n == 0 {
+                continue;
+            }
+            let mut best = (f64::INFINITY, cands[0] as usize);
+            for &c in &cands[..n] {
+                let c = c as usize;
+                let (cx, cy, ca) = f.coords(c);
+                let o = f.rep[c];
+                let mut mt = Point::new(
+                    f.origin.x + cx as f64 * f.cell,
+                    f.origin.y + cy as f64 * f.cell,
+                );
+                let ut = if o == [0; 3] {
+                    f.units[ca]
+                } else {
+                    mt.x += f64::from(o[0]) / 254.0 * f.cell;
+                    mt.y += f64::from(o[1]) / 254.0 * f.cell;
+                    let t = f.theta0 + (ca as f64 + f64::from(o[2]) / 254.0) * f.dtheta;
+                    unit(t) * f.half
+                };
+                let v = f64::from(f.value[c]);
+                let chord = v + f.chord_time(s, mt, ut);
+                if chord >= best.0 {
+                    continue;
+                }
+                // The turn to it in angle steps decides the pieces.
+                let na = f.na as f64;
+                let mut steps = (ca as f64 + f64::from(o[2]) / 254.0 - fa).rem_euclid(na);
+                if steps > na / 2.0 {
+                    steps -= na;
+                }
+                let t = if steps.abs() <= 4.0 {
+                    chord
+                } else {
+                    v + f.time_pieces(s, m, uq, mt, ut, steps * f.dtheta)
+                };
+                if t < best.0 {
+                    best = (t, c);
+                }
+            }
+            return Some(best);
+        }
+        None
+    }
+
+    #[test]
+    fn remainders_equal_rem_euclid() {
+        let n = 72.0;
+        let tau = std::f64::consts::TAU;
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            n,
+            -n,
+            2.0 * n,
+            -2.0 * n,
+            f64::EPSILON,
+            -1e-300,
+            -1e-17,
+        ];
+        xs.extend([
+            n - 1e-13,
+            -n + 1e-13,
+            n + 1e-13,
+            -n - 1e-13,
+            tau,
+            -tau,
+            f64::NAN,
+        ]);
+        xs.extend((0..10_000).map(|_| rng.random_range(-3.0 * n..3.0 * n)));
+        for &x in &xs {
+            for m in [n, tau] {
+                assert_eq!(
+                    rem_euclid_near(x, m).to_bits(),
+                    x.rem_euclid(m).to_bits(),
+                    "{x} {m}"
+                );
+            }
+        }
+        for a in 0..=9 {
+            for d in -12..=12 {
+                assert_eq!(wrap_index(a, d, 4), (a + d).rem_euclid(4) as usize);
+            }
+        }
+    }
+
+    #[test]
+    fn along_best_equals_the_reference() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let mut pieces = 0;
+        for name in ["fig8", "den312d-room"] {
+            let inst = crate::scenario::file::named(name).unwrap().instance;
+            let p = CtgParams::default();
+            let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &p);
+            let (lo, hi) = (
+                f.origin,
+                f.origin + Vector::new(f.nx as f64, f.ny as f64) * f.cell,
+            );
+            for _ in 0..20_000 {
+                let m = Point::new(rng.random_range(lo.x..hi.x), rng.random_range(lo.y..hi.y));
+                let t = rng.random_range(-4.0..4.0);
+                let d = f.half * rng.random_range(1.8..2.2);
+                let u = Vector::new(f64::cos(t), f64::sin(t)) * (d / 2.0);
+                let s = PairState::new(m - u, m + u);
+                let (a, b) = (f.along_best(&s), along_best_reference(&f, &s));
+                assert_eq!(
+                    a.map(|x| (x.0.to_bits(), x.1)),
+                    b.map(|x| (x.0.to_bits(), x.1))
+                );
+                if let Some((_, c)) = a {
+                    let fa = (angle_diff(f.theta0, t) / f.dtheta).rem_euclid(f.na as f64);
+                    let (_, _, ca) = f.coords(c);
+                    let steps = (ca as f64 - fa).rem_euclid(f.na as f64);
+                    pieces += usize::from(steps > 4.5 && steps < f.na as f64 - 4.5);
+                }
+            }
+        }
+        // Long turns (read in pieces) are among the cases compared.
+        assert!(pieces > 100, "{pieces}");
     }
 }
