@@ -661,6 +661,112 @@ pub struct PairHeuristic {
     pub along: bool,
     /// `2 min(v_A, v_B)`.
     pub speed_sum: f64,
+    /// The estimates of the states evaluated lately ([`EstimateMemo`]).
+    memo: EstimateMemo,
+}
+
+/// The number of entries of an [`EstimateMemo`] (a power of two).
+const MEMO_SLOTS: usize = 4096;
+
+/// What an estimate depends on besides the state: the heuristic's fields
+/// (public, so they may change between calls: `SearchPolicy` switches
+/// `along` after a stall), the scalars as bits and the parts themselves
+/// (held, so that no other part can take the address of one compared).
+#[derive(Debug, Clone)]
+struct MemoSignature {
+    scalars: [u64; 7],
+    bound: Arc<PairBound>,
+    lattice: Option<Arc<Lattice>>,
+    field: Option<Arc<super::ctg::CtgField>>,
+}
+
+/// A direct-mapped memo of [`PairHeuristic::estimate`] by the exact bits
+/// of the state (robot centres), for one heuristic.
+///
+/// A robot's search at one move starts one step down the path of its
+/// search at the last move (when the pair moved as planned, the root is
+/// bit for bit a state that search generated), so most states it
+/// evaluates were evaluated a move earlier: reading the field along its
+/// paths costs far more than a lookup. The estimate is a function of the
+/// state and of the heuristic's fields, so a hit returns exactly what the
+/// reading would; every entry is dropped when a field changes (the
+/// signature). A cloned heuristic starts with an empty memo; one memo is
+/// never shared between threads (it is a `RefCell`).
+#[derive(Debug)]
+struct EstimateMemo {
+    inner: std::cell::RefCell<MemoInner>,
+}
+
+#[derive(Debug)]
+struct MemoInner {
+    signature: Option<MemoSignature>,
+    /// `(state bits, estimate)`; a slot whose state is NaN bits is empty.
+    slots: Vec<([u64; 4], f64)>,
+}
+
+/// The bits of an empty slot (a NaN no robot centre has).
+const EMPTY: [u64; 4] = [u64::MAX; 4];
+
+impl Default for EstimateMemo {
+    fn default() -> Self {
+        EstimateMemo {
+            inner: std::cell::RefCell::new(MemoInner {
+                signature: None,
+                slots: Vec::new(),
+            }),
+        }
+    }
+}
+
+impl Clone for EstimateMemo {
+    fn clone(&self) -> Self {
+        EstimateMemo::default()
+    }
+}
+
+impl MemoInner {
+    /// The slot of `bits` (multiply-rotate hashing of the four words).
+    #[inline]
+    fn slot(bits: &[u64; 4]) -> usize {
+        let mut h = 0u64;
+        for &w in bits {
+            h = (h.rotate_left(5) ^ w).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        }
+        ((h ^ (h >> 29)) as usize) & (MEMO_SLOTS - 1)
+    }
+}
+
+/// Whether `a` and `b` are the same part (or both absent).
+fn same_part<T>(a: &Option<Arc<T>>, b: &Option<Arc<T>>) -> bool {
+    match (a, b) {
+        (None, None) => true,
+        (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+        _ => false,
+    }
+}
+
+impl MemoInner {
+    /// Drops every entry unless the memo was filled by `h` as it is.
+    #[inline]
+    fn check(&mut self, h: &PairHeuristic) {
+        let scalars = h.scalars();
+        let same = self.signature.as_ref().is_some_and(|g| {
+            g.scalars == scalars
+                && Arc::ptr_eq(&g.bound, &h.bound)
+                && same_part(&g.lattice, &h.lattice)
+                && same_part(&g.field, &h.field)
+        });
+        if !same {
+            self.signature = Some(MemoSignature {
+                scalars,
+                bound: h.bound.clone(),
+                lattice: h.lattice.clone(),
+                field: h.field.clone(),
+            });
+            self.slots.clear();
+            self.slots.resize(MEMO_SLOTS, (EMPTY, 0.0));
+        }
+    }
 }
 
 /// With a field, [`PairBound`] is consulted where the field is below this
@@ -733,12 +839,26 @@ impl PairHeuristic {
             speed_sum: 2.0 * vmin,
             tie_break: params.tie_break,
             rotation_gain: params.rotation_gain,
+            memo: EstimateMemo::default(),
         }
     }
-}
 
-impl planners::Heuristic<PairState> for PairHeuristic {
-    fn estimate(&self, s: &PairState) -> f64 {
+    /// The scalar fields [`Self::estimate_uncached`] reads, as bits.
+    #[inline]
+    fn scalars(&self) -> [u64; 7] {
+        [
+            u64::from(self.along),
+            self.tie_break.to_bits(),
+            self.rotation_gain.to_bits(),
+            self.field_near.to_bits(),
+            self.stretch_weight.to_bits(),
+            self.goal_distance.to_bits(),
+            self.speed_sum.to_bits(),
+        ]
+    }
+
+    /// The estimate, computed (not memoized).
+    fn estimate_uncached(&self, s: &PairState) -> f64 {
         if let Some(f) = &self.field {
             // The field is the time of a rigid motion on the lattice, above
             // the admissible bound wherever interpolation is not what
@@ -771,6 +891,31 @@ impl planners::Heuristic<PairState> for PairHeuristic {
         if self.tie_break > 0.0 && h.is_finite() {
             h += self.tie_break * (parts.sum() - parts.max());
         }
+        h
+    }
+}
+
+impl planners::Heuristic<PairState> for PairHeuristic {
+    /// The estimate of `s` (memoized by the exact bits of `s`, see
+    /// [`EstimateMemo`]: the same value as computing it).
+    fn estimate(&self, s: &PairState) -> f64 {
+        let bits = [
+            s.pos[0].x.to_bits(),
+            s.pos[0].y.to_bits(),
+            s.pos[1].x.to_bits(),
+            s.pos[1].y.to_bits(),
+        ];
+        let k = MemoInner::slot(&bits);
+        {
+            let mut m = self.memo.inner.borrow_mut();
+            m.check(self);
+            let (b, h) = m.slots[k];
+            if b == bits && bits != EMPTY {
+                return h;
+            }
+        }
+        let h = self.estimate_uncached(s);
+        self.memo.inner.borrow_mut().slots[k] = (bits, h);
         h
     }
 }
@@ -849,6 +994,48 @@ mod tests {
 
     /// The screen's values are the per-point query's up to rounding, inside
     /// obstacles, on their seams and around them alike.
+    #[test]
+    fn memoized_estimates_equal_the_computed_ones() {
+        use planners::Heuristic;
+        let inst = crate::scenario::file::named("fig8").unwrap().instance;
+        let mut h = PairHeuristic::new(
+            &inst.pair,
+            &inst.world,
+            &inst.goal,
+            0.1,
+            &inst.start.pos,
+            &HeuristicParams::default(),
+        );
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let states: Vec<PairState> = (0..3_000)
+            .map(|_| {
+                let m = Point::new(rng.random_range(0.0..700.0), rng.random_range(0.0..500.0));
+                let t: f64 = rng.random_range(-4.0..4.0);
+                let u = Vector::new(t.cos(), t.sin()) * rng.random_range(45.0..55.0);
+                PairState::new(m - u, m + u)
+            })
+            .collect();
+        let check = |h: &PairHeuristic| {
+            // Twice each (the second reads the memo), and the memo's
+            // collisions replace entries.
+            for _ in 0..2 {
+                for s in &states {
+                    let (a, b) = (h.estimate(s), h.estimate_uncached(s));
+                    assert_eq!(a.to_bits(), b.to_bits(), "{s:?}");
+                }
+            }
+        };
+        check(&h);
+        // The fields are public: a change of any drops what was memoized.
+        h.along = false;
+        check(&h);
+        h.stretch_weight = 3.0;
+        check(&h);
+        h.field = None;
+        check(&h);
+        check(&h.clone());
+    }
+
     #[test]
     fn cell_clearances_equal_the_world_query() {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
