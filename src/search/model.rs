@@ -212,6 +212,25 @@ fn rotate_by(v: Vector, (s, c): (f64, f64)) -> Vector {
     Vector::new(c * v.x - s * v.y, s * v.x + c * v.y)
 }
 
+/// `x.round() as i64` (half away from zero, saturating, NaN to 0) without
+/// the call to `round` (an x86-64 target without SSE 4.1 has no rounding
+/// instruction, and the keys round four times per successor): below 2^52
+/// the truncation `t` and the fraction `x - t` are exact, so comparing the
+/// fraction with one half decides as `round` does; from 2^52 on every
+/// `f64` is an integer.
+#[inline]
+fn round_i64(x: f64) -> i64 {
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let t = x as i64;
+        let r = x - t as f64;
+        // Without branches: the fraction's side of one half is data, not
+        // a pattern a predictor learns.
+        t + i64::from(r >= 0.5) - i64::from(r <= -0.5)
+    } else {
+        x as i64
+    }
+}
+
 impl LadderModel {
     /// The next state under `action`, by the simulator's kinematics.
     pub fn apply(&self, s: &PairState, action: &PairAction) -> PairState {
@@ -313,10 +332,10 @@ impl LadderModel {
         let ab = s.pos[1] - s.pos[0];
         let angle = ab.y.atan2(ab.x).to_degrees();
         (
-            (mid.x / cell).round() as i64,
-            (mid.y / cell).round() as i64,
-            (angle / k.angle_deg).round() as i64,
-            (ab.norm() / stretch).round() as i64,
+            round_i64(mid.x / cell),
+            round_i64(mid.y / cell),
+            round_i64(angle / k.angle_deg),
+            round_i64(ab.norm() / stretch),
             self.at_goal(s),
         )
     }
@@ -332,8 +351,29 @@ impl Domain for LadderModel {
     }
 
     fn successors(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
-        let mut actions = Vec::with_capacity(self.params.actions.len() + 3);
-        self.actions(s, &mut actions);
+        // The actions' buffer of this thread, reused (no allocation per
+        // expansion).
+        thread_local! {
+            static ACTIONS: std::cell::RefCell<Vec<PairAction>> =
+                const { std::cell::RefCell::new(Vec::new()) };
+        }
+        ACTIONS.with_borrow_mut(|actions| self.successors_with(s, actions, out));
+    }
+
+    fn is_goal(&self, s: &PairState) -> bool {
+        self.at_goal(s)
+    }
+}
+
+impl LadderModel {
+    /// [`Domain::successors`] with `actions` as the buffer of the actions.
+    fn successors_with(
+        &self,
+        s: &PairState,
+        actions: &mut Vec<PairAction>,
+        out: &mut Vec<Successor<PairState, PairAction>>,
+    ) {
+        self.actions(s, actions);
         // The largest displacement of a ladder point in one step bounds
         // what the certificate must prove.
         let vmax = self.pair.robots[0]
@@ -351,8 +391,12 @@ impl Domain for LadderModel {
         });
         let limit =
             self.pair.robots[0].radius.min(self.pair.robots[1].radius) - self.params.offset_margin;
-        for a in actions {
+        for &a in actions.iter() {
             let next = self.apply(s, &a);
+            // A self-loop is no successor: rejected before the step tests.
+            if next == *s {
+                continue;
+            }
             let valid = match &cert {
                 Some(c) => {
                     next.offset(self.pair.ladder_length) <= limit
@@ -374,7 +418,7 @@ impl Domain for LadderModel {
                 }
                 None => self.valid(s, &next),
             };
-            if next != *s && valid {
+            if valid {
                 out.push(Successor {
                     state: next,
                     action: a,
@@ -383,8 +427,49 @@ impl Domain for LadderModel {
             }
         }
     }
+}
 
-    fn is_goal(&self, s: &PairState) -> bool {
-        self.at_goal(s)
+#[cfg(test)]
+mod tests {
+    use super::round_i64;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn round_i64_equals_round() {
+        let two52 = 4_503_599_627_370_496.0_f64;
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            -2.5,
+            0.499_999_999_999_999_94,
+            -0.499_999_999_999_999_94,
+            two52 - 0.5,
+            -(two52 - 0.5),
+            two52,
+            two52 + 1.0,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            f64::MIN_POSITIVE,
+        ];
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..100_000 {
+            let x: f64 = rng.random_range(-1e4..1e4);
+            xs.extend([x, (x * 2.0).round() / 2.0, x.next_up(), x * 1e12]);
+        }
+        for x in xs {
+            assert_eq!(round_i64(x), x.round() as i64, "{x:e}");
+            for y in [x.next_up(), x.next_down()] {
+                assert_eq!(round_i64(y), y.round() as i64, "{y:e}");
+            }
+        }
     }
 }
