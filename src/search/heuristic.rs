@@ -736,6 +736,13 @@ impl MemoInner {
     }
 }
 
+/// Whether two words are alike, compared inline (`==` on arrays calls
+/// `memcmp`, which cost 2 % of a fig8 replay).
+#[inline]
+fn same_words<const N: usize>(a: &[u64; N], b: &[u64; N]) -> bool {
+    a.iter().zip(b).fold(0, |d, (x, y)| d | (x ^ y)) == 0
+}
+
 /// Whether `a` and `b` are the same part (or both absent).
 fn same_part<T>(a: &Option<Arc<T>>, b: &Option<Arc<T>>) -> bool {
     match (a, b) {
@@ -751,7 +758,7 @@ impl MemoInner {
     fn check(&mut self, h: &PairHeuristic) {
         let scalars = h.scalars();
         let same = self.signature.as_ref().is_some_and(|g| {
-            g.scalars == scalars
+            same_words(&g.scalars, &scalars)
                 && Arc::ptr_eq(&g.bound, &h.bound)
                 && same_part(&g.lattice, &h.lattice)
                 && same_part(&g.field, &h.field)
@@ -910,7 +917,7 @@ impl planners::Heuristic<PairState> for PairHeuristic {
             let mut m = self.memo.inner.borrow_mut();
             m.check(self);
             let (b, h) = m.slots[k];
-            if b == bits && bits != EMPTY {
+            if same_words(&b, &bits) && !same_words(&bits, &EMPTY) {
                 return h;
             }
         }
