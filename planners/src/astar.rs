@@ -3,7 +3,6 @@
 //! The tie-break and pathmax rules are documented on [`AStar`].
 
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
 use std::collections::hash_map::Entry as MapEntry;
 
 use crate::hash::FastMap;
@@ -98,6 +97,7 @@ impl PartialEq for OpenEntry {
 }
 impl Eq for OpenEntry {}
 impl PartialOrd for OpenEntry {
+    #[inline]
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(self.cmp(other))
     }
@@ -105,12 +105,89 @@ impl PartialOrd for OpenEntry {
 impl Ord for OpenEntry {
     /// The greatest entry is popped first: smallest f, then largest g, then
     /// smallest id (the tie-break documented on [`AStar`]).
+    #[inline]
     fn cmp(&self, other: &Self) -> Ordering {
         other
             .f
             .total_cmp(&self.f)
             .then_with(|| self.g.total_cmp(&other.g))
             .then_with(|| other.id.cmp(&self.id))
+    }
+}
+
+/// The open list: a binary heap of [`OpenEntry`] whose greatest entry
+/// (by its `Ord`) is on top.
+///
+/// Written here rather than with `std::collections::BinaryHeap`, whose
+/// `push` reads the entry back from memory it has just written (a
+/// store-forwarding stall, a third of `expand`'s own time on fig8) and
+/// compares through a call to `partial_cmp`. The order is total and no two
+/// entries are equal (a node is pushed again only at a smaller `g`), so
+/// every heap pops the same sequence: the engine's results do not depend
+/// on the heap.
+#[derive(Clone, Debug, Default)]
+struct OpenList {
+    v: Vec<OpenEntry>,
+}
+
+impl OpenList {
+    /// Whether `a` pops before `b`.
+    #[inline(always)]
+    fn before(a: &OpenEntry, b: &OpenEntry) -> bool {
+        a.cmp(b) == Ordering::Greater
+    }
+
+    #[inline]
+    fn clear(&mut self) {
+        self.v.clear();
+    }
+
+    #[inline]
+    fn peek(&self) -> Option<&OpenEntry> {
+        self.v.first()
+    }
+
+    #[inline]
+    fn push(&mut self, e: OpenEntry) {
+        let mut i = self.v.len();
+        self.v.push(e);
+        while i > 0 {
+            let p = (i - 1) / 2;
+            if !Self::before(&e, &self.v[p]) {
+                break;
+            }
+            self.v[i] = self.v[p];
+            i = p;
+        }
+        self.v[i] = e;
+    }
+
+    #[inline]
+    fn pop(&mut self) -> Option<OpenEntry> {
+        let last = self.v.pop()?;
+        let Some(&top) = self.v.first() else {
+            return Some(last);
+        };
+        let n = self.v.len();
+        let mut i = 0;
+        loop {
+            let l = 2 * i + 1;
+            if l >= n {
+                break;
+            }
+            let c = if l + 1 < n && Self::before(&self.v[l + 1], &self.v[l]) {
+                l + 1
+            } else {
+                l
+            };
+            if !Self::before(&self.v[c], &last) {
+                break;
+            }
+            self.v[i] = self.v[c];
+            i = c;
+        }
+        self.v[i] = last;
+        Some(top)
     }
 }
 
@@ -263,7 +340,7 @@ impl<D: Domain, H: Heuristic<D::State> + ?Sized> Eval<D> for Plain<'_, H> {
 pub struct AStar<D: Domain> {
     nodes: Vec<Node<D::State, D::Action>>,
     index: FastMap<D::Key, NodeId>,
-    heap: BinaryHeap<OpenEntry>,
+    heap: OpenList,
     succ: Vec<Successor<D::State, D::Action>>,
     edges: Vec<(NodeId, f64)>,
     weight: f64,
@@ -300,7 +377,7 @@ impl<D: Domain> AStar<D> {
         AStar {
             nodes: Vec::new(),
             index: FastMap::default(),
-            heap: BinaryHeap::new(),
+            heap: OpenList::default(),
             succ: Vec::new(),
             edges: Vec::new(),
             weight: 1.0,
@@ -1119,4 +1196,43 @@ pub fn weighted_astar<D: Domain, H: Heuristic<D::State> + ?Sized>(
     weight: f64,
 ) -> Plan<D::Action> {
     AStar::with_weight(weight).solve(d, start, h, &mut crate::Unlimited)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+    use std::collections::BinaryHeap;
+
+    #[test]
+    fn open_list_pops_as_the_standard_heap() {
+        let mut rng = ChaCha8Rng::seed_from_u64(17);
+        let mut ours = OpenList::default();
+        let mut std_heap: BinaryHeap<OpenEntry> = BinaryHeap::new();
+        let mut id = 0;
+        for _ in 0..200_000 {
+            if rng.random_range(0..3) == 0 {
+                assert_eq!(ours.pop().map(|e| e.id), std_heap.pop().map(|e| e.id));
+            } else {
+                // Few distinct f and g: ties on f, on f and g, and equal
+                // f of different signs of zero.
+                let f = f64::from(rng.random_range(-2..12_i32)) * 0.5;
+                let f = if f == 0.0 && rng.random_range(0..2) == 0 {
+                    -0.0
+                } else {
+                    f
+                };
+                let g = f64::from(rng.random_range(0..4_i32));
+                id += 1;
+                ours.push(open_entry(f, g, id));
+                std_heap.push(open_entry(f, g, id));
+            }
+            assert_eq!(ours.peek().map(|e| e.id), std_heap.peek().map(|e| e.id));
+        }
+        while let Some(e) = std_heap.pop() {
+            assert_eq!(ours.pop().map(|e| e.id), Some(e.id));
+        }
+        assert!(ours.pop().is_none());
+    }
 }
