@@ -207,6 +207,33 @@ fn unit_or(v: Vector, fallback: Vector) -> Vector {
     if n > 1e-12 { v / n } else { fallback }
 }
 
+/// `x.sin_cos()`, memoized by the bits of `x` in a small direct-mapped
+/// table per thread: the actions turn by the same few angles at every
+/// expansion (the headings, and the turn levels times the follower's
+/// largest turn), 18 `sin_cos` calls per expansion otherwise. A hit is
+/// the value computed for the same `x`, so the actions are the same.
+#[inline]
+fn sin_cos_memo(x: f64) -> (f64, f64) {
+    const SLOTS: usize = 64;
+    thread_local! {
+        static MEMO: std::cell::RefCell<[(u64, (f64, f64)); SLOTS]> =
+            const { std::cell::RefCell::new([(u64::MAX, (0.0, 0.0)); SLOTS]) };
+    }
+    let bits = x.to_bits();
+    let slot = (bits.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> 58) as usize;
+    MEMO.with_borrow_mut(|m| {
+        let (b, sc) = m[slot];
+        // u64::MAX is a NaN's bits: never a hit for a stored NaN.
+        if b == bits && bits != u64::MAX {
+            sc
+        } else {
+            let sc = x.sin_cos();
+            m[slot] = (bits, sc);
+            sc
+        }
+    })
+}
+
 /// `v` turned by the angle whose sine and cosine are `(s, c)`.
 fn rotate_by(v: Vector, (s, c): (f64, f64)) -> Vector {
     Vector::new(c * v.x - s * v.y, s * v.x + c * v.y)
@@ -266,7 +293,7 @@ impl LadderModel {
         let headings: SmallVec<[(f64, f64); 16]> = p
             .headings_deg
             .iter()
-            .map(|h| h.to_radians().sin_cos())
+            .map(|h| sin_cos_memo(h.to_radians()))
             .collect();
         for leader in [0usize, 1] {
             let follower = 1 - leader;
@@ -278,7 +305,7 @@ impl LadderModel {
             let turns: SmallVec<[(f64, f64); 8]> = p
                 .turn_levels
                 .iter()
-                .map(|t| (t * max_turn).sin_cos())
+                .map(|t| sin_cos_memo(t * max_turn))
                 .collect();
             if p.pivots {
                 for (_, &sc) in p.turn_levels.iter().zip(&turns).filter(|(t, _)| **t != 0.0) {
@@ -434,6 +461,25 @@ mod tests {
     use super::round_i64;
     use rand::{RngExt, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn sin_cos_memo_equals_sin_cos() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        // A few angles again and again (hits) among many (collisions).
+        let few: Vec<f64> = (0..20).map(|_| rng.random_range(-4.0..4.0)).collect();
+        for k in 0..50_000 {
+            let x = if k % 2 == 0 {
+                few[rng.random_range(0..few.len())]
+            } else {
+                rng.random_range(-4.0..4.0)
+            };
+            let (a, b) = (super::sin_cos_memo(x), x.sin_cos());
+            assert_eq!(
+                (a.0.to_bits(), a.1.to_bits()),
+                (b.0.to_bits(), b.1.to_bits())
+            );
+        }
+    }
 
     #[test]
     fn round_i64_equals_round() {
