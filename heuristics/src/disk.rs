@@ -63,6 +63,25 @@ use crate::{OCTILE_STRETCH, OccupancyGrid, euclidean};
 /// geodesic is the 8.2 % stretch of step 4 plus at most a cell diagonal
 /// and a half from step 5.
 ///
+/// # Knight moves
+///
+/// [`DiskField::new_knight`] adds to `L` the moves `(+-2, +-1)` and
+/// `(+-1, +-2)` (cost `sqrt(5)`) whose open segment crosses two usable
+/// cells, and divides by [`KNIGHT_STRETCH`]. Step 3 becomes: for
+/// `0 <= dy <= dx` the points under the segment make a digital line of
+/// `dx - dy` straight steps and `dy` diagonal ones. For slope at most 1/2
+/// no two diagonals are adjacent and the first step is straight, so every
+/// diagonal follows a straight step; for slope at least 1/2 no two straight
+/// steps are adjacent and the last step is diagonal, so every straight step
+/// is followed by a diagonal. Such a pair (straight step from `p` along
+/// the bottom of cell `c`, then the diagonal of the next cell `c'` of the
+/// same row) is the knight move from `p`, whose open segment crosses
+/// exactly `c` and `c'`, both usable (the segment passes through them).
+/// Replacing the disjoint pairs gives `D(a, b) <= dx + (sqrt(5) - 2) dy`
+/// below slope 1/2 and `(dx - dy) sqrt(5) + (2 dy - dx) sqrt(2)` above it,
+/// at most `KNIGHT_STRETCH * euclidean(a, b)` (see the constant). Steps 4
+/// and 5 are unchanged.
+///
 /// # Example
 ///
 /// ```
@@ -105,6 +124,36 @@ impl DiskField {
     /// assert_eq!(f.radius(), 0.4);
     /// ```
     pub fn new(grid: &OccupancyGrid, goal: [f64; 2], radius: f64) -> Self {
+        Self::build(grid, goal, radius, false)
+    }
+
+    /// [`DiskField::new`] on the 16-connected lattice: also the knight
+    /// moves `(+-2, +-1)` and `(+-1, +-2)` (cost `sqrt(5)`), each between
+    /// two grid points whose open segment crosses exactly two cells, both
+    /// usable. Its stretch is [`KNIGHT_STRETCH`] (about 1.0275) instead of
+    /// 1.0824, so the bound is tighter, with the same proof and one more
+    /// step in the segment lemma (see the type's docs, "Knight moves").
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use heuristics::{DiskField, OccupancyGrid};
+    /// // A wall in column 30 from row 0 to row 24: round its end.
+    /// let mut g = OccupancyGrid::new(60, 30);
+    /// for y in 0..25 {
+    ///     g.set_blocked(30, y, true);
+    /// }
+    /// let (p, goal) = ([5.5, 2.5], [55.5, 2.5]);
+    /// let truth = 2.0 * 24.5f64.hypot(22.5) + 1.0; // over (30, 25) and (31, 25)
+    /// let eight = DiskField::new(&g, goal, 0.0).estimate(p);
+    /// let sixteen = DiskField::new_knight(&g, goal, 0.0).estimate(p);
+    /// assert!(eight < sixteen && sixteen <= truth, "{eight} {sixteen}");
+    /// ```
+    pub fn new_knight(grid: &OccupancyGrid, goal: [f64; 2], radius: f64) -> Self {
+        Self::build(grid, goal, radius, true)
+    }
+
+    fn build(grid: &OccupancyGrid, goal: [f64; 2], radius: f64, knight: bool) -> Self {
         let (w, h) = (grid.width(), grid.height());
         let mut usable = vec![false; w * h];
         for y in 0..h {
@@ -125,10 +174,15 @@ impl DiskField {
             .flat_map(corners)
             .min_by(|a, b| dist(*a, goal).total_cmp(&dist(*b, goal)));
         if let Some(u_g) = source {
-            field.lattice_dijkstra(u_g);
+            field.lattice_dijkstra(u_g, knight);
             let offset = dist(u_g, goal);
+            let stretch = if knight {
+                KNIGHT_STRETCH
+            } else {
+                OCTILE_STRETCH
+            };
             for v in &mut field.corner {
-                *v = *v / OCTILE_STRETCH - offset;
+                *v = *v / stretch - offset;
             }
         }
         field
@@ -192,13 +246,39 @@ impl DiskField {
             .map(|(x, y)| (x as usize, y as usize))
     }
 
-    /// Dijkstra over the lattice from grid point `source`.
-    fn lattice_dijkstra(&mut self, source: (usize, usize)) {
+    /// Dijkstra over the lattice from grid point `source` (with the knight
+    /// moves if `knight`).
+    fn lattice_dijkstra(&mut self, source: (usize, usize), knight: bool) {
         let stride = self.width + 1;
         let (width, height, usable) = (self.width, self.height, &self.usable);
         let s = source.1 * stride + source.0;
+        let cell_usable = |cx: i64, cy: i64| {
+            cx >= 0
+                && cy >= 0
+                && (cx as usize) < width
+                && (cy as usize) < height
+                && usable[cy as usize * width + cx as usize]
+        };
         crate::dijkstra(&mut self.corner, [(s, 0.0)], |index, out| {
             let (vx, vy) = ((index % stride) as i64, (index / stride) as i64);
+            if knight {
+                for (dx, dy) in KNIGHT_MOVES {
+                    let (ux, uy) = (vx + dx, vy + dy);
+                    if ux < 0 || uy < 0 || ux as usize > width || uy as usize > height {
+                        continue;
+                    }
+                    // The two cells the open segment crosses: those of its
+                    // points at a quarter and three quarters of the way.
+                    let crossed = |t: f64| {
+                        let x = vx as f64 + t * dx as f64;
+                        let y = vy as f64 + t * dy as f64;
+                        cell_usable(x.floor() as i64, y.floor() as i64)
+                    };
+                    if crossed(0.25) && crossed(0.75) {
+                        out.push((uy as usize * stride + ux as usize, KNIGHT_COST));
+                    }
+                }
+            }
             for (cx, cy) in [(vx - 1, vy - 1), (vx, vy - 1), (vx - 1, vy), (vx, vy)] {
                 if cx < 0
                     || cy < 0
@@ -221,6 +301,34 @@ impl DiskField {
         });
     }
 }
+
+/// The knight moves of [`DiskField::new_knight`].
+const KNIGHT_MOVES: [(i64, i64); 8] = [
+    (2, 1),
+    (2, -1),
+    (-2, 1),
+    (-2, -1),
+    (1, 2),
+    (1, -2),
+    (-1, 2),
+    (-1, -2),
+];
+
+/// The cost of a knight move, `sqrt(5)`.
+const KNIGHT_COST: f64 = 2.236_067_977_499_79;
+
+/// The largest ratio of the 16-connected lattice's distance to the
+/// Euclidean one, `sqrt(1 + (sqrt(5) - 2)^2)` (at slope `sqrt(5) - 2`):
+/// between slopes 0 and 1/2 a path of `n_k` knight moves and `dx - 2 n_k`
+/// straight ones costs `dx + (sqrt(5) - 2) dy`, and
+/// `(1 + a s) / sqrt(1 + s^2) <= sqrt(1 + a^2)` (Cauchy-Schwarz); between
+/// 1/2 and 1 the cost `(dx - dy) sqrt(5) + (2 dy - dx) sqrt(2)` is below
+/// that (checked in the tests).
+///
+/// ```
+/// assert!((heuristics::KNIGHT_STRETCH - 1.027_486_3).abs() < 1e-7);
+/// ```
+pub const KNIGHT_STRETCH: f64 = 1.027_486_296_746_015_7;
 
 /// The cell indices whose closed interval `[i, i + 1]` contains `t`.
 fn candidates(t: f64) -> [Option<i64>; 2] {

@@ -52,7 +52,7 @@ mod homotopy;
 mod pair;
 mod queue;
 
-pub use disk::DiskField;
+pub use disk::{DiskField, KNIGHT_STRETCH};
 pub use distance::{OCTILE_STRETCH, euclidean, manhattan, octile};
 pub use edt::{distance_transform, distance_transform_scaled};
 pub use field::DistanceField;

@@ -3,8 +3,9 @@
 use std::f64::consts::{PI, SQRT_2};
 
 use heuristics::{
-    Connectivity, DiskField, DistanceField, OCTILE_STRETCH, OccupancyGrid, PairMotion,
-    angle_between, euclidean, manhattan, octile, pair_time_lower_bound, rotation_time_bound,
+    Connectivity, DiskField, DistanceField, KNIGHT_STRETCH, OCTILE_STRETCH, OccupancyGrid,
+    PairMotion, angle_between, euclidean, manhattan, octile, pair_time_lower_bound,
+    rotation_time_bound,
 };
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
@@ -176,6 +177,25 @@ proptest! {
         let q = [b.0 as f64 + jitter(), b.1 as f64 + jitter()];
         let truth = exact_point_distance(&g, p, q);
         let e = DiskField::new(&g, q, 0.0).estimate(p);
+        prop_assert!(e <= truth + EPS, "{e} > {truth}");
+        prop_assert!(e >= euclidean(p, q) - EPS);
+        prop_assert_eq!(e == f64::INFINITY, truth == f64::INFINITY);
+    }
+
+    /// The same for the 16-connected field ([`DiskField::new_knight`]), on
+    /// grids large enough for knight moves to matter.
+    #[test]
+    fn knight_field_below_exact_continuous_paths(seed in any::<u64>(), density in 0.05..0.35_f64) {
+        let g = random_grid(seed, 11, 9, density);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6b6e);
+        let (Some(a), Some(b)) = (free_cell(&g, &mut rng), free_cell(&g, &mut rng)) else {
+            return Ok(());
+        };
+        let mut jitter = || rng.random_range(0.0..1.0);
+        let p = [a.0 as f64 + jitter(), a.1 as f64 + jitter()];
+        let q = [b.0 as f64 + jitter(), b.1 as f64 + jitter()];
+        let truth = exact_point_distance(&g, p, q);
+        let e = DiskField::new_knight(&g, q, 0.0).estimate(p);
         prop_assert!(e <= truth + EPS, "{e} > {truth}");
         prop_assert!(e >= euclidean(p, q) - EPS);
         prop_assert_eq!(e == f64::INFINITY, truth == f64::INFINITY);
@@ -361,4 +381,44 @@ fn known_scene_gap_in_a_wall() {
     assert!((exact_point_distance(&g, p, q) - truth).abs() < 1e-9);
     let e = DiskField::new(&g, q, 0.0).estimate(p);
     assert!(e <= truth + EPS && e > 0.75 * truth, "{e} vs {truth}");
+}
+
+/// `KNIGHT_STRETCH` is the largest ratio of the empty 16-connected
+/// lattice's distance to the Euclidean one (over slopes 0 to 1, the other
+/// octants being symmetric), and the knight field on an empty grid reaches
+/// it only there.
+#[test]
+fn knight_stretch_is_the_largest_ratio() {
+    let a = 5f64.sqrt() - 2.0;
+    let mut worst: f64 = 0.0;
+    for i in 0..=10_000 {
+        let s = i as f64 / 10_000.0;
+        let cost = if s <= 0.5 {
+            1.0 + a * s
+        } else {
+            (1.0 - s) * 5f64.sqrt() + (2.0 * s - 1.0) * SQRT_2
+        };
+        worst = worst.max(cost / (1.0 + s * s).sqrt());
+    }
+    assert!((worst - KNIGHT_STRETCH).abs() < 1e-9, "{worst}");
+    // On an empty grid the lattice's distance over the stretch is at most
+    // the straight line, which the field then returns; round a wall the
+    // knight field exceeds the 8-connected one.
+    let g = OccupancyGrid::new(60, 30);
+    let (p, q) = ([0.0, 0.0], [50.0, 10.0]);
+    let e = DiskField::new_knight(&g, q, 0.0).estimate(p);
+    assert!((30.0 + 10.0 * 5f64.sqrt()) / KNIGHT_STRETCH < euclidean(p, q));
+    assert_eq!(e, euclidean(p, q));
+    let mut g = OccupancyGrid::new(60, 30);
+    for y in 0..25 {
+        g.set_blocked(30, y, true);
+    }
+    let (p, q) = ([5.5, 2.5], [55.5, 2.5]);
+    let eight = DiskField::new(&g, q, 0.0).estimate(p);
+    let knight = DiskField::new_knight(&g, q, 0.0).estimate(p);
+    let truth = 2.0 * 24.5f64.hypot(22.5) + 1.0; // over the corners (30, 25), (31, 25)
+    assert!(
+        eight < knight && knight <= truth,
+        "{eight} {knight} {truth}"
+    );
 }

@@ -152,6 +152,45 @@ impl WorkspaceField {
         region: &[Point],
         pad: f64,
     ) -> Self {
+        Self::build(world, goal, radius, cell, region, pad, false)
+    }
+
+    /// [`WorkspaceField::new`] on the 16-connected lattice
+    /// ([`heuristics::DiskField::new_knight`]): a tighter bound (the
+    /// lattice's stretch 1.0275 instead of 1.0824) for about twice the
+    /// build time.
+    ///
+    /// ```
+    /// use ladder::search::WorkspaceField;
+    /// use ladder::world::{Obstacle, World};
+    /// use ladder::model::Point;
+    /// let wall = Obstacle::rectangle(Point::new(40.0, -100.0), Point::new(60.0, 100.0)).unwrap();
+    /// let w = World::with_obstacles(vec![wall]);
+    /// let (goal, p) = (Point::new(100.0, 0.0), Point::new(0.0, 0.0));
+    /// let eight = WorkspaceField::new(&w, goal, 5.0, 2.0, &[p], 50.0).estimate(p);
+    /// let sixteen = WorkspaceField::new_knight(&w, goal, 5.0, 2.0, &[p], 50.0).estimate(p);
+    /// assert!(sixteen > eight && sixteen <= 2.0 * 105f64.hypot(50.0) + 20.0);
+    /// ```
+    pub fn new_knight(
+        world: &World,
+        goal: Point,
+        radius: f64,
+        cell: f64,
+        region: &[Point],
+        pad: f64,
+    ) -> Self {
+        Self::build(world, goal, radius, cell, region, pad, true)
+    }
+
+    fn build(
+        world: &World,
+        goal: Point,
+        radius: f64,
+        cell: f64,
+        region: &[Point],
+        pad: f64,
+        knight: bool,
+    ) -> Self {
         if world.bounds.is_none() && world.obstacles.is_empty() {
             return WorkspaceField {
                 origin: Point::origin(),
@@ -180,7 +219,11 @@ impl WorkspaceField {
             origin: lo,
             cell,
             size: (w, h),
-            field: Some(DiskField::new(&grid, [g.x, g.y], 0.0)),
+            field: Some(if knight {
+                DiskField::new_knight(&grid, [g.x, g.y], 0.0)
+            } else {
+                DiskField::new(&grid, [g.x, g.y], 0.0)
+            }),
             goal,
         }
     }
