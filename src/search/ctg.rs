@@ -48,6 +48,20 @@
 //!   search first touches a node; an edge is tested only when it would
 //!   settle a node). Nodes never reached are infinite: no valid
 //!   configuration of the lattice connects them to the goal.
+//! - **Focus** (large workspaces only, [`CtgParams::focus`]): the robots
+//!   only visit configurations near good routes from their start, so the
+//!   build settles only the *band*, the nodes with `g + h <= B`, where `g`
+//!   is the value, `h` a lower bound on the time from the start (per robot
+//!   a [`WorkspaceField`] from its start centre, 16-connected), and
+//!   `B = (1 + focus) C + margin`, `C` the start's value estimated by an A*
+//!   towards the start first. The band is settled in Dijkstra's order, so
+//!   every route from the start within `B` lies in it with its values; the
+//!   nodes' evaluations and motion tests of the A* are reused. Valid nodes
+//!   touched but outside the band, and queries far from every node, get
+//!   lower bounds instead (at least `B - h`, so no
+//!   route through them looks shorter than `B`, and the robots' own bounds
+//!   to their goals, so a robot pushed off the band still goes round the
+//!   walls).
 //! - **Query** ([`CtgField::value_at`]): trilinear interpolation over the 8
 //!   surrounding nodes when all are finite; otherwise the least over the
 //!   finite ones of their value plus the time to move rigidly to them (the
@@ -55,6 +69,7 @@
 //!   the 64 surrounding nodes; infinite only when none of those is finite.
 
 use super::clearance::{ClearanceGrid, ClearanceParams, ladder_slack};
+use super::heuristic::WorkspaceField;
 use crate::model::{Pair, PairState, Point, Vector};
 use crate::world::World;
 use serde::{Deserialize, Serialize};
@@ -129,6 +144,25 @@ pub struct CtgParams {
     /// ```
     #[serde(default = "large_nodes")]
     pub large_nodes: f64,
+    /// The focus of a large workspace's build (where
+    /// [`CtgParams::large_nodes`] applies, in a bounded world, with a
+    /// start): instead of the whole lattice, only the nodes on routes from
+    /// the start to the goal within `(1 + focus) C + margin` are settled,
+    /// `C` the start's value (see [`CtgField::new`]). `INFINITY` builds the
+    /// whole lattice everywhere. The calibration (generated maps; measured
+    /// on `den520d-crossing`, `brc202d-crossing` and a generated
+    /// 2000 x 2000 map): docs/performance.md (default: `0.02`).
+    #[serde(default = "focus")]
+    pub focus: f64,
+    /// The `margin` of [`CtgParams::focus`], in cells' time at the slower
+    /// speed (default: `8`).
+    #[serde(default = "focus_margin")]
+    pub focus_margin: f64,
+    /// The cell of the focus's lower bounds from the start (a
+    /// [`WorkspaceField`] per robot), in world units (default: `5`, the
+    /// cell of [`HeuristicParams::field_cell`](super::HeuristicParams)).
+    #[serde(default = "focus_cell")]
+    pub focus_cell: f64,
     /// How far a robot moves in one angle step, in cells: `dtheta` is the
     /// nearest divisor of a full turn to `angle_factor * 2 c / l`, and at
     /// least 16 steps make a turn (default: `1`).
@@ -180,6 +214,9 @@ impl Default for CtgParams {
             min_cell: 2.0,
             max_cell: 10.0,
             large_nodes: 150_000.0,
+            focus: 0.02,
+            focus_margin: 8.0,
+            focus_cell: 5.0,
             angle_factor: 1.0,
             directions: 32,
             angle_steps: 1,
@@ -197,6 +234,18 @@ impl Default for CtgParams {
 // values of `CtgParams::default`, stated there once.
 fn large_nodes() -> f64 {
     CtgParams::default().large_nodes
+}
+
+fn focus() -> f64 {
+    CtgParams::default().focus
+}
+
+fn focus_margin() -> f64 {
+    CtgParams::default().focus_margin
+}
+
+fn focus_cell() -> f64 {
+    CtgParams::default().focus_cell
 }
 
 fn angle_steps() -> i64 {
@@ -254,6 +303,17 @@ pub struct CtgStats {
     pub bisected: usize,
     /// Slack evaluations of configurations (nodes, representatives, edges).
     pub slack_evals: usize,
+    /// A focused build's estimate of the start's value (its first search,
+    /// towards the start; 0 without a focus, see [`CtgParams::focus`]).
+    #[serde(default)]
+    pub focus_estimate: f64,
+    /// A focused build's bound `B` on the routes it settles (0 without a
+    /// focus: the whole lattice).
+    #[serde(default)]
+    pub focus_bound: f64,
+    /// Nodes the focused build's first search settled.
+    #[serde(default)]
+    pub estimate_settled: usize,
 }
 
 /// A rigid configuration: midpoint and directed angle.
@@ -314,10 +374,106 @@ pub struct CtgField {
     /// segment); `NONE` for the goal's seeds and unreached nodes.
     anchor: Vec<u32>,
     /// Per node slot: a lower bound on the clearance of the motion from the
-    /// anchor to the node (its slack for a seed; 0 if unreached).
+    /// anchor to the node (its slack for a seed; 0 if unreached; `-1` for a
+    /// valid node outside a focused build's band, whose value is
+    /// [`Focus::outside`]).
     reach: Vec<f32>,
     grid: std::sync::Arc<ClearanceGrid>,
+    /// The focus of a focused build (see [`CtgParams::focus`]), with its
+    /// band's bound set; `None` for a whole build.
+    focus: Option<std::sync::Arc<Focus>>,
     stats: CtgStats,
+}
+
+/// The focus of a build on a large workspace (see [`CtgParams::focus`]):
+/// per robot a lower bound on its centre's path length from its start
+/// position ([`WorkspaceField`], radius `r`), so that `h(q) = max(d_A /
+/// v_A, d_B / v_B)` lower-bounds the time from the start to the
+/// configuration `q`.
+#[derive(Debug, Clone)]
+struct Focus {
+    fields: [std::sync::Arc<WorkspaceField>; 2],
+    /// The same from the goal's robot centres.
+    to_goal: [std::sync::Arc<WorkspaceField>; 2],
+    speeds: [f64; 2],
+    /// The start's midpoint and direction.
+    start: Conf,
+    /// The goal's midpoint and half-ladder vector.
+    goal: (Point, Vector),
+    eps: f64,
+    /// The margin: in cells (the parameter) until a build sets it in time.
+    margin: f64,
+    /// The band's bound `B` once the build has found it.
+    bound: f64,
+}
+
+impl Focus {
+    fn new(
+        pair: &Pair,
+        world: &World,
+        start: &PairState,
+        goal: &PairState,
+        params: &CtgParams,
+    ) -> Option<Focus> {
+        world.bounds?;
+        let r = pair.robots[0].radius.min(pair.robots[1].radius);
+        let pad = pair.ladder_length + 50.0;
+        let region = [start.pos[0], start.pos[1], goal.pos[0], goal.pos[1]];
+        let cell = params.focus_cell.max(1e-3);
+        // The four fields are independent: built side by side.
+        let field = |p: Point| WorkspaceField::new_knight(world, p, r, cell, &region, pad);
+        let ((a, b), (ga, gb)) = rayon::join(
+            || rayon::join(|| field(start.pos[0]), || field(start.pos[1])),
+            || rayon::join(|| field(goal.pos[0]), || field(goal.pos[1])),
+        );
+        let half = pair.ladder_length / 2.0;
+        let sm = nalgebra::center(&start.pos[0], &start.pos[1]);
+        let sab = start.pos[1] - start.pos[0];
+        let gm = nalgebra::center(&goal.pos[0], &goal.pos[1]);
+        let gab = goal.pos[1] - goal.pos[0];
+        Some(Focus {
+            fields: [std::sync::Arc::new(a), std::sync::Arc::new(b)],
+            to_goal: [std::sync::Arc::new(ga), std::sync::Arc::new(gb)],
+            speeds: [pair.robots[0].max_speed, pair.robots[1].max_speed],
+            start: Conf {
+                m: sm,
+                theta: sab.y.atan2(sab.x),
+            },
+            goal: (gm, unit(gab.y.atan2(gab.x)) * half),
+            eps: params.focus,
+            margin: params.focus_margin,
+            bound: f64::INFINITY,
+        })
+    }
+
+    /// The lower bound on the time from the start to the rigid
+    /// configuration with midpoint `m` and half-ladder vector `u`.
+    #[inline]
+    fn time_from_start(&self, m: Point, u: Vector) -> f64 {
+        (self.fields[0].estimate(m - u) / self.speeds[0])
+            .max(self.fields[1].estimate(m + u) / self.speeds[1])
+    }
+
+    /// The value outside the band at `(m, u)`: the largest of `B - h(q)`,
+    /// the robots' lower bounds to their goals (the same fields towards
+    /// the goal's centres, so obstacle-aware: off the band a robot follows
+    /// its own way round the walls) and the rigid chord time to the goal.
+    /// All three are lower bounds of the configuration's time to the goal,
+    /// the first because every route through `q` within `B` is in the
+    /// band (for a consistent `h`; the fields' is so up to about a cell).
+    #[inline]
+    fn outside(&self, m: Point, u: Vector) -> f64 {
+        let (gm, gu) = self.goal;
+        let dm = gm - m;
+        let chord =
+            ((dm - (gu - u)).norm() / self.speeds[0]).max((dm + (gu - u)).norm() / self.speeds[1]);
+        let robots = (self.to_goal[0].estimate(m - u) / self.speeds[0])
+            .max(self.to_goal[1].estimate(m + u) / self.speeds[1]);
+        let robots = if robots.is_finite() { robots } else { 0.0 };
+        (self.bound - self.time_from_start(m, u))
+            .max(chord)
+            .max(robots)
+    }
 }
 
 /// Block sides: 4 x 4 midpoint cells x 8 angle steps.
@@ -401,7 +557,25 @@ impl CtgField {
     /// Builds the field for `pair` (speeds as believed; the smaller radius
     /// for both robots) in `world` towards `goal`. With `start`, a start
     /// that does not connect shrinks the cell (by 0.7, twice at most)
-    /// before giving up.
+    /// before giving up; and in a large bounded workspace the build is
+    /// focused on the routes from `start` ([`CtgParams::focus`], the
+    /// module docs).
+    ///
+    /// ```
+    /// use ladder::model::{Pair, PairState, Point};
+    /// use ladder::search::ctg::{CtgField, CtgParams};
+    /// use ladder::world::{Bounds, World};
+    /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(900.0, 300.0)).unwrap());
+    /// let at = |x: f64| PairState::new(Point::new(x - 50.0, 150.0), Point::new(x + 50.0, 150.0));
+    /// // A target the room exceeds at the largest cell: a "large" workspace.
+    /// let p = CtgParams { target_nodes: 2000.0, ..CtgParams::default() };
+    /// let focused = CtgField::new(&Pair::default(), &room, &at(800.0), Some(&at(100.0)), &p);
+    /// let whole = CtgField::new(&Pair::default(), &room, &at(800.0), Some(&at(100.0)),
+    ///     &CtgParams { focus: f64::INFINITY, ..p });
+    /// assert!(focused.stats().focus_bound > 0.0 && whole.stats().focus_bound == 0.0);
+    /// assert!(focused.stats().reached < whole.stats().reached);
+    /// assert_eq!(focused.estimate(&at(100.0)), whole.estimate(&at(100.0)));
+    /// ```
     pub fn new(
         pair: &Pair,
         world: &World,
@@ -417,13 +591,20 @@ impl CtgField {
         let grid = std::sync::Arc::new(ClearanceGrid::new(world, &region, &params.clearance));
         let clearance_ms = t0.elapsed().as_secs_f64() * 1e3;
         let rule = cell_rule(pair, &grid, goal, params);
+        // The focus (see `CtgParams::focus`): large workspaces only.
+        let focus = match start {
+            Some(s) if rule.3 && params.focus >= 0.0 && params.focus.is_finite() => {
+                Focus::new(pair, world, s, goal, params)
+            }
+            _ => None,
+        };
         let mut cell = params.cell.unwrap_or(rule.0);
-        let mut field = CtgField::build(pair, &grid, goal, cell, params);
+        let mut field = CtgField::build(pair, &grid, goal, cell, params, focus.as_ref());
         for _ in 0..2 {
             match start {
-                Some(s) if !field.estimate(s).is_finite() => {
+                Some(s) if !field.connects(s) => {
                     cell *= 0.7;
-                    field = CtgField::build(pair, &grid, goal, cell, params);
+                    field = CtgField::build(pair, &grid, goal, cell, params, focus.as_ref());
                 }
                 _ => break,
             }
@@ -525,16 +706,24 @@ impl CtgField {
         self.cell
     }
 
+    /// Whether the field connects `s` to the goal: some node near `s` is
+    /// reached (a focused field reached the start's nodes, or it would
+    /// have built the whole lattice).
+    fn connects(&self, s: &PairState) -> bool {
+        self.focus.is_some() || self.estimate(s).is_finite()
+    }
+
     fn build(
         pair: &Pair,
         grid: &std::sync::Arc<ClearanceGrid>,
         goal: &PairState,
         cell: f64,
         params: &CtgParams,
+        focus: Option<&Focus>,
     ) -> CtgField {
         let mut cell = cell;
         loop {
-            if let Some(f) = CtgField::try_build(pair, grid, goal, cell, params) {
+            if let Some(f) = CtgField::try_build(pair, grid, goal, cell, params, focus) {
                 return f;
             }
             cell *= 1.3;
@@ -549,6 +738,7 @@ impl CtgField {
         goal: &PairState,
         cell: f64,
         params: &CtgParams,
+        focus: Option<&Focus>,
     ) -> Option<CtgField> {
         let l = pair.ladder_length;
         let half = l / 2.0;
@@ -597,6 +787,7 @@ impl CtgField {
             anchor: Vec::new(),
             reach: Vec::new(),
             grid: grid.clone(),
+            focus: None,
             stats: CtgStats {
                 cell,
                 angles: na,
@@ -604,7 +795,12 @@ impl CtgField {
                 ..CtgStats::default()
             },
         };
-        let mut b = Builder::new(&mut field, r, params);
+        let focus = focus.map(|f| {
+            let mut f = f.clone();
+            f.margin *= cell / speeds[0].min(speeds[1]);
+            f
+        });
+        let mut b = Builder::new(&mut field, r, params, focus);
         if !b.run(gm, theta0) {
             return None;
         }
@@ -759,7 +955,19 @@ impl CtgField {
         if best.is_finite() {
             return best;
         }
-        self.best_of(&q, x0 as i64, y0 as i64, a0 as i64, -1, 2)
+        let best = self.best_of(&q, x0 as i64, y0 as i64, a0 as i64, -1, 2);
+        if best.is_finite() {
+            return best;
+        }
+        self.outside(m, theta)
+    }
+
+    /// Where no node near `(m, theta)` has a value: a focused field's
+    /// value outside its band ([`Focus::outside`]), else infinite.
+    fn outside(&self, m: Point, theta: f64) -> f64 {
+        self.focus
+            .as_ref()
+            .map_or(f64::INFINITY, |f| f.outside(m, unit(theta) * self.half))
     }
 
     /// Calls `f` with every stored node whose cell is `(x0, y0)` offset by
@@ -990,7 +1198,8 @@ impl CtgField {
     }
 
     /// Every node reached from the goal: its value and the configuration it
-    /// stands for (its representative, if any) as robot centres.
+    /// stands for (its representative, if any) as robot centres (not the
+    /// nodes outside a focused build's band).
     ///
     /// ```
     /// use ladder::search::ctg::{CtgField, CtgParams};
@@ -1002,8 +1211,10 @@ impl CtgField {
     pub fn reached(&self) -> impl Iterator<Item = (f64, PairState)> + '_ {
         self.value
             .iter()
+            .zip(&self.reach)
             .enumerate()
-            .filter(|(_, v)| v.is_finite())
+            .filter(|(_, (v, reach))| v.is_finite() && **reach >= 0.0)
+            .map(|(i, (v, _))| (i, v))
             .map(|(i, v)| {
                 let q = self.conf(i);
                 let u = unit(q.theta) * self.half;
@@ -1168,7 +1379,13 @@ impl CtgField {
     /// assert!((h - 200f64.hypot(30.0)).abs() < 0.5, "{h}");
     /// ```
     pub fn estimate_along(&self, s: &PairState) -> f64 {
-        self.along_best(s).map_or(f64::INFINITY, |b| b.0)
+        self.along_best(s).map_or_else(
+            || {
+                let ab = s.pos[1] - s.pos[0];
+                self.outside(nalgebra::center(&s.pos[0], &s.pos[1]), ab.y.atan2(ab.x))
+            },
+            |b| b.0,
+        )
     }
 
     /// The field's path from near `s` as its chain of anchors: the
@@ -1476,14 +1693,15 @@ impl RadixHeap {
     }
 }
 
-/// The rule for the cell (see [`CtgParams`]): the cell, the free area `A`
-/// and the valid share `f`.
+/// The rule for the cell (see [`CtgParams`]): the cell, the free area `A`,
+/// the valid share `f`, and whether the workspace is large (the rule's
+/// cell for `target_nodes` exceeds `max_cell`).
 fn cell_rule(
     pair: &Pair,
     grid: &ClearanceGrid,
     goal: &PairState,
     params: &CtgParams,
-) -> (f64, f64, f64) {
+) -> (f64, f64, f64, bool) {
     use rand::{RngExt, SeedableRng};
     let l = pair.ladder_length;
     let r = pair.robots[0].radius.min(pair.robots[1].radius);
@@ -1492,7 +1710,7 @@ fn cell_rule(
     let h = grid.resolution();
     let area = free.len() as f64 * h * h;
     if free.is_empty() {
-        return (params.max_cell, 0.0, 0.0);
+        return (params.max_cell, 0.0, 0.0, false);
     }
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x6c61_6464_6572);
     const SAMPLES: usize = 2000;
@@ -1518,9 +1736,15 @@ fn cell_rule(
             for_nodes(params.large_nodes).max(params.max_cell),
             area,
             share,
+            true,
         );
     }
-    (c.clamp(params.min_cell, params.max_cell), area, share)
+    (
+        c.clamp(params.min_cell, params.max_cell),
+        area,
+        share,
+        false,
+    )
 }
 
 /// The state of one build.
@@ -1552,6 +1776,26 @@ struct Builder<'a> {
     /// Per angle bin: half the ladder along its direction.
     units: Vec<Vector>,
     evals: std::cell::Cell<usize>,
+    /// The focus of a focused build.
+    focus: Option<Focus>,
+    /// With a focus, per node slot: `h`, the lower bound on the time from
+    /// the start (`NAN` until needed), and the key of its last heap entry.
+    hs: Vec<f32>,
+    key: Vec<f32>,
+    /// With a focus: the motions tested, by (from, to, any-angle segment).
+    motions: std::collections::HashMap<(u32, u32, bool), Option<f64>>,
+}
+
+/// What one search of a build does.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Pass {
+    /// Dijkstra over the whole lattice.
+    Whole,
+    /// A* towards the start (key `g + h`), until the first of the 8 nodes
+    /// around it is settled: returns its value plus its time to the start.
+    Estimate,
+    /// Dijkstra over the nodes with `g + h <= bound` (the band).
+    Band(f64),
 }
 
 /// The most slack evaluations a representative search makes.
@@ -1564,7 +1808,7 @@ const SEED: u8 = u8::MAX;
 const SHORTCUT: u8 = u8::MAX - 1;
 
 impl<'a> Builder<'a> {
-    fn new(f: &'a mut CtgField, r: f64, params: &CtgParams) -> Builder<'a> {
+    fn new(f: &'a mut CtgField, r: f64, params: &CtgParams, focus: Option<Focus>) -> Builder<'a> {
         let moves: Vec<(i64, i64, i64, f64)> = moves(f.xy, f.max_da)
             .map(|(dx, dy, da)| {
                 let dm = ((dx * dx + dy * dy) as f64).sqrt() * f.cell;
@@ -1603,7 +1847,24 @@ impl<'a> Builder<'a> {
                 .collect(),
             evals: std::cell::Cell::new(0),
             f,
+            focus,
+            hs: Vec::new(),
+            key: Vec::new(),
+            motions: Default::default(),
         }
+    }
+
+    /// `h` of slot `i` (see [`Builder::hs`]), computed once.
+    #[inline]
+    fn h(&mut self, i: usize) -> f64 {
+        let h = self.hs[i];
+        if !h.is_nan() {
+            return f64::from(h);
+        }
+        let (m, u) = self.conf_u(i);
+        let h = self.focus.as_ref().map_or(0.0, |f| f.time_from_start(m, u));
+        self.hs[i] = h as f32;
+        f64::from(h as f32)
     }
 
     /// The slot of node `(ix, iy, ia)`, allocating its block if need be.
@@ -1626,6 +1887,10 @@ impl<'a> Builder<'a> {
             self.parent.resize(n, SEED);
             self.anchor.resize(n, NONE);
             self.rep_idx.resize(n, NONE);
+            if self.focus.is_some() {
+                self.hs.resize(n, f32::NAN);
+                self.key.resize(n, f32::INFINITY);
+            }
         }
         b as usize * BLOCK + CtgField::offset(ix, iy, ia)
     }
@@ -1893,9 +2158,166 @@ impl<'a> Builder<'a> {
     /// Dijkstra from the goal with lazy edge tests: a node's best edge is
     /// tested when the node is about to be settled; if it is blocked, the
     /// next best edge from a settled neighbour is tried, and so on (each
-    /// edge is tested at most once). `false` if the build would allocate
-    /// more than the allowed slots.
+    /// edge is tested at most once). With a focus, first an A* towards the
+    /// start estimates its value `C`, then the Dijkstra admits only values
+    /// `g` with `g + h <= B = (1 + focus) C + margin` (see
+    /// [`CtgParams::focus`]); if that does not settle the start, the whole
+    /// Dijkstra. `false` if the build would allocate more than the allowed
+    /// slots.
     fn run(&mut self, gm: Point, theta0: f64) -> bool {
+        let Some(focus) = &self.focus else {
+            return self.search(gm, theta0, Pass::Whole).is_some() && self.finish();
+        };
+        let (eps, margin) = (focus.eps, focus.margin);
+        let Some(c) = self.search(gm, theta0, Pass::Estimate) else {
+            return false;
+        };
+        self.f.stats.focus_estimate = c;
+        if c.is_finite() {
+            let bound = (1.0 + eps) * c + margin;
+            self.restart();
+            if self.search(gm, theta0, Pass::Band(bound)).is_none() {
+                return false;
+            }
+            if self.start_settled() {
+                self.f.stats.focus_bound = bound;
+                if let Some(f) = &mut self.focus {
+                    f.bound = bound;
+                }
+                return self.finish();
+            }
+        }
+        // The start is not reached within the band (or at all): the whole
+        // lattice, as without the focus.
+        self.restart();
+        self.focus = None;
+        self.search(gm, theta0, Pass::Whole).is_some() && self.finish()
+    }
+
+    /// Forgets a search's values (not the nodes' evaluations, which do not
+    /// depend on the order of the search) before the next one.
+    fn restart(&mut self) {
+        self.f.value.fill(f32::INFINITY);
+        self.f.reach.fill(0.0);
+        self.parent.fill(SEED);
+        self.anchor.fill(NONE);
+        self.key.fill(f32::INFINITY);
+        for fl in &mut self.flags {
+            *fl &= !DONE;
+        }
+    }
+
+    /// The 8 lattice nodes around the focus's start (those
+    /// [`CtgField::value_at`] interpolates there).
+    fn start_nodes(&self) -> Vec<(usize, usize, usize)> {
+        let Some(focus) = &self.focus else {
+            return Vec::new();
+        };
+        let f = &*self.f;
+        let (m, theta) = (focus.start.m, focus.start.theta);
+        let fx = ((m.x - f.origin.x) / f.cell).clamp(0.0, (f.nx - 1) as f64);
+        let fy = ((m.y - f.origin.y) / f.cell).clamp(0.0, (f.ny - 1) as f64);
+        let fa = (angle_diff(f.theta0, theta) / f.dtheta).rem_euclid(f.na as f64);
+        let x0 = (fx.floor() as usize).min(f.nx.saturating_sub(2));
+        let y0 = (fy.floor() as usize).min(f.ny.saturating_sub(2));
+        let a0 = (fa.floor() as usize) % f.na;
+        (0..8usize)
+            .map(|d| {
+                let (dx, dy, da) = (d & 1, (d >> 1) & 1, d >> 2);
+                (
+                    (x0 + dx).min(f.nx - 1),
+                    (y0 + dy).min(f.ny - 1),
+                    (a0 + da) % f.na,
+                )
+            })
+            .collect()
+    }
+
+    /// Whether one of the start's nodes is settled.
+    fn start_settled(&self) -> bool {
+        self.start_nodes().iter().any(|&(x, y, a)| {
+            self.f
+                .slot(x, y, a)
+                .is_some_and(|i| self.flags[i] & DONE != 0)
+        })
+    }
+
+    /// The test of the motion from slot `from` to slot `to` (an any-angle
+    /// segment or a lattice edge), by `test`; with a focus remembered, so
+    /// that a later search of the build reuses it (the same answer: it
+    /// depends on the two nodes only).
+    #[inline]
+    fn tested(
+        &mut self,
+        from: usize,
+        to: usize,
+        segment: bool,
+        test: impl FnOnce(&mut Self) -> Option<f64>,
+    ) -> Option<f64> {
+        if self.focus.is_none() {
+            return test(self);
+        }
+        let key = (from as u32, to as u32, segment);
+        if let Some(&m) = self.motions.get(&key) {
+            return m;
+        }
+        let m = test(self);
+        self.motions.insert(key, m);
+        m
+    }
+
+    /// Whether the band admits value `g` at slot `j` (always, but in a band).
+    #[inline]
+    fn admits(&mut self, pass: Pass, g: f32, j: usize) -> bool {
+        match pass {
+            Pass::Band(bound) => f64::from(g) + self.h(j) <= bound,
+            _ => true,
+        }
+    }
+
+    /// Queues slot `j` at value `g`: keyed by `g`, or by `g + h` (at least
+    /// the last popped key) towards the start.
+    #[inline]
+    fn push(&mut self, heap: &mut RadixHeap, pass: Pass, g: f32, j: usize) {
+        if pass == Pass::Estimate {
+            let k = ((f64::from(g) + self.h(j)) as f32).max(f32::from_bits(heap.last));
+            self.key[j] = k;
+            heap.push(k, j);
+        } else {
+            heap.push(g, j);
+        }
+    }
+
+    /// The end of a build: the values of the nodes never settled (infinite;
+    /// with a focus, a valid node's value outside the band), the anchors
+    /// and the statistics. `true`.
+    fn finish(&mut self) -> bool {
+        let focus = self.focus.take();
+        for i in 0..self.flags.len() {
+            let fl = self.flags[i];
+            if fl & DONE != 0 {
+                continue;
+            }
+            self.f.value[i] = match &focus {
+                Some(fc) if fl & VALID != 0 => {
+                    let (m, u) = self.conf_u(i);
+                    self.f.reach[i] = -1.0;
+                    fc.outside(m, u) as f32
+                }
+                _ => f32::INFINITY,
+            };
+        }
+        self.f.focus = focus.map(std::sync::Arc::new);
+        self.f.anchor = std::mem::take(&mut self.anchor);
+        self.f.stats.slack_evals = self.evals.get();
+        true
+    }
+
+    /// One search of the build (see [`Pass`]); `None` if the build would
+    /// allocate more than the allowed slots. `Some(0)` after a whole or
+    /// band search; towards the start, the start's estimate (infinite if
+    /// the start's nodes are not reached).
+    fn search(&mut self, gm: Point, theta0: f64, pass: Pass) -> Option<f64> {
         let gx = (((gm.x - self.f.origin.x) / self.f.cell).round() as usize).min(self.f.nx - 1);
         let gy = (((gm.y - self.f.origin.y) / self.f.cell).round() as usize).min(self.f.ny - 1);
         let goal = self.slot_alloc(gx, gy, 0);
@@ -1923,11 +2345,16 @@ impl<'a> Builder<'a> {
         }
         for &j in &seeds {
             let c = self.f.time(&goal_conf, &self.f.conf(j)) as f32;
-            if c < self.f.value[j] {
+            if c < self.f.value[j] && self.admits(pass, c, j) {
                 self.f.value[j] = c;
-                heap.push(c, j);
+                self.push(&mut heap, pass, c, j);
             }
         }
+        let start_nodes = if pass == Pass::Estimate {
+            self.start_nodes()
+        } else {
+            Vec::new()
+        };
         let mut reached = 0usize;
         let mut reps = 0usize;
         let nm = self.moves.len();
@@ -1944,13 +2371,19 @@ impl<'a> Builder<'a> {
             })
             .collect();
         let (nx, ny, na) = (self.f.nx as i64, self.f.ny as i64, self.f.na as i64);
-        while let Some((v, j)) = heap.pop() {
+        while let Some((key, j)) = heap.pop() {
             // A stale entry: a better one was pushed since, or the node's
             // value was raised when its parent's edge proved blocked (then
             // its new entry comes later).
-            if self.flags[j] & DONE != 0 || v != self.f.value[j] {
+            let stale = if pass == Pass::Estimate {
+                key != self.key[j]
+            } else {
+                key != self.f.value[j]
+            };
+            if self.flags[j] & DONE != 0 || stale {
                 continue;
             }
+            let v = self.f.value[j];
             let pk = self.parent[j];
             if pk == SEED {
                 self.f.reach[j] = self.slack[j];
@@ -1958,14 +2391,14 @@ impl<'a> Builder<'a> {
                 let margin = if pk == SHORTCUT {
                     // An any-angle segment from the anchor reached j.
                     let g = self.anchor[j] as usize;
-                    self.segment_margin(g, j)
+                    self.tested(g, j, true, |b| b.segment_margin(g, j))
                 } else {
                     // The edge from the parent i by move pk reached j.
                     let k = usize::from(pk);
                     let i = self
                         .neighbour(j, reverse[k])
                         .expect("the parent is a neighbour");
-                    self.edge_margin(i, k, j)
+                    self.tested(i, j, false, |b| b.edge_margin(i, k, j))
                 };
                 if let Some(m) = margin {
                     self.f.reach[j] = m as f32;
@@ -2008,8 +2441,8 @@ impl<'a> Builder<'a> {
                     self.f.value[j] = best.0;
                     self.parent[j] = best.1;
                     self.anchor[j] = best_slot;
-                    if best.0.is_finite() {
-                        heap.push(best.0, j);
+                    if best.0.is_finite() && self.admits(pass, best.0, j) {
+                        self.push(&mut heap, pass, best.0, j);
                     }
                     continue;
                 }
@@ -2020,6 +2453,11 @@ impl<'a> Builder<'a> {
                 reps += 1;
             }
             let (ix, iy, ia) = self.f.coords(j);
+            if start_nodes.contains(&(ix, iy, ia)) {
+                let start = self.focus.as_ref().expect("towards the start").start;
+                self.f.stats.estimate_settled = reached;
+                return Some(f64::from(v) + self.f.time(&self.f.conf(j), &start));
+            }
             let (ix, iy, ia) = (ix as i64, iy as i64, ia as i64);
             // Lazy Theta*: the anchor a successor may take instead of j.
             let theta_anchor = (self.any_angle && self.anchor[j] != NONE).then(|| {
@@ -2085,27 +2523,195 @@ impl<'a> Builder<'a> {
                         }
                     }
                 }
-                if nv < self.f.value[t] {
+                if nv < self.f.value[t] && self.admits(pass, nv, t) {
                     self.f.value[t] = nv;
                     self.parent[t] = pk;
                     self.anchor[t] = anchor;
-                    heap.push(nv, t);
+                    self.push(&mut heap, pass, nv, t);
                 }
             }
             if self.f.value.len() > self.max_slots {
-                return false;
+                return None;
             }
         }
-        // Values of nodes never settled stay infinite.
-        for (i, fl) in self.flags.iter().enumerate() {
-            if fl & DONE == 0 {
-                self.f.value[i] = f32::INFINITY;
-            }
+        if pass == Pass::Estimate {
+            self.f.stats.estimate_settled = reached;
+            return Some(f64::INFINITY);
         }
-        self.f.anchor = std::mem::take(&mut self.anchor);
         self.f.stats.reached = reached;
         self.f.stats.representatives = reps;
-        self.f.stats.slack_evals = self.evals.get();
-        true
+        Some(0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::world::{Bounds, Obstacle};
+
+    /// A hall of 1000 x 600 split by a wall at x = 500 with a door 120
+    /// wide, a side room walled off in the north-west (its door facing
+    /// east), and the start and goal in the west and east halves.
+    fn hall() -> (World, PairState, PairState) {
+        let rect = |x0: f64, y0: f64, x1: f64, y1: f64| {
+            Obstacle::rectangle(Point::new(x0, y0), Point::new(x1, y1)).unwrap()
+        };
+        let mut w = World::with_obstacles(vec![
+            rect(490.0, 0.0, 510.0, 240.0),
+            rect(490.0, 360.0, 510.0, 600.0),
+            rect(0.0, 420.0, 300.0, 430.0),
+            rect(290.0, 430.0, 300.0, 500.0),
+        ]);
+        w.bounds = Some(Bounds::new(Point::new(0.0, 0.0), Point::new(1000.0, 600.0)).unwrap());
+        let at = |x: f64, y: f64| PairState::new(Point::new(x - 30.0, y), Point::new(x + 30.0, y));
+        (w, at(150.0, 250.0), at(850.0, 300.0))
+    }
+
+    /// Parameters under which the hall is a large workspace (the rule's
+    /// target far below its lattice at `max_cell`), so the focus applies.
+    fn large() -> CtgParams {
+        CtgParams {
+            target_nodes: 2000.0,
+            focus: 0.02,
+            ..CtgParams::default()
+        }
+    }
+
+    fn pair() -> Pair {
+        Pair {
+            ladder_length: 60.0,
+            ..Pair::default()
+        }
+    }
+
+    /// The value of the node at `(x, y, a)` in `f`, if stored.
+    fn value_of(f: &CtgField, (x, y, a): (usize, usize, usize)) -> Option<f32> {
+        f.slot(x, y, a).map(|i| f.value[i])
+    }
+
+    #[test]
+    fn a_focused_build_settles_the_whole_builds_values() {
+        let (w, start, goal) = hall();
+        let focused = CtgField::new(&pair(), &w, &goal, Some(&start), &large());
+        let whole = CtgField::new(
+            &pair(),
+            &w,
+            &goal,
+            Some(&start),
+            &CtgParams {
+                focus: f64::INFINITY,
+                ..large()
+            },
+        );
+        assert!(whole.focus.is_none());
+        let focus = focused.focus.as_ref().expect("focused");
+        assert_eq!(focused.cell, whole.cell);
+        let (fs, ws) = (focused.stats(), whole.stats());
+        assert!(
+            fs.reached * 2 < ws.reached,
+            "{} of {}",
+            fs.reached,
+            ws.reached
+        );
+        assert!(fs.focus_bound > fs.focus_estimate && fs.estimate_settled > 0);
+        // The start's value, bit for bit.
+        assert_eq!(focused.estimate(&start), whole.estimate(&start));
+        let (mut same, mut settled) = (0, 0);
+        for i in 0..focused.value.len() {
+            let v = focused.value[i];
+            if !v.is_finite() || focused.reach[i] < 0.0 {
+                continue;
+            }
+            settled += 1;
+            let w = value_of(&whole, focused.coords(i)).expect("reached in the whole build");
+            if w == v {
+                same += 1;
+                continue;
+            }
+            // Only near the band's edge, where a route of the whole build
+            // (its any-angle segments reach 16 cells) may leave the band.
+            let (m, u) = focused.conf_u(i);
+            let f = f64::from(v) + focus.time_from_start(m, u);
+            assert!(f > fs.focus_bound - focus.margin, "{v} against {w}, {f}");
+            assert!((v - w).abs() <= 1e-2 * w, "{v} against {w}");
+        }
+        assert_eq!(settled, fs.reached);
+        assert!(same as f64 >= 0.95 * settled as f64, "{same} of {settled}");
+    }
+
+    #[test]
+    fn outside_the_band_values_are_lower_bounds_and_unattractive() {
+        let (w, start, goal) = hall();
+        let p = large();
+        let focused = CtgField::new(&pair(), &w, &goal, Some(&start), &p);
+        let whole = CtgField::new(
+            &pair(),
+            &w,
+            &goal,
+            Some(&start),
+            &CtgParams {
+                focus: f64::INFINITY,
+                ..p
+            },
+        );
+        let focus = focused.focus.as_ref().expect("focused");
+        let bound = focused.stats().focus_bound;
+        // The lower bound from the start is consistent up to about a cell
+        // of its grid (the bound's cells are read one at a time).
+        let slack = (p.focus_cell * std::f64::consts::SQRT_2) as f32;
+        let mut outside = 0;
+        for i in 0..focused.value.len() {
+            if focused.reach[i] >= 0.0 || !focused.value[i].is_finite() {
+                continue;
+            }
+            outside += 1;
+            let v = focused.value[i];
+            let (m, u) = focused.conf_u(i);
+            // A route through it looks no shorter than the band's bound.
+            assert!(f64::from(v) + focus.time_from_start(m, u) >= bound - 1e-3);
+            if let Some(w) = value_of(&whole, focused.coords(i)).filter(|w| w.is_finite()) {
+                assert!(v <= w + slack, "{v} above the whole build's {w}");
+            }
+        }
+        assert!(outside > 100, "{outside}");
+        // Far from every node of the band (the side room) the field still
+        // has a value: the band's bound less the bound from the start.
+        let far = PairState::new(Point::new(60.0, 560.0), Point::new(120.0, 560.0));
+        let h = focused.estimate(&far);
+        assert!(h.is_finite() && h >= focused.estimate(&start), "{h}");
+        assert!(focused.estimate_along(&far).is_finite());
+    }
+
+    /// The focus's bound never exceeds the lattice's time from the start:
+    /// the whole field *towards the start* (the motions reversed) is the
+    /// lattice time from the start, at least the true time.
+    #[test]
+    fn the_focus_bound_is_below_the_lattice_time_from_the_start() {
+        let (w, start, goal) = hall();
+        let p = large();
+        let focused = CtgField::new(&pair(), &w, &goal, Some(&start), &p);
+        let focus = focused.focus.as_ref().expect("focused");
+        let back = CtgField::new(
+            &pair(),
+            &w,
+            &start,
+            None,
+            &CtgParams {
+                focus: f64::INFINITY,
+                ..p
+            },
+        );
+        let mut checked = 0;
+        for i in 0..back.value.len() {
+            let v = back.value[i];
+            if !v.is_finite() {
+                continue;
+            }
+            let (m, u) = back.conf_u(i);
+            let h = focus.time_from_start(m, u);
+            assert!(h <= f64::from(v) + 1e-3, "{h} above {v}");
+            checked += 1;
+        }
+        assert!(checked > 10_000, "{checked}");
     }
 }
