@@ -208,6 +208,17 @@ fn prepare(c: &mut Criterion) {
             inst.world.obstacles.len(),
             inst.world.bounds.map(|b| b.max - b.min)
         );
+        // What the field's build did (a focused build settles only the
+        // band of routes from the start, `CtgParams::focus`).
+        let mut robot = SearchPolicy::new(SearchConfig::default(), 1.0);
+        robot.decide(&inst.observe(Side::A, &obs_state, 0));
+        if let Some(st) = robot.field().map(|f| *f.stats()) {
+            eprintln!(
+                "{}: field cell {:.2}, {} nodes reached ({} by the estimate towards the start), \
+                 band bound {:.1} (0: the whole lattice), {} slack evaluations",
+                s.name, st.cell, st.reached, st.estimate_settled, st.focus_bound, st.slack_evals
+            );
+        }
     }
     g.finish();
 }

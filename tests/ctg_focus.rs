@@ -29,9 +29,9 @@ fn at(x: f64, y: f64) -> PairState {
     PairState::new(Point::new(x - 30.0, y), Point::new(x + 30.0, y))
 }
 
-/// The hall is a large workspace under these parameters (the rule's
-/// target far below its lattice at the largest cell), so the field is
-/// focused.
+/// The hall (free area about 590,000) is a large workspace under these
+/// parameters, so the field is focused (and its lattice coarse, cell 10,
+/// for time).
 fn config() -> SearchConfig {
     SearchConfig {
         // A belief revision would rebuild the robot's field at the state
@@ -40,6 +40,7 @@ fn config() -> SearchConfig {
         heuristic: ladder::search::HeuristicParams {
             field: CtgParams {
                 target_nodes: 2000.0,
+                focus_area: 1e5,
                 ..CtgParams::default()
             },
             ..Default::default()

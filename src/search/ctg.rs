@@ -144,16 +144,23 @@ pub struct CtgParams {
     /// ```
     #[serde(default = "large_nodes")]
     pub large_nodes: f64,
-    /// The focus of a large workspace's build (where
-    /// [`CtgParams::large_nodes`] applies, in a bounded world, with a
-    /// start): instead of the whole lattice, only the nodes on routes from
-    /// the start to the goal within `(1 + focus) C + margin` are settled,
-    /// `C` the start's value (see [`CtgField::new`]). `INFINITY` builds the
+    /// The focus of a large workspace's build (free area at least
+    /// [`CtgParams::focus_area`], in a bounded world, with a start):
+    /// instead of the whole lattice, only the nodes on routes from the
+    /// start to the goal within `(1 + focus) C + margin` are settled, `C`
+    /// the start's value (see the module docs). `INFINITY` builds the
     /// whole lattice everywhere. The calibration (generated maps; measured
     /// on `den520d-crossing`, `brc202d-crossing` and a generated
     /// 2000 x 2000 map): docs/performance.md (default: `0.02`).
     #[serde(default = "focus")]
     pub focus: f64,
+    /// The smallest free area `A` of the cell rule (square world units)
+    /// whose build is focused ([`CtgParams::focus`]). Every small shipped
+    /// scene has at most 532,709 (`sharp-bend-120`; fig8 228,800,
+    /// den312d-room 239,507), den520d-crossing 2.8 M (default: `1e6`, a
+    /// workspace of 1000 x 1000).
+    #[serde(default = "focus_area")]
+    pub focus_area: f64,
     /// The `margin` of [`CtgParams::focus`], in cells' time at the slower
     /// speed (default: `8`).
     #[serde(default = "focus_margin")]
@@ -215,6 +222,7 @@ impl Default for CtgParams {
             max_cell: 10.0,
             large_nodes: 150_000.0,
             focus: 0.02,
+            focus_area: 1e6,
             focus_margin: 8.0,
             focus_cell: 5.0,
             angle_factor: 1.0,
@@ -238,6 +246,10 @@ fn large_nodes() -> f64 {
 
 fn focus() -> f64 {
     CtgParams::default().focus
+}
+
+fn focus_area() -> f64 {
+    CtgParams::default().focus_area
 }
 
 fn focus_margin() -> f64 {
@@ -567,8 +579,8 @@ impl CtgField {
     /// use ladder::world::{Bounds, World};
     /// let room = World::bounded(Bounds::new(Point::new(0.0, 0.0), Point::new(900.0, 300.0)).unwrap());
     /// let at = |x: f64| PairState::new(Point::new(x - 50.0, 150.0), Point::new(x + 50.0, 150.0));
-    /// // A target the room exceeds at the largest cell: a "large" workspace.
-    /// let p = CtgParams { target_nodes: 2000.0, ..CtgParams::default() };
+    /// // A room of 270,000 counts as large here (the default is 1e6).
+    /// let p = CtgParams { focus_area: 1e5, ..CtgParams::default() };
     /// let focused = CtgField::new(&Pair::default(), &room, &at(800.0), Some(&at(100.0)), &p);
     /// let whole = CtgField::new(&Pair::default(), &room, &at(800.0), Some(&at(100.0)),
     ///     &CtgParams { focus: f64::INFINITY, ..p });
@@ -593,7 +605,11 @@ impl CtgField {
         let rule = cell_rule(pair, &grid, goal, params);
         // The focus (see `CtgParams::focus`): large workspaces only.
         let focus = match start {
-            Some(s) if rule.3 && params.focus >= 0.0 && params.focus.is_finite() => {
+            Some(s)
+                if rule.1 >= params.focus_area
+                    && params.focus >= 0.0
+                    && params.focus.is_finite() =>
+            {
                 Focus::new(pair, world, s, goal, params)
             }
             _ => None,
@@ -2567,11 +2583,12 @@ mod tests {
         (w, at(150.0, 250.0), at(850.0, 300.0))
     }
 
-    /// Parameters under which the hall is a large workspace (the rule's
-    /// target far below its lattice at `max_cell`), so the focus applies.
+    /// Parameters under which the hall is a large workspace (and its
+    /// lattice coarse, cell 10, for time), so the focus applies.
     fn large() -> CtgParams {
         CtgParams {
             target_nodes: 2000.0,
+            focus_area: 1e5,
             focus: 0.02,
             ..CtgParams::default()
         }
