@@ -299,6 +299,8 @@ fn scenario_toml(t: &mut Table) {
             "b = [500.0, 250.0]",
             "b = [500.0, 300.0]",
         ),
+        ("name empty", "name = \"fig8\"", "name = \"\""),
+        ("name blank", "name = \"fig8\"", "name = \"   \""),
         (
             "robot unknown key",
             "a = { radius = 10.0, max_speed = 1.0 }",
@@ -730,6 +732,14 @@ fn run_flags(t: &mut Table) {
     t.row(
         "run --html into /proc",
         &["run", "fig3-L200", "--html", "/proc/ladder.html"],
+    );
+    t.row(
+        "run --svg named .png",
+        &["run", "fig3-L200", "--svg", "{D}/run.png"],
+    );
+    t.row(
+        "run --html named .svg",
+        &["run", "fig3-L200", "--html", "{D}/run.svg"],
     );
     t.row(
         "run --json twice",
@@ -2124,6 +2134,14 @@ const EXPECTED: &[(&str, &str)] = &[
         "error: {D}/circle-radius-nan.toml: workspace.obstacles[0].circle.radius: expected a finite number > 0, got NaN",
     ),
     (
+        "toml name empty",
+        "error: {D}/name-empty.toml: name: expected a non-empty name (or none: the file's stem), got \"\"",
+    ),
+    (
+        "toml name blank",
+        "error: {D}/name-blank.toml: name: expected a non-empty name (or none: the file's stem), got \"   \"",
+    ),
+    (
         "toml circle centre inf",
         "error: {D}/circle-centre-inf.toml: workspace.obstacles[0].circle.center: expected a finite number, got inf",
     ),
@@ -2787,6 +2805,14 @@ const EXPECTED: &[(&str, &str)] = &[
     (
         "run --html into /proc",
         "error: /proc/ladder.html: cannot write the file: No such file or directory (os error 2)",
+    ),
+    (
+        "run --svg named .png",
+        "error: --svg: {D}/run.png: expected a file ending in .svg (an SVG picture)",
+    ),
+    (
+        "run --html named .svg",
+        "error: --html: {D}/run.svg: expected a file ending in .html or .htm (an HTML page)",
     ),
     (
         "run --json twice",

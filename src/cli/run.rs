@@ -209,6 +209,15 @@ impl RunArgs {
     /// file and the field or line, and what was expected.
     pub fn validate(&self) -> Result<RunConfig, CliError> {
         super::require_step_limit(self.step_limit)?;
+        // The pictures are written after the run: a file named for another
+        // format is refused before anything runs or is written.
+        require_extension("--svg", self.svg.as_deref(), &["svg"], "an SVG picture")?;
+        require_extension(
+            "--html",
+            self.html.as_deref(),
+            &["html", "htm"],
+            "an HTML page",
+        )?;
         if self.family == Some(ScenarioName::Corridor) {
             return self.validate_corridor();
         }
@@ -488,6 +497,31 @@ pub fn motion_picture(title: &str, instance: &Instance, trace: &Trace) -> String
     fig.bounds = instance.world.bounds;
     fig.obstacles = instance.world.obstacle_outlines();
     motion_svg(&fig)
+}
+
+/// `Ok` if `path` is absent or ends in one of `extensions` (any case);
+/// otherwise a usage error naming `flag`, the file and what was expected.
+fn require_extension(
+    flag: &str,
+    path: Option<&std::path::Path>,
+    extensions: &[&str],
+    what: &str,
+) -> Result<(), CliError> {
+    let Some(path) = path else {
+        return Ok(());
+    };
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    if ext.is_some_and(|e| extensions.contains(&e.as_str())) {
+        return Ok(());
+    }
+    let names: Vec<String> = extensions.iter().map(|e| format!(".{e}")).collect();
+    Err(CliError::Usage(format!(
+        "{flag}: {}: expected a file ending in {} ({what})",
+        path.display(),
+        names.join(" or ")
+    )))
 }
 
 #[cfg(test)]

@@ -378,6 +378,15 @@ impl ScenarioSpec {
         read_map: &dyn Fn(&Path) -> std::io::Result<String>,
     ) -> Result<Scenario, FileError> {
         let field = |field: &str, message: String| FileError::field(file, field, message);
+        if let Some(name) = &self.name {
+            // Records, summaries and file names are keyed by it.
+            if name.trim().is_empty() {
+                return Err(field(
+                    "name",
+                    format!("expected a non-empty name (or none: the file's stem), got {name:?}"),
+                ));
+            }
+        }
         let model = |field_name: &str, e: ModelError| {
             let ModelError::Invalid {
                 expected, value, ..
