@@ -867,6 +867,18 @@ fn other_commands(t: &mut Table) {
             ],
         ),
         (
+            "grid --lookahead depth above u32",
+            &[
+                "grid",
+                "{R}/data/movingai/maps/arena.map",
+                "{R}/data/movingai/scen/arena.map.scen",
+                "--planner",
+                "lrta",
+                "--lookahead",
+                "4294967296",
+            ],
+        ),
+        (
             "grid --weight below 1",
             &[
                 "grid",
@@ -2965,6 +2977,10 @@ const EXPECTED: &[(&str, &str)] = &[
     (
         "grid --lookahead zero",
         "error: invalid argument: --lookahead must be at least 1",
+    ),
+    (
+        "grid --lookahead depth above u32",
+        "error: invalid argument: --lookahead is a depth for LRTA*: expected at most 4294967295, got 4294967296",
     ),
     (
         "grid --weight below 1",

@@ -528,6 +528,18 @@ fn check_args(args: &GridArgs) -> Result<(), GridError> {
             "--lookahead must be at least 1".into(),
         ));
     }
+    // A depth (LRTA*, RTA*) is a u32 in the planners; a larger value
+    // would be cut to u32::MAX without a word.
+    if args.planner.entry().lookahead == planners::Lookahead::Depth
+        && args.lookahead > u64::from(u32::MAX)
+    {
+        return Err(GridError::InvalidArgument(format!(
+            "--lookahead is a depth for {}: expected at most {}, got {}",
+            args.planner.entry().name,
+            u32::MAX,
+            args.lookahead
+        )));
+    }
     if !(args.weight >= 1.0 && args.weight.is_finite()) {
         return Err(GridError::InvalidArgument(format!(
             "--weight must be a number of at least 1, found {}",
