@@ -432,12 +432,15 @@ impl Focus {
         let pad = pair.ladder_length + 50.0;
         let region = [start.pos[0], start.pos[1], goal.pos[0], goal.pos[1]];
         let cell = params.focus_cell.max(1e-3);
-        // The four fields are independent: built side by side.
-        let field = |p: Point| WorkspaceField::new_knight(world, p, r, cell, &region, pad);
-        let ((a, b), (ga, gb)) = rayon::join(
-            || rayon::join(|| field(start.pos[0]), || field(start.pos[1])),
-            || rayon::join(|| field(goal.pos[0]), || field(goal.pos[1])),
-        );
+        // The four fields share one rasterization (the world is bounded, so
+        // they cover the same rectangle with the same radius) and are built
+        // side by side.
+        let specs = [start.pos[0], start.pos[1], goal.pos[0], goal.pos[1]].map(|p| (p, r));
+        let mut fields = WorkspaceField::build_many(world, &specs, cell, &region, pad, true);
+        let gb = fields.pop().expect("four fields");
+        let ga = fields.pop().expect("four fields");
+        let b = fields.pop().expect("four fields");
+        let a = fields.pop().expect("four fields");
         let half = pair.ladder_length / 2.0;
         let sm = nalgebra::center(&start.pos[0], &start.pos[1]);
         let sab = start.pos[1] - start.pos[0];
@@ -628,17 +631,34 @@ impl CtgField {
         if let Some(s) = start {
             region.extend(s.pos);
         }
-        let grid = std::sync::Arc::new(ClearanceGrid::new(world, &region, &params.clearance));
-        let clearance_ms = t0.elapsed().as_secs_f64() * 1e3;
+        let focused = params.focus >= 0.0 && params.focus.is_finite();
+        // The focus's fields do not depend on the clearance grid: where the
+        // world's bounds are large enough for the rule's free area to reach
+        // `focus_area` (that area lies within them), they are built beside
+        // the grid, and dropped if the rule then does not focus. Either way
+        // the focus is the one built after the rule.
+        let ahead = match (start, world.bounds) {
+            (Some(_), Some(b)) if focused => {
+                let size = b.max - b.min;
+                size.x * size.y >= params.focus_area
+            }
+            _ => false,
+        };
+        let ((grid, clearance_ms), early) = rayon::join(
+            || {
+                let grid = ClearanceGrid::new(world, &region, &params.clearance);
+                (std::sync::Arc::new(grid), t0.elapsed().as_secs_f64() * 1e3)
+            },
+            || match start {
+                Some(s) if ahead => Focus::new(pair, world, s, goal, params),
+                _ => None,
+            },
+        );
         let rule = cell_rule(pair, &grid, goal, params);
         // The focus (see `CtgParams::focus`): large workspaces only.
         let focus = match start {
-            Some(s)
-                if rule.1 >= params.focus_area
-                    && params.focus >= 0.0
-                    && params.focus.is_finite() =>
-            {
-                Focus::new(pair, world, s, goal, params)
+            Some(s) if rule.1 >= params.focus_area && focused => {
+                early.or_else(|| Focus::new(pair, world, s, goal, params))
             }
             _ => None,
         };
@@ -2658,6 +2678,66 @@ mod tests {
     /// The value of the node at `(x, y, a)` in `f`, if stored.
     fn value_of(f: &CtgField, (x, y, a): (usize, usize, usize)) -> Option<f32> {
         f.slot(x, y, a).map(|i| f.value[i])
+    }
+
+    /// `WorkspaceField::build_many` (one rasterization per rectangle and
+    /// radius, the fields side by side) gives each field its own
+    /// constructor's estimates, bit for bit, on one thread and on two; and
+    /// a build with the focus's fields made beside the clearance grid
+    /// gives the same field on one thread and on two.
+    #[test]
+    fn shared_rasterizations_and_parallel_builds_change_no_value() {
+        let (w, start, goal) = hall();
+        let pool = |n: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap()
+        };
+        let region = [start.pos[0], start.pos[1]];
+        let specs = [
+            (goal.pos[0], 10.0),
+            (goal.pos[1], 10.0),
+            (start.pos[0], 4.0),
+            (Point::new(600.0, 100.0), 0.0),
+        ];
+        let probes: Vec<Point> = (0..40)
+            .flat_map(|i| {
+                (0..24).map(move |j| Point::new(12.5 + 25.0 * i as f64, 12.5 + 25.0 * j as f64))
+            })
+            .collect();
+        for knight in [false, true] {
+            let alone: Vec<Vec<u64>> = specs
+                .iter()
+                .map(|&(g, r)| {
+                    let f = if knight {
+                        WorkspaceField::new_knight(&w, g, r, 5.0, &region, 80.0)
+                    } else {
+                        WorkspaceField::new(&w, g, r, 5.0, &region, 80.0)
+                    };
+                    probes.iter().map(|&p| f.estimate(p).to_bits()).collect()
+                })
+                .collect();
+            for n in [1, 2] {
+                let many = pool(n)
+                    .install(|| WorkspaceField::build_many(&w, &specs, 5.0, &region, 80.0, knight));
+                let got: Vec<Vec<u64>> = many
+                    .iter()
+                    .map(|f| probes.iter().map(|&p| f.estimate(p).to_bits()).collect())
+                    .collect();
+                assert_eq!(got, alone, "knight {knight}, {n} threads");
+            }
+        }
+        let build = |n: usize| {
+            pool(n).install(|| CtgField::new(&pair(), &w, &goal, Some(&start), &large()))
+        };
+        let (one, two) = (build(1), build(2));
+        assert!(one.focus.is_some());
+        assert_eq!(one.value, two.value);
+        assert_eq!(
+            one.estimate(&start).to_bits(),
+            two.estimate(&start).to_bits()
+        );
     }
 
     #[test]

@@ -191,41 +191,97 @@ impl WorkspaceField {
         pad: f64,
         knight: bool,
     ) -> Self {
+        Self::build_many(world, &[(goal, radius)], cell, region, pad, knight)
+            .pop()
+            .expect("one field per goal")
+    }
+
+    /// The fields of [`WorkspaceField::new`] (or
+    /// [`WorkspaceField::new_knight`] with `knight`) for each `(goal,
+    /// radius)` of `specs`, in order, with the same `cell`, `region` and
+    /// `pad`. Fields whose grids cover the same rectangle with the same
+    /// radius (in a bounded world, every field of one radius) share one
+    /// rasterization of the world, and the fields' searches run side by
+    /// side (`rayon`): each field is the one its own constructor gives, on
+    /// any number of threads.
+    pub(crate) fn build_many(
+        world: &World,
+        specs: &[(Point, f64)],
+        cell: f64,
+        region: &[Point],
+        pad: f64,
+        knight: bool,
+    ) -> Vec<Self> {
+        use rayon::prelude::*;
         if world.bounds.is_none() && world.obstacles.is_empty() {
-            return WorkspaceField {
-                origin: Point::origin(),
-                cell,
-                size: (0, 0),
-                field: None,
-                goal,
+            return specs
+                .iter()
+                .map(|&(goal, _)| WorkspaceField {
+                    origin: Point::origin(),
+                    cell,
+                    size: (0, 0),
+                    field: None,
+                    goal,
+                })
+                .collect();
+        }
+        // Each field's rectangle and the distinct (rectangle, radius) grids.
+        type Key = [u64; 5];
+        let key =
+            |lo: Point, hi: Point, r: f64| [lo.x, lo.y, hi.x, hi.y, r].map(f64::to_bits) as Key;
+        let mut rasters: Vec<(Key, Point, (usize, usize), f64)> = Vec::new();
+        let mut which = Vec::with_capacity(specs.len());
+        for &(goal, radius) in specs {
+            let mut pts = region.to_vec();
+            pts.push(goal);
+            let (lo, hi) = extent(world, &pts, pad);
+            let k = key(lo, hi, radius);
+            let i = match rasters.iter().position(|r| r.0 == k) {
+                Some(i) => i,
+                None => {
+                    let w = ((hi.x - lo.x) / cell).ceil().max(1.0) as usize;
+                    let h = ((hi.y - lo.y) / cell).ceil().max(1.0) as usize;
+                    rasters.push((k, lo, (w, h), radius));
+                    rasters.len() - 1
+                }
             };
+            which.push(i);
         }
-        let mut pts = region.to_vec();
-        pts.push(goal);
-        let (lo, hi) = extent(world, &pts, pad);
-        let w = ((hi.x - lo.x) / cell).ceil().max(1.0) as usize;
-        let h = ((hi.y - lo.y) / cell).ceil().max(1.0) as usize;
-        let mut grid = OccupancyGrid::new(w, h);
-        for (k, b) in blocked_cells(world, lo, cell, (w, h), radius, true)
-            .into_iter()
-            .enumerate()
-        {
-            if b {
-                grid.set_blocked(k % w, k / w, true);
-            }
-        }
-        let g = (goal - lo) / cell;
-        WorkspaceField {
-            origin: lo,
-            cell,
-            size: (w, h),
-            field: Some(if knight {
-                DiskField::new_knight(&grid, [g.x, g.y], 0.0)
-            } else {
-                DiskField::new(&grid, [g.x, g.y], 0.0)
-            }),
-            goal,
-        }
+        let grids: Vec<OccupancyGrid> = rasters
+            .par_iter()
+            .map(|&(_, lo, (w, h), radius)| {
+                let mut grid = OccupancyGrid::new(w, h);
+                for (k, b) in blocked_cells(world, lo, cell, (w, h), radius, true)
+                    .into_iter()
+                    .enumerate()
+                {
+                    if b {
+                        grid.set_blocked(k % w, k / w, true);
+                    }
+                }
+                grid
+            })
+            .collect();
+        specs
+            .par_iter()
+            .zip(which.par_iter())
+            .map(|(&(goal, _), &i)| {
+                let (_, lo, size, _) = rasters[i];
+                let grid = &grids[i];
+                let g = (goal - lo) / cell;
+                WorkspaceField {
+                    origin: lo,
+                    cell,
+                    size,
+                    field: Some(if knight {
+                        DiskField::new_knight(grid, [g.x, g.y], 0.0)
+                    } else {
+                        DiskField::new(grid, [g.x, g.y], 0.0)
+                    }),
+                    goal,
+                }
+            })
+            .collect()
     }
 
     /// The lower bound on the path length from `p` to the goal (`INFINITY` where the disk cannot be).
@@ -303,11 +359,20 @@ impl PairBound {
         let pad = pair.ladder_length + 50.0;
         let mid_goal = nalgebra::center(&goal.pos[0], &goal.pos[1]);
         let radius = pair.robots[0].radius.min(pair.robots[1].radius);
+        // The three fields (the robots' grids shared where their radii are
+        // equal), built side by side.
+        let specs = [
+            (goal.pos[0], pair.robots[0].radius),
+            (goal.pos[1], pair.robots[1].radius),
+            (mid_goal, 0.0),
+        ];
+        let mut fields = WorkspaceField::build_many(world, &specs, cell, region, pad, false);
+        let midpoint = fields.pop().expect("three fields");
+        let b = fields.pop().expect("three fields");
+        let a = fields.pop().expect("three fields");
         PairBound {
-            robots: [0, 1].map(|i| {
-                WorkspaceField::new(world, goal.pos[i], pair.robots[i].radius, cell, region, pad)
-            }),
-            midpoint: WorkspaceField::new(world, mid_goal, 0.0, cell, region, pad),
+            robots: [a, b],
+            midpoint,
             speeds: [pair.robots[0].max_speed, pair.robots[1].max_speed],
             ladder: pair.ladder_length,
             allowance: (2.0 * radius).min(pair.ladder_length),
