@@ -597,6 +597,9 @@ fn policies(t: &mut Table) {
         ("deadline zero", "rtaa:deadline_ms=0"),
         ("deadline negative", "rtaa:deadline_ms=-5"),
         ("partner model unknown", "lss-lrta:partner=psychic"),
+        ("rollout negative", "lss-lrta:rollout=-1"),
+        ("rollout too long", "lss-lrta:rollout=10001"),
+        ("central with a rollout", "central:rtaa:rollout=4"),
         ("partner_speed zero", "rtaa:partner_speed=0"),
         ("adapt not a bool", "rtaa:adapt=maybe"),
         ("offline weight below 1", "offline:weight=0.5"),
@@ -2492,7 +2495,7 @@ const EXPECTED: &[(&str, &str)] = &[
     ),
     (
         "policy unknown parameter",
-        "error: --policy: lss-lrta:depth2=4: unknown parameter `depth2`: expected one of budget, partner_speed, adapt, deadline_ms, partner",
+        "error: --policy: lss-lrta:depth2=4: unknown parameter `depth2`: expected one of budget, partner_speed, adapt, deadline_ms, partner, rollout",
     ),
     (
         "policy duplicate parameter",
@@ -2585,6 +2588,18 @@ const EXPECTED: &[(&str, &str)] = &[
     (
         "policy partner model unknown",
         "error: --policy: lss-lrta:partner=psychic: partner: expected one of plan, observed, detect, identify, alg1, got `psychic`",
+    ),
+    (
+        "policy rollout negative",
+        "error: --policy: lss-lrta:rollout=-1: rollout: expected an integer from 0 (no rollouts) to 10000, got `-1`",
+    ),
+    (
+        "policy rollout too long",
+        "error: --policy: lss-lrta:rollout=10001: rollout: expected an integer from 0 (no rollouts) to 10000, got `10001`",
+    ),
+    (
+        "policy central with a rollout",
+        "error: --policy: central:rtaa:rollout=4: central: the central planner knows both true speeds and plans for both robots; partner_speed, partner, rollout and adapt do not apply",
     ),
     (
         "policy partner_speed zero",

@@ -104,11 +104,15 @@ fn reproduce_out_writes_tables_and_figures() {
         ("search.fig6.unknown_speed", "reached"),
         ("search.fig5.mean_ratio", "<= 1.0126"),
         ("search.fig5.at_most_alg1", ">= 182"),
+        ("search.fig8-rotate.mixed_alg1", "<= 1.2"),
     ] {
         let l = line(id);
         assert!(l.ends_with(&format!(" {bar:<16} yes")), "{l}");
     }
-    for id in ["alg3.l480.noin_gain", "search.fig8-rotate.mixed_alg1"] {
+    for id in [
+        "alg3.l480.noin_gain",
+        "search.fig8-rotate.mixed_alg1_stalled",
+    ] {
         let l = line(id);
         assert!(l.contains(" no (known deviation: "), "{l}");
     }

@@ -249,7 +249,7 @@ fn every_class_of_bad_scenario_is_an_error_naming_file_and_line_or_field() {
         ),
         (
             vec!["--partner", "rtaa:lookahead=4"],
-            "error: --partner: rtaa:lookahead=4: unknown parameter `lookahead`: expected one of budget, partner_speed, adapt, deadline_ms, partner",
+            "error: --partner: rtaa:lookahead=4: unknown parameter `lookahead`: expected one of budget, partner_speed, adapt, deadline_ms, partner, rollout",
         ),
         (
             vec!["--policy", "lss-lrta", "--estimate", "2"],

@@ -222,40 +222,78 @@ fn identify_does_not_take_another_policy_for_alg1() {
     assert_eq!(switched, None);
 }
 
-/// The bar of issue 11: a mixed pair with ALG1 on fig8-rotate reaches
-/// within 1.2 times the search pair's finish time and is stalled at most 5 %
-/// of its steps. `search` is the search robot's side.
-fn mixed_pair_within_the_bar(search: Side, model: PartnerModel) {
+/// A mixed pair with ALG1 on fig8-rotate: the finish times of the
+/// search pair and of the mixed pair, and the mixed pair's stalled share.
+/// `search` is the search robot's side.
+fn mixed_pair(search: Side, model: PartnerModel, config: SearchConfig) -> (f64, f64, f64) {
     let inst = ladder::scenario::file::resolve("fig8-rotate")
         .unwrap()
         .instance;
     let (pair, _) = run_pair(&inst, [Some(PartnerModel::Plan); 2], 3000);
     let pair = pair.outcome.finish_time().expect("the search pair reaches") as f64;
-    let robots = match search {
-        Side::A => [Some(model), None],
-        Side::B => [None, Some(model)],
-    };
-    let (sum, trace) = run_pair(&inst, robots, 3000);
-    let finish = sum.outcome.finish_time().unwrap_or_else(|| {
-        panic!("{:?}: {}", robots, sum.outcome);
-    }) as f64;
-    let stalled = stalled_share(&inst, &trace);
-    assert!(
-        finish <= 1.2 * pair && stalled <= 0.05,
-        "search on {search:?} with {model:?}: finish {finish} (search pair {pair}), stalled {:.1} %",
-        100.0 * stalled
+    let speeds = [inst.pair.robots[0].max_speed, inst.pair.robots[1].max_speed];
+    let i = search.index();
+    let mut s = SearchPolicy::new(
+        SearchConfig {
+            partner: model,
+            ..config
+        },
+        speeds[1 - i],
     );
+    let mut alg1 = Alg1::new(Alg1Params::default(), speeds[i]);
+    let sim = SimConfig {
+        step_limit: 3000,
+        ..SimConfig::default()
+    };
+    let robots: [&mut dyn Policy; 2] = match search {
+        Side::A => [&mut s, &mut alg1],
+        Side::B => [&mut alg1, &mut s],
+    };
+    let (sum, trace) = simulate(&inst, &sim, robots).unwrap();
+    let finish = sum.outcome.finish_time().unwrap_or_else(|| {
+        panic!("search on {search:?} with {model:?}: {}", sum.outcome);
+    }) as f64;
+    (pair, finish, stalled_share(&inst, &trace))
+}
+
+/// The bar of issue 11: a mixed pair with ALG1 on fig8-rotate reaches
+/// within 1.2 times the search pair's finish time, in both orders, under
+/// the default (`Identify`) and under `Known(ALG1)`.
+#[test]
+fn mixed_pairs_on_fig8_rotate_reach_within_the_bar() {
+    for side in [Side::A, Side::B] {
+        for model in [PartnerModel::default(), known_alg1()] {
+            let (pair, finish, _) = mixed_pair(side, model, SearchConfig::default());
+            assert!(
+                finish <= 1.2 * pair,
+                "search on {side:?} with {model:?}: finish {finish}, search pair {pair}"
+            );
+        }
+    }
+}
+
+/// Without the rollouts (`RolloutParams::horizon` 0) the search robot
+/// first misses that bar (715 against the search pair's 476): the
+/// rollouts are what meets it.
+#[test]
+fn without_rollouts_search_then_alg1_on_fig8_rotate_misses_the_bar() {
+    let mut config = SearchConfig::default();
+    config.rollout.horizon = 0;
+    let (pair, finish, _) = mixed_pair(Side::A, PartnerModel::default(), config);
+    assert!(finish > 1.2 * pair, "finish {finish}, search pair {pair}");
+}
+
+/// The stalled share of issue 11's bar: at most 5 % of the steps, in
+/// both orders.
+#[test]
+fn alg1_then_search_on_fig8_rotate_is_not_stalled() {
+    let (_, _, stalled) = mixed_pair(Side::B, PartnerModel::default(), SearchConfig::default());
+    assert!(stalled <= 0.05, "stalled {:.1} %", 100.0 * stalled);
 }
 
 #[test]
-fn alg1_then_search_on_fig8_rotate_is_within_the_bar() {
-    mixed_pair_within_the_bar(Side::B, PartnerModel::default());
-    mixed_pair_within_the_bar(Side::B, known_alg1());
-}
-
-#[test]
-#[ignore = "deviation (README, docs/search.md \"Mixed pairs\"): search (A) + ALG1 (B) reaches at 715 with the default partner model (Identify; Plan collides), the bar is 571"]
-fn search_then_alg1_on_fig8_rotate_is_within_the_bar() {
-    mixed_pair_within_the_bar(Side::A, PartnerModel::default());
-    mixed_pair_within_the_bar(Side::A, known_alg1());
+#[ignore = "deviation (docs/search.md \"Mixed pairs\"): with ALG1 as B the first 36 to 45 steps are stalled in every run tried (ALG1 turns the ladder the short way from the start, against the route of the cooperating field the share is measured with), about 8 % of the run"]
+fn search_then_alg1_on_fig8_rotate_is_not_stalled() {
+    let (_, _, stalled) = mixed_pair(Side::A, PartnerModel::default(), SearchConfig::default());
+    assert!(stalled <= 0.05, "stalled {:.1} %", 100.0 * stalled);
 }

@@ -5,7 +5,7 @@
 //! an error that names it.
 
 use ladder::policy::alg3::RobotType;
-use ladder::policy::spec::{MAX_BUDGET, PolicySpec, SearchSpec, VectorParams};
+use ladder::policy::spec::{MAX_BUDGET, MAX_ROLLOUT, PolicySpec, SearchSpec, VectorParams};
 use ladder::search::{PartnerModel, PlannerKind};
 use proptest::prelude::*;
 
@@ -33,9 +33,10 @@ fn search() -> impl Strategy<Value = SearchSpec> {
         number(),
         number(),
         prop::option::of(partner),
+        prop::option::of(0..=MAX_ROLLOUT),
     )
         .prop_map(
-            |(planner, budget, expansions, adapt, deadline_ms, partner_speed, partner)| {
+            |(planner, budget, expansions, adapt, deadline_ms, partner_speed, partner, rollout)| {
                 SearchSpec {
                     planner,
                     budget,
@@ -45,6 +46,7 @@ fn search() -> impl Strategy<Value = SearchSpec> {
                     deadline_ms,
                     partner_speed,
                     partner,
+                    rollout,
                 }
             },
         )
@@ -65,6 +67,7 @@ fn spec() -> impl Strategy<Value = PolicySpec> {
             .prop_map(|s| SearchSpec {
                 partner_speed: None,
                 partner: None,
+                rollout: None,
                 adapt: None,
                 ..s
             })

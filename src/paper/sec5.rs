@@ -296,7 +296,7 @@ pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 
 /// recognizes ALG1 and predicts it exactly, but the cost-to-go the search
 /// robot follows is that of a cooperating pair at full speed, and it can
 /// steer ALG1 only through the offset; the other order meets the bar.
-const MIXED_DEVIATION: &str = "search (A) + ALG1 (B) reaches at about 1.5 x the search pair: the default partner model (identify) predicts ALG1 exactly, but ALG1's rule slows its robot and the search robot follows a cooperating pair's cost-to-go (it can steer ALG1 only through the offset); ALG1 (A) + search (B) meets the bar";
+const MIXED_STALL_DEVIATION: &str = "with ALG1 as B the first 36 to 45 steps are stalled in every run tried (rollouts, and full-speed starts of the search robot in five directions): ALG1's rule turns the ladder the short way from the start, against the route of the cooperating pair's cost-to-go that the share is measured with; ALG1 (A) + search (B) has no stalled step";
 
 fn finish_or_nan(t: Option<u64>) -> f64 {
     t.map_or(f64::NAN, |t| t as f64)
@@ -837,8 +837,21 @@ pub fn compare() -> Result<Comparison, SimError> {
         None,
         worst_mixed,
         Bar::AtMost(1.2),
-    )
-    .known_deviation(MIXED_DEVIATION));
+    ));
+    let worst_mixed_stall = mixed
+        .iter()
+        .map(|r| r.record.stalled.unwrap_or(f64::INFINITY))
+        .fold(f64::NAN, f64::max);
+    claims.push(
+        Claim::new(
+            "search.fig8-rotate.mixed_alg1_stalled",
+            "the larger share of stalled steps of the two orders of a default search robot with ALG1 on fig8-rotate (the definition of search.stalled.max_share)",
+            None,
+            worst_mixed_stall,
+            Bar::AtMost(0.05),
+        )
+        .known_deviation(MIXED_STALL_DEVIATION),
+    );
     let max_ladder = corridor_runs
         .iter()
         .zip(&corridors)

@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | `alg1` | `c1`, `c2`, `s` | the true maximum speed (paper Sec. 3.1) |
 //! | `alg2` | `c1`, `c2`, `s`, `estimate` (k* = v_B / v_A, default: the true ratio), `partner_speed` | an estimate (paper Sec. 3.1, Fig. 6) |
-//! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms`, `partner` (`identify` (default), `plan`, `observed`, `detect`, `alg1`: [`crate::search::PartnerModel`]) | the true speed as its first belief, or `partner_speed` |
+//! | `lss-lrta`, `rtaa` | `budget` (expansions per move, default 16), `partner_speed`, `adapt`, `deadline_ms`, `partner` (`identify` (default), `plan`, `observed`, `detect`, `alg1`: [`crate::search::PartnerModel`]), `rollout` (steps of the rollouts against a partner of a known policy, 0 for none, default 20: [`crate::search::partner::RolloutParams`]) | the true speed as its first belief, or `partner_speed` |
 //! | `lrta`, `rta` | `depth` (alias `budget`, default 16), `expansions` (a cap on the expansions per move, default [`DEPTH_EXPANSION_CAP`](crate::search::DEPTH_EXPANSION_CAP)), as above | as above |
 //! | `tba` | `budget` (expansions per move of Time-Bounded A*, default 16), as `lss-lrta` | as above |
 //! | `alg3:TYPE` | the robot type `path-speed-adherence-reaction`, e.g. `alg3:out-high-low-nonlinear` | nothing (paper Sec. 4) |
@@ -76,6 +76,17 @@ pub const MAX_OFFLINE_EXPANSIONS: u64 = 10_000_000;
 /// machine's memory; it is refused with a message that names this limit.
 pub const MAX_BUDGET: u64 = 1_000_000;
 
+/// The longest rollout horizon a policy string may give (key `rollout`):
+/// a rollout costs about 18 simulated steps per step of its horizon and
+/// move.
+///
+/// ```
+/// use ladder::policy::spec::{MAX_ROLLOUT, PolicySpec};
+/// assert!(format!("lss-lrta:rollout={MAX_ROLLOUT}").parse::<PolicySpec>().is_ok());
+/// assert!(format!("lss-lrta:rollout={}", MAX_ROLLOUT + 1).parse::<PolicySpec>().is_err());
+/// ```
+pub const MAX_ROLLOUT: u32 = 10_000;
+
 /// A policy string that does not parse.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{spec}: {message}")]
@@ -136,6 +147,9 @@ pub struct SearchSpec {
     pub partner_speed: Option<f64>,
     /// What the robot assumes its partner does (key `partner`).
     pub partner: Option<PartnerModel>,
+    /// The rollout horizon against a partner of a known policy, 0 for
+    /// none (key `rollout`; [`crate::search::partner::RolloutParams`]).
+    pub rollout: Option<u32>,
 }
 
 impl SearchSpec {
@@ -149,6 +163,7 @@ impl SearchSpec {
             deadline_ms: None,
             partner_speed: None,
             partner: None,
+            rollout: None,
         }
     }
 
@@ -174,6 +189,9 @@ impl SearchSpec {
         config.deadline_ms = self.deadline_ms;
         if let Some(m) = &self.partner {
             config.partner = *m;
+        }
+        if let Some(h) = self.rollout {
+            config.rollout.horizon = h;
         }
         config
     }
@@ -300,6 +318,9 @@ impl std::fmt::Display for PolicySpec {
                 }
                 if let Some(m) = &s.partner {
                     write!(f, ":partner={}", partner_name(m))?;
+                }
+                if let Some(h) = s.rollout {
+                    write!(f, ":rollout={h}")?;
                 }
                 Ok(())
             }
@@ -445,12 +466,13 @@ impl PolicySpec {
                 PolicySpec::Search(inner)
                     if inner.partner_speed.is_none()
                         && inner.partner.is_none()
+                        && inner.rollout.is_none()
                         && inner.adapt.is_none() =>
                 {
                     Ok(PolicySpec::Central(inner))
                 }
                 _ => Err(params.err(
-                    "central: the central planner knows both true speeds and plans for both robots; partner_speed, partner and adapt do not apply".into(),
+                    "central: the central planner knows both true speeds and plans for both robots; partner_speed, partner, rollout and adapt do not apply".into(),
                 )),
             };
         }
@@ -521,7 +543,23 @@ impl PolicySpec {
                 if depth_like {
                     known.push("expansions");
                 }
-                known.extend(["partner_speed", "adapt", "deadline_ms", "partner"]);
+                if let Some(v) = params.take("rollout") {
+                    s.rollout = Some(match v.parse::<u32>() {
+                        Ok(n) if n <= MAX_ROLLOUT => n,
+                        _ => {
+                            return Err(params.err(format!(
+                                "rollout: expected an integer from 0 (no rollouts) to {MAX_ROLLOUT}, got `{v}`"
+                            )));
+                        }
+                    });
+                }
+                known.extend([
+                    "partner_speed",
+                    "adapt",
+                    "deadline_ms",
+                    "partner",
+                    "rollout",
+                ]);
                 params.done(&known)?;
                 PolicySpec::Search(s)
             }

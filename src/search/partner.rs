@@ -34,6 +34,10 @@
 //!   known: paper Sec. 3.1); a partner that is neither is still planned for
 //!   under `Plan`.
 //!
+//! Under a known policy the move is chosen by short rollouts of constant
+//! own velocities against the policy's predicted motion
+//! ([`RolloutParams`], a parameter of [`super::SearchConfig`]).
+//!
 //! **The default is `Identify`**, chosen by measurement (docs/search.md,
 //! "Mixed pairs"; `cargo run --release --example mixed_pairs`). Two
 //! identical search robots follow each other's plans exactly, so for them
@@ -858,10 +862,147 @@ pub(crate) fn plan_own(
         outcome = once(planner);
         expanded += outcome.stats.expanded;
     }
-    stats.record(expanded, t0.elapsed().as_secs_f64() * 1e3);
-    match outcome.status {
+    let planned = match outcome.status {
         Status::Reached | Status::Partial => outcome.actions.first().copied(),
         _ => None,
+    };
+    let action = match prediction {
+        Prediction::Policy(_) if config.rollout.horizon > 0 => {
+            model.rollout_choice(heuristic, s, planned, &config.rollout)
+        }
+        _ => planned,
+    };
+    stats.record(expanded, t0.elapsed().as_secs_f64() * 1e3);
+    action.unwrap_or_else(|| model.keep_ladder(s))
+}
+
+/// Rollouts of constant own velocities against a partner that runs a
+/// known policy.
+///
+/// Under a known partner policy (`Known`, or `Identify` once it has
+/// identified ALG1) the robot's move is the planner's action or another
+/// own velocity, whichever scores best over a short rollout: for each
+/// candidate (the planner's action, standing still, and `headings`
+/// full-speed headings) the pair is simulated for `horizon` steps, the
+/// robot holding the candidate velocity (standing once the model rejects
+/// it) and the partner moving by the known policy's rule; the score is the
+/// horizon plus the heuristic at the end (the time to the goal where it is
+/// reached first). The move is re-chosen every step. This is a rollout in
+/// the sense of Bertsekas, Tsitsiklis and Wu (1997, "Rollout algorithms for
+/// combinatorial optimization"), with constant velocities as the base
+/// policy and the cooperating pair's cost-to-go as the terminal cost.
+///
+/// Why: the planner's lookahead of 16 expansions reaches about one step,
+/// and one step of a partner that follows its own rule (ALG1 turns the
+/// ladder the short way from the start) raises the cooperating pair's
+/// cost-to-go whatever this robot does; the planner then holds still to
+/// slow the partner down (ALG1 slows the robot nearer its goal). Over 20
+/// steps the rollout sees that moving with the partner's turn pays. The
+/// paper is silent (its Sec. 5 pairs only search robots). A search pair
+/// never predicts by a known policy, so its runs do not change.
+///
+/// Chosen on fig8, corridor-460 and den312d-room and on 17 seeded scenes
+/// of `unseen3` (both orders with ALG1) among horizons 0, 10, 20 and 40;
+/// measured on fig8-rotate (docs/search.md, "Mixed pairs").
+///
+/// ```
+/// let r = ladder::search::partner::RolloutParams::default();
+/// assert_eq!((r.horizon, r.headings), (20, 16));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RolloutParams {
+    /// Steps of each rollout; 0 turns rollouts off (default: `20`).
+    pub horizon: u32,
+    /// Full-speed headings tried, evenly spaced from the x axis (default:
+    /// `16`).
+    pub headings: u32,
+}
+
+impl Default for RolloutParams {
+    fn default() -> Self {
+        RolloutParams {
+            horizon: 20,
+            headings: 16,
+        }
     }
-    .unwrap_or_else(|| model.keep_ladder(s))
+}
+
+impl OwnModel {
+    /// The score of holding own velocity `v` from `s` for `horizon` steps
+    /// while the partner moves as predicted: `horizon` plus the heuristic
+    /// at the end (the time to the goal if it is reached first). A step
+    /// the model rejects ends the own motion (the robot then stands); a
+    /// standing step it rejects ends the rollout there. `None` if the
+    /// first step is rejected.
+    fn rollout(
+        &self,
+        heuristic: &super::PairHeuristic,
+        s: &PairState,
+        v: Vector,
+        horizon: u32,
+    ) -> Option<f64> {
+        use planners::Heuristic;
+        let (i, j) = (self.me, 1 - self.me);
+        let goal = self.base.goal.pos;
+        let mut x = *s;
+        let mut own = v;
+        for step in 0..horizon {
+            if self.base.at_goal(&x) {
+                return Some(f64::from(step));
+            }
+            let mut next = x;
+            next.pos[j] = step_robot(x.pos[j], self.partner_velocity(&x), goal[j]);
+            next.pos[i] = step_robot(x.pos[i], own, goal[i]);
+            if !self.base.valid(&x, &next) {
+                if step == 0 {
+                    return None;
+                }
+                own = Vector::zeros();
+                next.pos[i] = x.pos[i];
+                if !self.base.valid(&x, &next) {
+                    break;
+                }
+            }
+            x = next;
+        }
+        Some(f64::from(horizon) + heuristic.estimate(&x))
+    }
+
+    /// The own action of the best rollout: among the planner's action
+    /// (`planned`, kept on ties), standing still and `headings` full-speed
+    /// headings, the one whose [`rollout`](Self::rollout) scores lowest.
+    fn rollout_choice(
+        &self,
+        heuristic: &super::PairHeuristic,
+        s: &PairState,
+        planned: Option<PairAction>,
+        params: &RolloutParams,
+    ) -> Option<PairAction> {
+        let (i, j) = (self.me, 1 - self.me);
+        let goal = self.base.goal.pos;
+        let speed = self.base.pair.robots[i].max_speed;
+        let partner_next = step_robot(s.pos[j], self.partner_velocity(s), goal[j]);
+        let mut candidates: Vec<Vector> = Vec::with_capacity(params.headings as usize + 2);
+        if let Some(a) = planned {
+            candidates.push(a[i]);
+        }
+        candidates.push(Vector::zeros());
+        for k in 0..params.headings {
+            let th = std::f64::consts::TAU * f64::from(k) / f64::from(params.headings);
+            candidates.push(Vector::new(th.cos(), th.sin()) * speed);
+        }
+        let mut best: Option<(f64, Vector)> = None;
+        for v in candidates {
+            if let Some(score) = self.rollout(heuristic, s, v, params.horizon)
+                && best.is_none_or(|(b, _)| score < b)
+            {
+                best = Some((score, v));
+            }
+        }
+        let (_, v) = best?;
+        let mut a = [Vector::zeros(); 2];
+        a[i] = step_robot(s.pos[i], v, goal[i]) - s.pos[i];
+        a[j] = partner_next - s.pos[j];
+        Some(a)
+    }
 }

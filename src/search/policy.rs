@@ -153,6 +153,10 @@ pub struct SearchConfig {
     /// of this robot's plan).
     #[serde(default)]
     pub partner: super::partner::PartnerModel,
+    /// Rollouts of the own velocity against a partner that runs a known
+    /// policy ([`super::partner::RolloutParams`]).
+    #[serde(default)]
+    pub rollout: super::partner::RolloutParams,
 }
 
 impl Default for SearchConfig {
@@ -167,6 +171,7 @@ impl Default for SearchConfig {
             adapt_partner_speed: true,
             stall: super::stall::StallParams::default(),
             partner: super::partner::PartnerModel::default(),
+            rollout: super::partner::RolloutParams::default(),
         }
     }
 }
