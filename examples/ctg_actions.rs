@@ -47,6 +47,7 @@ fn main() {
         params: config.model.clone(),
         guide: h.field.clone(),
         clearance: h.field.as_ref().map(|f| f.clearance().clone()),
+        memo: Default::default(),
     };
     for &t in &ts {
         let s = ladder::model::PairState {

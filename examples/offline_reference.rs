@@ -380,6 +380,7 @@ fn main() {
             // measured on this model, before the cost-to-go joined it).
             guide: None,
             clearance: None,
+            memo: Default::default(),
         };
         let lb = PairLowerBound::new(&inst, tol, &BoundParams::default()).estimate(&inst.start);
         let new = PairLowerBound::new(

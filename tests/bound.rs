@@ -220,6 +220,7 @@ fn optimal_plan(
         // every plan, and these small rooms need no descent actions.
         guide: None,
         clearance: None,
+        memo: Default::default(),
     };
     let mut engine = AStar::new();
     engine.set_keep_first_path(true);

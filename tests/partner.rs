@@ -20,6 +20,7 @@ fn base_of(inst: &Instance) -> LadderModel {
         params: ModelParams::default(),
         guide: None,
         clearance: None,
+        memo: Default::default(),
     }
 }
 

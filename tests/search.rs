@@ -22,6 +22,7 @@ fn model_of(inst: &Instance) -> LadderModel {
         params: ModelParams::default(),
         guide: None,
         clearance: None,
+        memo: Default::default(),
     }
 }
 

@@ -20,7 +20,7 @@ pub use heuristic::{
     HeuristicKind, HeuristicParams, Lattice, LatticeParams, PairBound, PairHeuristic,
     WorkspaceField,
 };
-pub use model::{ActionParams, KeyParams, LadderModel, ModelParams, PairAction};
+pub use model::{ActionParams, KeyParams, LadderModel, ModelParams, PairAction, SuccessorMemo};
 pub use partner::{KnownPolicy, PartnerModel};
 pub use policy::{
     CentralHandle, DEPTH_EXPANSION_CAP, OfflineParams, OfflinePlan, OpenLoop, PlannerKind,

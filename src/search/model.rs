@@ -197,6 +197,142 @@ pub struct LadderModel {
     /// exact swept test ([`super::clearance::StepCertificate`]; the same
     /// successors, faster); `None` tests every successor exactly.
     pub clearance: Option<std::sync::Arc<super::clearance::ClearanceGrid>>,
+    /// The successor lists of the states expanded lately
+    /// ([`SuccessorMemo`]; `SuccessorMemo::default()`, empty, in a new
+    /// model).
+    pub memo: SuccessorMemo,
+}
+
+/// The number of entries of a [`SuccessorMemo`] (a power of two).
+const SUCCESSOR_SLOTS: usize = 1024;
+
+/// The bits of an empty slot (a NaN no robot centre has).
+const EMPTY: [u64; 4] = [u64::MAX; 4];
+
+/// A direct-mapped memo of [`LadderModel`]'s successor lists by the exact
+/// bits of the state (robot centres), of one model.
+///
+/// A robot's search at one move starts one step down the path of its
+/// search at the last move, so most of the states it expands were
+/// expanded a move earlier: generating a state's 90 actions, stepping and
+/// testing each costs far more than copying the list. The list is a
+/// function of the state and of the model's fields, so a hit returns
+/// exactly the list the generation would; every entry is dropped when a
+/// field changes (the signature, checked at every expansion): the pair,
+/// the goal, the parameters and the world's bounds and check parameters
+/// by value, the guide and the clearance grid as the same parts (held, so
+/// that no other part can take the address of one compared), and the
+/// obstacles by the address and length of their list (comparing the
+/// obstacles themselves at every expansion costs as much as the memo
+/// saves on maps of thousands of them). So an obstacle edited in place
+/// (`world.obstacles[i] = ...`) after the model generated successors
+/// needs [`SuccessorMemo::clear`]; a world replaced or appended to does
+/// not. At most 1,024 lists (about 6 kB each with the default 90
+/// actions). A cloned memo is empty; one memo is never shared between
+/// threads (it is a `RefCell`).
+///
+/// ```
+/// use ladder::search::SuccessorMemo;
+/// let memo = SuccessorMemo::default();
+/// memo.clear();
+/// ```
+#[derive(Debug, Default)]
+pub struct SuccessorMemo {
+    inner: std::cell::RefCell<SuccessorInner>,
+}
+
+impl Clone for SuccessorMemo {
+    fn clone(&self) -> Self {
+        SuccessorMemo::default()
+    }
+}
+
+impl SuccessorMemo {
+    /// Drops every entry (after an obstacle of the model's world was
+    /// edited in place).
+    pub fn clear(&self) {
+        let mut m = self.inner.borrow_mut();
+        m.signature = None;
+        m.slots.clear();
+    }
+}
+
+/// What a successor list depends on besides the state (see
+/// [`SuccessorMemo`]).
+#[derive(Debug, Clone)]
+struct SuccessorSignature {
+    pair: Pair,
+    goal: PairState,
+    params: ModelParams,
+    bounds: Option<crate::world::Bounds>,
+    check: crate::world::CheckParams,
+    obstacles: (usize, usize),
+    guide: Option<std::sync::Arc<super::ctg::CtgField>>,
+    clearance: Option<std::sync::Arc<super::clearance::ClearanceGrid>>,
+}
+
+type SuccessorList = Vec<Successor<PairState, PairAction>>;
+
+#[derive(Debug, Default)]
+struct SuccessorInner {
+    signature: Option<SuccessorSignature>,
+    /// `(state bits, successors)`; a slot whose state is [`EMPTY`] is empty.
+    slots: Vec<([u64; 4], SuccessorList)>,
+}
+
+fn same_arc<T>(a: &Option<std::sync::Arc<T>>, b: &Option<std::sync::Arc<T>>) -> bool {
+    match (a, b) {
+        (None, None) => true,
+        (Some(a), Some(b)) => std::sync::Arc::ptr_eq(a, b),
+        _ => false,
+    }
+}
+
+impl SuccessorInner {
+    /// The slot of `bits` (multiply-rotate hashing of the four words).
+    #[inline]
+    fn slot(bits: &[u64; 4]) -> usize {
+        let mut h = 0u64;
+        for &w in bits {
+            h = (h.rotate_left(5) ^ w).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        }
+        ((h ^ (h >> 29)) as usize) & (SUCCESSOR_SLOTS - 1)
+    }
+
+    /// Drops every entry unless the memo was filled by `m` as it is.
+    fn check(&mut self, m: &LadderModel) {
+        let obstacles = (
+            m.world.obstacles.as_slice().as_ptr() as usize,
+            m.world.obstacles.len(),
+        );
+        let same = self.signature.as_ref().is_some_and(|g| {
+            g.pair == m.pair
+                && g.goal == m.goal
+                && g.bounds == m.world.bounds
+                && g.check == m.world.check
+                && g.obstacles == obstacles
+                && same_arc(&g.guide, &m.guide)
+                && same_arc(&g.clearance, &m.clearance)
+                && g.params == m.params
+        });
+        if !same {
+            self.signature = Some(SuccessorSignature {
+                pair: m.pair,
+                goal: m.goal,
+                params: m.params.clone(),
+                bounds: m.world.bounds,
+                check: m.world.check,
+                obstacles,
+                guide: m.guide.clone(),
+                clearance: m.clearance.clone(),
+            });
+            self.slots.clear();
+        }
+        if self.slots.is_empty() {
+            self.slots
+                .resize_with(SUCCESSOR_SLOTS, || (EMPTY, Vec::new()));
+        }
+    }
 }
 
 /// A pair of velocities, A's first.
@@ -378,6 +514,35 @@ impl Domain for LadderModel {
     }
 
     fn successors(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
+        let bits = [
+            s.pos[0].x.to_bits(),
+            s.pos[0].y.to_bits(),
+            s.pos[1].x.to_bits(),
+            s.pos[1].y.to_bits(),
+        ];
+        let mut memo = self.memo.inner.borrow_mut();
+        memo.check(self);
+        let k = SuccessorInner::slot(&bits);
+        let (b, list) = &mut memo.slots[k];
+        if *b == bits && bits != EMPTY {
+            out.extend_from_slice(list);
+            return;
+        }
+        let start = out.len();
+        self.successors_fresh(s, out);
+        *b = bits;
+        list.clear();
+        list.extend_from_slice(&out[start..]);
+    }
+
+    fn is_goal(&self, s: &PairState) -> bool {
+        self.at_goal(s)
+    }
+}
+
+impl LadderModel {
+    /// [`Domain::successors`] generated (not memoized).
+    pub fn successors_fresh(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
         // The actions' buffer of this thread, reused (no allocation per
         // expansion).
         thread_local! {
@@ -387,12 +552,6 @@ impl Domain for LadderModel {
         ACTIONS.with_borrow_mut(|actions| self.successors_with(s, actions, out));
     }
 
-    fn is_goal(&self, s: &PairState) -> bool {
-        self.at_goal(s)
-    }
-}
-
-impl LadderModel {
     /// [`Domain::successors`] with `actions` as the buffer of the actions.
     fn successors_with(
         &self,
@@ -458,9 +617,119 @@ impl LadderModel {
 
 #[cfg(test)]
 mod tests {
-    use super::round_i64;
+    use super::{LadderModel, ModelParams, PairAction, SuccessorMemo, round_i64};
+    use crate::model::{PairState, Point, Vector};
     use rand::{RngExt, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    /// The bits of a successor list (states, actions, costs).
+    fn bits_of(list: &[planners::Successor<PairState, PairAction>]) -> Vec<u64> {
+        list.iter()
+            .flat_map(|x| {
+                [
+                    x.state.pos[0].x,
+                    x.state.pos[0].y,
+                    x.state.pos[1].x,
+                    x.state.pos[1].y,
+                    x.action[0].x,
+                    x.action[0].y,
+                    x.action[1].x,
+                    x.action[1].y,
+                    x.cost,
+                ]
+            })
+            .map(f64::to_bits)
+            .collect()
+    }
+
+    #[test]
+    fn memoized_successors_equal_the_generated_ones() {
+        use planners::Domain;
+        let inst = crate::scenario::file::named("fig8").unwrap().instance;
+        let h = crate::search::PairHeuristic::new(
+            &inst.pair,
+            &inst.world,
+            &inst.goal,
+            0.1,
+            &inst.start.pos,
+            &crate::search::HeuristicParams::default(),
+        );
+        let mut m = LadderModel {
+            pair: inst.pair,
+            world: inst.world.clone(),
+            goal: inst.goal,
+            params: ModelParams::default(),
+            guide: h.field.clone(),
+            clearance: h.field.as_ref().map(|f| f.clearance().clone()),
+            memo: SuccessorMemo::default(),
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        // Random states (more than the memo's slots: collisions replace
+        // entries), and the successors of the first ones (expanded again
+        // and again in a search).
+        let mut states: Vec<PairState> = (0..1_500)
+            .map(|_| {
+                let c = Point::new(rng.random_range(0.0..700.0), rng.random_range(0.0..500.0));
+                let t: f64 = rng.random_range(-4.0..4.0);
+                let u = Vector::new(t.cos(), t.sin()) * (m.pair.ladder_length / 2.0);
+                PairState::new(c - u, c + u)
+            })
+            .collect();
+        let mut out = Vec::new();
+        for k in 0..20 {
+            out.clear();
+            m.successors_fresh(&states[k], &mut out);
+            states.extend(out.iter().map(|x| x.state));
+        }
+        let check = |m: &LadderModel, states: &[PairState]| {
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            let mut nonempty = 0;
+            for _ in 0..2 {
+                for s in states {
+                    // Appended after what the buffer holds, as the planners' buffers.
+                    a.clear();
+                    a.push(planners::Successor {
+                        state: *s,
+                        action: [Vector::zeros(); 2],
+                        cost: 7.0,
+                    });
+                    m.successors(s, &mut a);
+                    b.clear();
+                    m.successors_fresh(s, &mut b);
+                    assert_eq!(bits_of(&a[1..]), bits_of(&b), "{s:?}");
+                    nonempty += usize::from(!b.is_empty());
+                }
+            }
+            assert!(nonempty > states.len() / 2, "{nonempty}");
+        };
+        check(&m, &states);
+        // The fields are public: a change of any drops what was memoized.
+        m.pair.robots[1].max_speed = 1.5;
+        check(&m, &states);
+        m.goal = PairState::new(Point::new(300.0, 250.0), Point::new(350.0, 250.0));
+        check(&m, &states);
+        m.params.actions.turn_levels = vec![0.0, 1.0];
+        check(&m, &states);
+        m.params.offset_margin = 3.0;
+        check(&m, &states);
+        m.clearance = None;
+        check(&m, &states);
+        m.guide = None;
+        check(&m, &states);
+        m.world = crate::world::World::free();
+        check(&m, &states);
+        m.world.obstacles.push(
+            crate::world::Obstacle::rectangle(Point::new(200.0, 200.0), Point::new(400.0, 300.0))
+                .unwrap(),
+        );
+        check(&m, &states);
+        m.world.obstacles[0] =
+            crate::world::Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(300.0, 240.0))
+                .unwrap();
+        m.memo.clear();
+        check(&m, &states);
+        check(&m.clone(), &states);
+    }
 
     #[test]
     fn sin_cos_memo_equals_sin_cos() {

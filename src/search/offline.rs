@@ -78,6 +78,7 @@ pub fn offline_plan(
             .as_ref()
             .filter(|_| config.model.fast_accept)
             .map(|f| f.clearance().clone()),
+        memo: Default::default(),
     };
     let mut engine = planners::AStar::with_weight(offline.weight);
     // Keys merge continuous states: keep every node's first path, so the

@@ -403,7 +403,8 @@ pub enum Prediction {
 /// let pair = Pair::new(1.0, 1.0, 100.0).unwrap();
 /// let base = LadderModel { pair, world: World::free(),
 ///     goal: PairState::new(Point::new(200.0, 0.0), Point::new(200.0, 100.0)),
-///     params: ModelParams::default(), guide: None, clearance: None };
+///     params: ModelParams::default(), guide: None, clearance: None,
+///     memo: Default::default() };
 /// let m = OwnModel { base, me: 0, prediction: Prediction::Velocity(Vector::new(1.0, 0.0)) };
 /// let s = PairState::new(Point::new(0.0, 0.0), Point::new(0.0, 100.0));
 /// let mut out = Vec::new();
@@ -432,7 +433,8 @@ impl OwnModel {
     /// let pair = Pair::new(1.0, 1.0, 100.0).unwrap();
     /// let base = LadderModel { pair, world: World::free(),
     ///     goal: PairState::new(Point::new(200.0, 0.0), Point::new(200.0, 100.0)),
-    ///     params: ModelParams::default(), guide: None, clearance: None };
+    ///     params: ModelParams::default(), guide: None, clearance: None,
+    ///     memo: Default::default() };
     /// let m = OwnModel { base, me: 0, prediction: Prediction::Policy(KnownPolicy::Alg1(Default::default())) };
     /// let s = PairState::new(Point::new(0.0, 0.0), Point::new(0.0, 100.0));
     /// // ALG1's B translates straight to its goal at full speed.

@@ -284,6 +284,7 @@ pub(super) fn build_mind(
             .as_ref()
             .filter(|_| config.model.fast_accept)
             .map(|f| f.clearance().clone()),
+        memo: Default::default(),
     };
     // A field shared with the partner (a cache hit) is charged its true
     // build time.
