@@ -402,6 +402,8 @@ pub const INDEX_MIN_OBSTACLES: usize = 8;
 /// [`Obstacles::push`], [`Extend`] or by index) and, built on the first
 /// query and dropped by any change, a bounding-volume hierarchy over the
 /// obstacles' boxes ([`INDEX_MIN_OBSTACLES`]). Serialized as the list.
+/// Every list made or changed takes a new [`Obstacles::stamp`], so that
+/// what was computed from a list can be kept while its stamp stays.
 ///
 /// ```
 /// use ladder::world::{Obstacle, Obstacles};
@@ -419,6 +421,16 @@ pub struct Obstacles {
     /// From how many obstacles on the hierarchy answers (the tests set it
     /// to compare the hierarchy with the scan).
     index_min: usize,
+    /// See [`Obstacles::stamp`].
+    stamp: u64,
+}
+
+/// The next [`Obstacles::stamp`] to give out (starts at 1; a `u64` does not
+/// wrap in any run).
+static NEXT_STAMP: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+
+fn fresh_stamp() -> u64 {
+    NEXT_STAMP.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 impl Default for Obstacles {
@@ -430,8 +442,43 @@ impl Default for Obstacles {
 impl Obstacles {
     /// Appends an obstacle (its index is the old length).
     pub fn push(&mut self, o: Obstacle) {
-        self.index = OnceLock::new();
+        self.changed();
         self.list.push(o);
+    }
+
+    /// An identity of the list's contents: two lists with the same stamp
+    /// hold the same obstacles. A new list (made, deserialized) takes a
+    /// stamp no other list has had in this process, and so does a list at
+    /// every change ([`Obstacles::push`], [`Extend`], an obstacle reached
+    /// by index for writing: the list's only `&mut` paths, its fields being
+    /// private and an [`Obstacle`] unchangeable but by replacing it); a
+    /// clone keeps its original's stamp until one of them changes. A memo
+    /// of results computed from a world's obstacles (such as
+    /// [`crate::search::SuccessorMemo`]) compares this one word instead of
+    /// every obstacle.
+    ///
+    /// ```
+    /// use ladder::world::{Obstacle, Obstacles};
+    /// use ladder::model::Point;
+    /// let square = |x: f64| Obstacle::rectangle(Point::new(x, 0.0), Point::new(x + 1.0, 1.0)).unwrap();
+    /// let mut o = Obstacles::from(vec![square(0.0)]);
+    /// let copy = o.clone();
+    /// assert_eq!(copy.stamp(), o.stamp());
+    /// let before = o.stamp();
+    /// o[0] = square(5.0);
+    /// assert_ne!(o.stamp(), before);
+    /// assert_ne!(o.stamp(), copy.stamp());
+    /// // Another list with the same obstacles has its own stamp.
+    /// assert_ne!(Obstacles::from(vec![square(5.0)]).stamp(), o.stamp());
+    /// ```
+    pub fn stamp(&self) -> u64 {
+        self.stamp
+    }
+
+    /// Drops what was derived from the list (before a change).
+    fn changed(&mut self) {
+        self.index = OnceLock::new();
+        self.stamp = fresh_stamp();
     }
 
     /// The obstacles as a list.
@@ -498,7 +545,7 @@ impl std::ops::Index<usize> for Obstacles {
 
 impl std::ops::IndexMut<usize> for Obstacles {
     fn index_mut(&mut self, i: usize) -> &mut Obstacle {
-        self.index = OnceLock::new();
+        self.changed();
         &mut self.list[i]
     }
 }
@@ -517,6 +564,7 @@ impl From<Vec<Obstacle>> for Obstacles {
             list,
             index: OnceLock::new(),
             index_min: INDEX_MIN_OBSTACLES,
+            stamp: fresh_stamp(),
         }
     }
 }
@@ -529,7 +577,7 @@ impl FromIterator<Obstacle> for Obstacles {
 
 impl Extend<Obstacle> for Obstacles {
     fn extend<I: IntoIterator<Item = Obstacle>>(&mut self, iter: I) {
-        self.index = OnceLock::new();
+        self.changed();
         self.list.extend(iter);
     }
 }

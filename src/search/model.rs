@@ -222,14 +222,20 @@ const EMPTY: [u64; 4] = [u64::MAX; 4];
 /// the goal, the parameters and the world's bounds and check parameters
 /// by value, the guide and the clearance grid as the same parts (held, so
 /// that no other part can take the address of one compared), and the
-/// obstacles by the address and length of their list (comparing the
-/// obstacles themselves at every expansion costs as much as the memo
-/// saves on maps of thousands of them). So an obstacle edited in place
-/// (`world.obstacles[i] = ...`) after the model generated successors
-/// needs [`SuccessorMemo::clear`]; a world replaced or appended to does
-/// not. At most 1,024 lists (about 6 kB each with the default 90
-/// actions). A cloned memo is empty; one memo is never shared between
-/// threads (it is a `RefCell`).
+/// obstacles by their list's [`crate::world::Obstacles::stamp`].
+///
+/// Why the stamp: the model's fields and the world's are public, so the
+/// memo cannot see a write when it happens; it compares at the next
+/// expansion. Comparing the obstacles themselves at every expansion costs
+/// as much as the memo saves on maps of thousands of them, and the
+/// address and length of the list miss an obstacle replaced in place
+/// (`world.obstacles[i] = ...`). The list's fields are private and each of
+/// its `&mut` paths (push, extend, an obstacle by index) takes a stamp no
+/// list has had, as does every new list, so an equal stamp means the same
+/// obstacles: an edit in place, a world replaced or appended to all drop
+/// the memo by themselves. At most 1,024 lists (about 6 kB each with the
+/// default 90 actions). A cloned memo is empty; one memo is never shared
+/// between threads (it is a `RefCell`).
 ///
 /// ```
 /// use ladder::search::SuccessorMemo;
@@ -248,8 +254,8 @@ impl Clone for SuccessorMemo {
 }
 
 impl SuccessorMemo {
-    /// Drops every entry (after an obstacle of the model's world was
-    /// edited in place).
+    /// Drops every entry (not needed after a change of the model, which
+    /// the memo sees by itself; see [`SuccessorMemo`]).
     pub fn clear(&self) {
         let mut m = self.inner.borrow_mut();
         m.signature = None;
@@ -266,7 +272,7 @@ struct SuccessorSignature {
     params: ModelParams,
     bounds: Option<crate::world::Bounds>,
     check: crate::world::CheckParams,
-    obstacles: (usize, usize),
+    obstacles: u64,
     guide: Option<std::sync::Arc<super::ctg::CtgField>>,
     clearance: Option<std::sync::Arc<super::clearance::ClearanceGrid>>,
 }
@@ -301,10 +307,7 @@ impl SuccessorInner {
 
     /// Drops every entry unless the memo was filled by `m` as it is.
     fn check(&mut self, m: &LadderModel) {
-        let obstacles = (
-            m.world.obstacles.as_slice().as_ptr() as usize,
-            m.world.obstacles.len(),
-        );
+        let obstacles = m.world.obstacles.stamp();
         let same = self.signature.as_ref().is_some_and(|g| {
             g.pair == m.pair
                 && g.goal == m.goal
@@ -723,12 +726,90 @@ mod tests {
                 .unwrap(),
         );
         check(&m, &states);
+        // An obstacle replaced in place (the list's address and length stay).
         m.world.obstacles[0] =
             crate::world::Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(300.0, 240.0))
                 .unwrap();
+        check(&m, &states);
+        m.world.obstacles.extend([crate::world::Obstacle::rectangle(
+            Point::new(500.0, 100.0),
+            Point::new(520.0, 400.0),
+        )
+        .unwrap()]);
+        check(&m, &states);
+        m.world.check.substeps = 9;
+        check(&m, &states);
         m.memo.clear();
         check(&m, &states);
         check(&m.clone(), &states);
+    }
+
+    /// A robot's model whose world gets an obstacle, edited in place,
+    /// right ahead of the move it just planned: the next search from the
+    /// same state respects it (the memoized successors of that state are
+    /// dropped).
+    #[test]
+    fn an_obstacle_edited_between_moves_is_respected() {
+        use planners::{Domain, Expansions, LssLrta, RealTimePlanner};
+        let inst = crate::scenario::file::named("fig8").unwrap().instance;
+        // No guide and no clearance grid: both are built from a world and
+        // would need building again after an edit (the model's own fields).
+        let h = crate::search::PairHeuristic::new(
+            &inst.pair,
+            &inst.world,
+            &inst.goal,
+            0.1,
+            &inst.start.pos,
+            &crate::search::HeuristicParams::default(),
+        );
+        let mut m = LadderModel {
+            pair: inst.pair,
+            world: inst.world.clone(),
+            goal: inst.goal,
+            params: ModelParams::default(),
+            guide: None,
+            clearance: None,
+            memo: SuccessorMemo::default(),
+        };
+        let s = inst.start;
+        let mut planner = LssLrta::new(16);
+        let first = planner.next_action(&m, &s, &h, &mut Expansions(16));
+        let a = first.actions[0];
+        let next = m.apply(&s, &a);
+        assert!(m.valid(&s, &next));
+        let mut before = Vec::new();
+        m.successors(&s, &mut before);
+        // A wall across robot A's motion, 0.4 ahead of its disk: the planned
+        // step (about 1 long) now hits it, a step back does not.
+        let (p, r) = (s.pos[0], m.pair.robots[0].radius);
+        let d = (next.pos[0] - p).normalize();
+        let n = Vector::new(-d.y, d.x);
+        let near = p + d * (r + 0.4);
+        let far = near + d * 20.0;
+        let wall = crate::world::Obstacle::convex_hull(&[
+            near - n * 30.0,
+            near + n * 30.0,
+            far + n * 30.0,
+            far - n * 30.0,
+        ])
+        .unwrap();
+        m.world.obstacles[0] = wall;
+        assert!(m.world.check_step(&m.pair, &s, &s).is_none());
+        assert!(m.world.check_step(&m.pair, &s, &next).is_some());
+        let mut after = Vec::new();
+        m.successors(&s, &mut after);
+        let mut fresh = Vec::new();
+        m.successors_fresh(&s, &mut fresh);
+        assert_eq!(bits_of(&after), bits_of(&fresh));
+        assert!(!after.is_empty() && after.len() < before.len());
+        for x in &after {
+            assert!(m.world.check_step(&m.pair, &s, &x.state).is_none());
+        }
+        // The next move, planned by the same planner from the same state.
+        let second = planner.next_action(&m, &s, &h, &mut Expansions(16));
+        let b = second.actions[0];
+        assert!(m.world.check_step(&m.pair, &s, &m.apply(&s, &b)).is_none());
+        assert_ne!(b, a);
     }
 
     #[test]
