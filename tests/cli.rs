@@ -136,7 +136,7 @@ fn reproduce_out_writes_tables_and_figures() {
         "README.md's claims block is stale"
     );
     let claims = claims_by_id(&dir);
-    assert_eq!(claims.len(), 24);
+    assert_eq!(claims.len(), 25);
     for (id, c) in &claims {
         assert_eq!(c["as_expected"], true, "{c}");
         // Seeds are involved in the Sec. 4 claims only: their spread is [min, max]
