@@ -462,6 +462,13 @@ impl OwnModel {
         }
     }
 
+    /// The partner's predicted position after one step from `s` (its
+    /// predicted velocity, landing on its goal as the simulator does).
+    fn partner_next(&self, s: &PairState) -> Point {
+        let j = 1 - self.me;
+        step_robot(s.pos[j], self.partner_velocity(s), self.base.goal.pos[j])
+    }
+
     /// Every own velocity considered in `s` (see the type docs), without
     /// duplicates, in a fixed order; `partner_next` is the partner's
     /// predicted position.
@@ -514,7 +521,7 @@ impl Domain for OwnModel {
     fn successors(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
         let (i, j) = (self.me, 1 - self.me);
         let goal = self.base.goal.pos;
-        let partner_next = step_robot(s.pos[j], self.partner_velocity(s), goal[j]);
+        let partner_next = self.partner_next(s);
         let mut own = Vec::new();
         self.own_velocities(s, partner_next, &mut own);
         for v in own {
@@ -787,7 +794,7 @@ impl OwnModel {
     fn keep_ladder(&self, s: &PairState) -> PairAction {
         let (i, j) = (self.me, 1 - self.me);
         let goal = self.base.goal.pos;
-        let partner_next = step_robot(s.pos[j], self.partner_velocity(s), goal[j]);
+        let partner_next = self.partner_next(s);
         let d = s.pos[i] - s.pos[j];
         let dir = if d.norm() > 1e-12 {
             d / d.norm()
@@ -953,7 +960,7 @@ impl OwnModel {
                 return Some(f64::from(step));
             }
             let mut next = x;
-            next.pos[j] = step_robot(x.pos[j], self.partner_velocity(&x), goal[j]);
+            next.pos[j] = self.partner_next(&x);
             next.pos[i] = step_robot(x.pos[i], own, goal[i]);
             if !self.base.valid(&x, &next) {
                 if step == 0 {
@@ -983,7 +990,7 @@ impl OwnModel {
         let (i, j) = (self.me, 1 - self.me);
         let goal = self.base.goal.pos;
         let speed = self.base.pair.robots[i].max_speed;
-        let partner_next = step_robot(s.pos[j], self.partner_velocity(s), goal[j]);
+        let partner_next = self.partner_next(s);
         let mut candidates: Vec<Vector> = Vec::with_capacity(params.headings as usize + 2);
         if let Some(a) = planned {
             candidates.push(a[i]);
