@@ -124,6 +124,17 @@ fn own_model_successors_move_the_partner_as_predicted() {
 }
 
 fn run_pair(inst: &Instance, robots: [Option<PartnerModel>; 2], limit: u64) -> (RunSummary, Trace) {
+    run_pair_with(inst, robots, limit, &SearchConfig::default())
+}
+
+/// [`run_pair`] with the search robots configured as `config` (and their
+/// partner model as given).
+fn run_pair_with(
+    inst: &Instance,
+    robots: [Option<PartnerModel>; 2],
+    limit: u64,
+    config: &SearchConfig,
+) -> (RunSummary, Trace) {
     let speeds = [inst.pair.robots[0].max_speed, inst.pair.robots[1].max_speed];
     let mut p: Vec<Box<dyn Policy>> = (0..2)
         .map(|i| -> Box<dyn Policy> {
@@ -131,7 +142,7 @@ fn run_pair(inst: &Instance, robots: [Option<PartnerModel>; 2], limit: u64) -> (
                 Some(m) => Box::new(SearchPolicy::new(
                     SearchConfig {
                         partner: m,
-                        ..SearchConfig::default()
+                        ..config.clone()
                     },
                     speeds[1 - i],
                 )),
@@ -232,25 +243,11 @@ fn mixed_pair(search: Side, model: PartnerModel, config: SearchConfig) -> (f64, 
         .instance;
     let (pair, _) = run_pair(&inst, [Some(PartnerModel::Plan); 2], 3000);
     let pair = pair.outcome.finish_time().expect("the search pair reaches") as f64;
-    let speeds = [inst.pair.robots[0].max_speed, inst.pair.robots[1].max_speed];
-    let i = search.index();
-    let mut s = SearchPolicy::new(
-        SearchConfig {
-            partner: model,
-            ..config
-        },
-        speeds[1 - i],
-    );
-    let mut alg1 = Alg1::new(Alg1Params::default(), speeds[i]);
-    let sim = SimConfig {
-        step_limit: 3000,
-        ..SimConfig::default()
+    let robots = match search {
+        Side::A => [Some(model), None],
+        Side::B => [None, Some(model)],
     };
-    let robots: [&mut dyn Policy; 2] = match search {
-        Side::A => [&mut s, &mut alg1],
-        Side::B => [&mut alg1, &mut s],
-    };
-    let (sum, trace) = simulate(&inst, &sim, robots).unwrap();
+    let (sum, trace) = run_pair_with(&inst, robots, 3000, &config);
     let finish = sum.outcome.finish_time().unwrap_or_else(|| {
         panic!("search on {search:?} with {model:?}: {}", sum.outcome);
     }) as f64;
