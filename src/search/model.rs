@@ -645,9 +645,16 @@ mod tests {
             .collect()
     }
 
-    #[test]
-    fn memoized_successors_equal_the_generated_ones() {
-        use planners::Domain;
+    /// fig8's instance, the default heuristic of its pair and a model of
+    /// it: guided by that heuristic's field and its clearance grid if
+    /// `guided`, else with neither.
+    fn fig8_model(
+        guided: bool,
+    ) -> (
+        crate::sim::Instance,
+        crate::search::PairHeuristic,
+        LadderModel,
+    ) {
         let inst = crate::scenario::file::named("fig8").unwrap().instance;
         let h = crate::search::PairHeuristic::new(
             &inst.pair,
@@ -657,15 +664,23 @@ mod tests {
             &inst.start.pos,
             &crate::search::HeuristicParams::default(),
         );
-        let mut m = LadderModel {
+        let field = h.field.clone().filter(|_| guided);
+        let m = LadderModel {
             pair: inst.pair,
             world: inst.world.clone(),
             goal: inst.goal,
             params: ModelParams::default(),
-            guide: h.field.clone(),
-            clearance: h.field.as_ref().map(|f| f.clearance().clone()),
+            clearance: field.as_ref().map(|f| f.clearance().clone()),
+            guide: field,
             memo: SuccessorMemo::default(),
         };
+        (inst, h, m)
+    }
+
+    #[test]
+    fn memoized_successors_equal_the_generated_ones() {
+        use planners::Domain;
+        let (_, _, mut m) = fig8_model(true);
         let mut rng = ChaCha8Rng::seed_from_u64(11);
         // Random states (more than the memo's slots: collisions replace
         // entries), and the successors of the first ones (expanded again
@@ -751,26 +766,9 @@ mod tests {
     #[test]
     fn an_obstacle_edited_between_moves_is_respected() {
         use planners::{Domain, Expansions, LssLrta, RealTimePlanner};
-        let inst = crate::scenario::file::named("fig8").unwrap().instance;
         // No guide and no clearance grid: both are built from a world and
         // would need building again after an edit (the model's own fields).
-        let h = crate::search::PairHeuristic::new(
-            &inst.pair,
-            &inst.world,
-            &inst.goal,
-            0.1,
-            &inst.start.pos,
-            &crate::search::HeuristicParams::default(),
-        );
-        let mut m = LadderModel {
-            pair: inst.pair,
-            world: inst.world.clone(),
-            goal: inst.goal,
-            params: ModelParams::default(),
-            guide: None,
-            clearance: None,
-            memo: SuccessorMemo::default(),
-        };
+        let (inst, h, mut m) = fig8_model(false);
         let s = inst.start;
         let mut planner = LssLrta::new(16);
         let first = planner.next_action(&m, &s, &h, &mut Expansions(16));
