@@ -482,3 +482,50 @@ fn tba_robots_take_the_corridor_without_a_collision() {
     );
     validate(&inst, &trace);
 }
+
+/// A search robot whose workspace changes between two decisions (a wall
+/// put right across the step it just planned) plans for the world as it is
+/// at the next decision, and keeps what it built when only the list, not
+/// the obstacles, is new.
+#[test]
+fn a_search_robot_rebuilds_for_a_changed_workspace_and_only_then() {
+    use ladder::policy::Policy;
+    use ladder::world::{Obstacle, Obstacles};
+    let inst = file::named("fig8").unwrap().instance;
+    let s = inst.start;
+    let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
+    a.decide(&inst.observe(Side::A, &s, 0));
+    let prep = a.preparation_ms();
+    assert!(prep > 0.0);
+    // The same obstacles in a new list: nothing rebuilt.
+    let mut same = inst.clone();
+    same.world.obstacles = Obstacles::from(inst.world.obstacles.as_slice().to_vec());
+    assert_ne!(same.world.obstacles.stamp(), inst.world.obstacles.stamp());
+    a.decide(&same.observe(Side::A, &s, 0));
+    assert_eq!(a.preparation_ms(), prep);
+    // A wall 0.4 ahead of robot B's disk (in front), across its planned step.
+    let planned = a.last_plan().expect("a plan");
+    let next = PairState::new(s.pos[0] + planned[0], s.pos[1] + planned[1]);
+    let (p, r) = (s.pos[1], inst.pair.robots[1].radius);
+    let d = planned[1].normalize();
+    let n = Vector::new(-d.y, d.x);
+    let near = p + d * (r + 0.4);
+    let far = near + d * 20.0;
+    let mut walled = inst.clone();
+    walled.world.obstacles.push(
+        Obstacle::convex_hull(&[
+            near - n * 30.0,
+            near + n * 30.0,
+            far + n * 30.0,
+            far - n * 30.0,
+        ])
+        .unwrap(),
+    );
+    assert!(walled.world.check_state(&inst.pair, &s).is_none());
+    assert!(walled.world.check_step(&inst.pair, &s, &next).is_some());
+    a.decide(&walled.observe(Side::A, &s, 0));
+    let second = a.last_plan().expect("a plan");
+    let after = PairState::new(s.pos[0] + second[0], s.pos[1] + second[1]);
+    assert!(walled.world.check_step(&inst.pair, &s, &after).is_none());
+    assert!(a.preparation_ms() > prep, "rebuilt for the new world");
+}

@@ -810,6 +810,11 @@ pub struct ClearanceGrid {
     /// `h / sqrt(2)` plus a rounding allowance for the `f32` storage.
     slack: f64,
     geometry: Geometry,
+    /// The obstacles and bounds the grid was built from (a clone of the
+    /// list keeps its [`crate::world::Obstacles::stamp`]): see
+    /// [`ClearanceGrid::describes`].
+    obstacles: crate::world::Obstacles,
+    bounds: Option<Bounds>,
 }
 
 impl ClearanceGrid {
@@ -902,7 +907,34 @@ impl ClearanceGrid {
             dist,
             slack: touch + 1e-5 * (1.0 + (hi - lo).norm()),
             geometry,
+            obstacles: world.obstacles.clone(),
+            bounds: world.bounds,
         }
+    }
+
+    /// Whether the grid describes `world`: built from the same bounds and
+    /// the same obstacles (the same list, by its
+    /// [`crate::world::Obstacles::stamp`], in one comparison; or another
+    /// list holding equal obstacles, compared one by one). A grid that does
+    /// not describe a world proves nothing about it: [`LadderModel`](super::LadderModel)
+    /// tests its successors exactly in a world that was changed after its
+    /// grid was built (an obstacle added, moved or replaced in place).
+    ///
+    /// ```
+    /// use ladder::model::Point;
+    /// use ladder::search::clearance::{ClearanceGrid, ClearanceParams};
+    /// use ladder::world::Obstacle;
+    /// let mut w = ladder::scenario::file::named("fig8").unwrap().instance.world;
+    /// let g = ClearanceGrid::new(&w, &[], &ClearanceParams::default());
+    /// assert!(g.describes(&w));
+    /// assert!(g.describes(&w.clone()));
+    /// w.obstacles[0] = Obstacle::rectangle(Point::new(0.0, 0.0), Point::new(10.0, 10.0)).unwrap();
+    /// assert!(!g.describes(&w));
+    /// ```
+    pub fn describes(&self, world: &World) -> bool {
+        self.bounds == world.bounds
+            && (self.obstacles.stamp() == world.obstacles.stamp()
+                || self.obstacles == world.obstacles)
     }
 
     /// The exact geometry.

@@ -195,7 +195,10 @@ pub struct LadderModel {
     pub guide: Option<std::sync::Arc<super::ctg::CtgField>>,
     /// A clearance grid of the world: successors it proves free skip the
     /// exact swept test ([`super::clearance::StepCertificate`]; the same
-    /// successors, faster); `None` tests every successor exactly.
+    /// successors, faster); `None` tests every successor exactly, and so
+    /// does a grid that no longer describes [`LadderModel::world`] (built
+    /// before an obstacle was added or edited:
+    /// [`super::clearance::ClearanceGrid::describes`]).
     pub clearance: Option<std::sync::Arc<super::clearance::ClearanceGrid>>,
     /// The successor lists of the states expanded lately
     /// ([`SuccessorMemo`]; `SuccessorMemo::default()`, empty, in a new
@@ -282,6 +285,10 @@ type SuccessorList = Vec<Successor<PairState, PairAction>>;
 #[derive(Debug, Default)]
 struct SuccessorInner {
     signature: Option<SuccessorSignature>,
+    /// Whether the model's clearance grid describes its world
+    /// ([`super::clearance::ClearanceGrid::describes`]), decided when the
+    /// signature was taken.
+    grid_ok: bool,
     /// `(state bits, successors)`; a slot whose state is [`EMPTY`] is empty.
     slots: Vec<([u64; 4], SuccessorList)>,
 }
@@ -329,6 +336,7 @@ impl SuccessorInner {
                 guide: m.guide.clone(),
                 clearance: m.clearance.clone(),
             });
+            self.grid_ok = m.grid_describes_world();
             self.slots.clear();
         }
         if self.slots.is_empty() {
@@ -525,6 +533,7 @@ impl Domain for LadderModel {
         ];
         let mut memo = self.memo.inner.borrow_mut();
         memo.check(self);
+        let grid_ok = memo.grid_ok;
         let k = SuccessorInner::slot(&bits);
         let (b, list) = &mut memo.slots[k];
         if *b == bits && bits != EMPTY {
@@ -532,7 +541,7 @@ impl Domain for LadderModel {
             return;
         }
         let start = out.len();
-        self.successors_fresh(s, out);
+        ACTIONS.with_borrow_mut(|actions| self.successors_with(s, actions, out, grid_ok));
         *b = bits;
         list.clear();
         list.extend_from_slice(&out[start..]);
@@ -543,24 +552,39 @@ impl Domain for LadderModel {
     }
 }
 
+// The actions' buffer of this thread, reused (no allocation per
+// expansion).
+thread_local! {
+    static ACTIONS: std::cell::RefCell<Vec<PairAction>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
 impl LadderModel {
     /// [`Domain::successors`] generated (not memoized).
     pub fn successors_fresh(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
-        // The actions' buffer of this thread, reused (no allocation per
-        // expansion).
-        thread_local! {
-            static ACTIONS: std::cell::RefCell<Vec<PairAction>> =
-                const { std::cell::RefCell::new(Vec::new()) };
-        }
-        ACTIONS.with_borrow_mut(|actions| self.successors_with(s, actions, out));
+        let grid_ok = self.grid_describes_world();
+        ACTIONS.with_borrow_mut(|actions| self.successors_with(s, actions, out, grid_ok));
     }
 
-    /// [`Domain::successors`] with `actions` as the buffer of the actions.
+    /// Whether the clearance grid, if any, describes the model's world
+    /// ([`super::clearance::ClearanceGrid::describes`]): a grid built
+    /// before the world was changed (an obstacle added or edited in place)
+    /// is not used, and every successor is tested exactly.
+    fn grid_describes_world(&self) -> bool {
+        self.clearance
+            .as_ref()
+            .is_some_and(|g| g.describes(&self.world))
+    }
+
+    /// [`Domain::successors`] with `actions` as the buffer of the actions;
+    /// the clearance grid is used only if `grid_ok` (it describes the
+    /// world).
     fn successors_with(
         &self,
         s: &PairState,
         actions: &mut Vec<PairAction>,
         out: &mut Vec<Successor<PairState, PairAction>>,
+        grid_ok: bool,
     ) {
         self.actions(s, actions);
         // The largest displacement of a ladder point in one step bounds
@@ -568,7 +592,7 @@ impl LadderModel {
         let vmax = self.pair.robots[0]
             .max_speed
             .max(self.pair.robots[1].max_speed);
-        let cert = self.clearance.as_ref().map(|g| {
+        let cert = self.clearance.as_ref().filter(|_| grid_ok).map(|g| {
             let turn =
                 2.0 * vmax / (self.pair.ladder_length - 2.0 * self.pair.robots[0].radius).max(1.0);
             super::clearance::StepCertificate::new(
@@ -765,10 +789,22 @@ mod tests {
     /// dropped).
     #[test]
     fn an_obstacle_edited_between_moves_is_respected() {
+        edited_between_moves(false);
+    }
+
+    /// The same with the guide and the clearance grid, built from the world
+    /// before the edit: the grid no longer describes the world, so it
+    /// proves nothing and every successor is tested exactly (the guide's
+    /// descent velocities are still offered, as proposals the test judges).
+    #[test]
+    fn an_obstacle_edited_between_moves_is_respected_with_a_stale_grid() {
+        edited_between_moves(true);
+    }
+
+    fn edited_between_moves(guided: bool) {
         use planners::{Domain, Expansions, LssLrta, RealTimePlanner};
-        // No guide and no clearance grid: both are built from a world and
-        // would need building again after an edit (the model's own fields).
-        let (inst, h, mut m) = fig8_model(false);
+        let (inst, h, mut m) = fig8_model(guided);
+        assert_eq!(m.clearance.is_some(), guided);
         let s = inst.start;
         let mut planner = LssLrta::new(16);
         let first = planner.next_action(&m, &s, &h, &mut Expansions(16));

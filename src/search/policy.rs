@@ -420,6 +420,16 @@ fn believed_pair(obs: &Observation<'_>, partner_speed: f64) -> Pair {
 /// depends on the speeds). With adaptation off the belief stays fixed, as
 /// ALG2's estimate does.
 ///
+/// # A changing workspace
+///
+/// The model, the heuristic and the planner are built for the workspace
+/// of the first observation. When a later observation's workspace differs
+/// (its bounds or check parameters, or its obstacles: one added, moved or
+/// replaced in place), they are dropped and built again for it at that
+/// decision (what was learned belongs to the old world); the build time is
+/// added to [`SearchPolicy::preparation_ms`]. An equal workspace in another
+/// list keeps them. The simulator's workspace never changes during a run.
+///
 /// # Stalls
 ///
 /// Two robots whose models differ can each plan a pivot about itself and
@@ -659,6 +669,34 @@ impl SearchPolicy {
     }
 }
 
+impl SearchPolicy {
+    /// Drops the model, the heuristic and the planner when the observed
+    /// workspace is not the one they were built for (its bounds, check
+    /// parameters or obstacles changed: an obstacle added, moved or
+    /// replaced), so that the next decision rebuilds them for the world as
+    /// it is. The same obstacles in another list (another stamp, equal
+    /// contents) keep them; the model then takes the observed list, so the
+    /// next comparison is one word again.
+    fn follow_world(&mut self, world: &crate::world::World) {
+        let Some(mind) = &mut self.mind else {
+            return;
+        };
+        let w = &mind.model.world;
+        if w.obstacles.stamp() == world.obstacles.stamp()
+            && w.bounds == world.bounds
+            && w.check == world.check
+        {
+            return;
+        }
+        if w == world {
+            mind.model.world = world.clone();
+        } else {
+            self.mind = None;
+            self.detector.forget();
+        }
+    }
+}
+
 impl Policy for SearchPolicy {
     fn name(&self) -> String {
         format!(
@@ -706,6 +744,7 @@ impl Policy for SearchPolicy {
         if self.config.adapt_partner_speed && !self.partner.by_known_policy() {
             self.revise_belief(obs);
         }
+        self.follow_world(obs.world);
         let s = PairState {
             pos: obs.positions(),
         };
