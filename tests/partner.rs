@@ -290,7 +290,7 @@ fn alg1_then_search_on_fig8_rotate_is_not_stalled() {
 }
 
 #[test]
-#[ignore = "deviation (docs/search.md \"Mixed pairs\"): with ALG1 as B the first 36 to 45 steps are stalled in every run tried (ALG1 turns the ladder the short way from the start, against the route of the cooperating field the share is measured with), 9.2 % of the run"]
+#[ignore = "deviation (docs/search.md \"Mixed pairs\"): with ALG1 as B at least the first 35 steps are stalled in every run, also in an offline beam search over the search robot's velocities (examples/stall_oracle.rs) (ALG1 turns the ladder the short way from the start, against the route of the cooperating field the share is measured with), 9.2 % of the run"]
 fn search_then_alg1_on_fig8_rotate_is_not_stalled() {
     let (_, _, stalled) = mixed_pair(Side::A, PartnerModel::default(), SearchConfig::default());
     assert!(stalled <= 0.05, "stalled {:.1} %", 100.0 * stalled);

@@ -296,7 +296,7 @@ pub const SEARCH_CORRIDOR: &str = "not the Sec. 4 study's: both robots of speed 
 /// recognizes ALG1 and predicts it exactly, but the cost-to-go the search
 /// robot follows is that of a cooperating pair at full speed, and it can
 /// steer ALG1 only through the offset; the other order meets the bar.
-const MIXED_STALL_DEVIATION: &str = "with ALG1 as B the first 36 to 45 steps are stalled in every run tried (rollouts, and full-speed starts of the search robot in five directions): ALG1's rule turns the ladder the short way from the start, against the route of the cooperating pair's cost-to-go that the share is measured with; ALG1 (A) + search (B) has no stalled step";
+const MIXED_STALL_DEVIATION: &str = "with ALG1 as B at least the first 35 steps are stalled in every run: a beam search over the search robot's velocities (examples/stall_oracle.rs: beams of 500 to 2000, 97 velocities per segment of 1 to 10 steps) found none below 0.082 (42 of 515 steps); ALG1's rule turns the ladder the short way from the start, so the pair goes above the square, a route 35.5 longer at the start than the one below that the cooperating pair's cost-to-go, the share's measure, follows; ALG1 (A) + search (B) has no stalled step";
 
 fn finish_or_nan(t: Option<u64>) -> f64 {
     t.map_or(f64::NAN, |t| t as f64)
