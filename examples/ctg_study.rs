@@ -27,7 +27,8 @@
 //!   target nodes), `maxcell`, `reps`, `dirs`, `da`, `anyangle`, `seg`
 //!   (any-angle segment cap), `along` (read the field along its paths),
 //!   `descent`, `pursuit`, `track`, `fast`, `escape`, `hold` (steps read at the
-//!   nodes after a stall), `kind`, `planner`,
+//!   nodes after a stall), `tries` (failed escapes in a row before escapes
+//!   stop), `kind`, `planner`,
 //!   `gain`, `stretch`, `tie`). `lattice` is the default before the
 //!   any-angle field: `default+anyangle=false+along=false`.
 //! - `--threads N`: runs in parallel (default: 0, rayon's choice); the
@@ -947,6 +948,7 @@ fn variant(spec: &str) -> SearchConfig {
             "tie" => c.heuristic.tie_break = v.parse().expect("tie"),
             "escape" => c.stall.escape = v.parse().expect("escape"),
             "hold" => c.stall.plain_hold = v.parse().expect("hold"),
+            "tries" => c.stall.tries = v.parse().expect("tries"),
             "kind" => {
                 c.heuristic.kind = match v {
                     "field" => HeuristicKind::Field,

@@ -63,10 +63,26 @@ pub struct StallParams {
     /// it changed), so it is not the default.
     #[serde(default = "default_plain_hold")]
     pub plain_hold: usize,
+    /// Escapes in a row that end stalled (the field fell by less than
+    /// [`StallParams::progress`] per step over the escape) after which the
+    /// robot stops escaping until a whole window shows progress again: the
+    /// planner's own moves and learning then act (`0`: never stops)
+    /// (default: `TRIES`). The escape aims at the field's lattice path
+    /// from the node near the observed state; where the ladder is wedged
+    /// (a robot at one obstacle, the ladder on the corner of another) the
+    /// node chosen from one state leads to a second state whose node leads
+    /// back, and escapes in a row drive that 2-cycle for the rest of the run
+    /// (seeded scene 513 of `unseen5`, docs/search.md).
+    #[serde(default = "default_tries")]
+    pub tries: usize,
 }
 
 fn default_plain_hold() -> usize {
     StallParams::default().plain_hold
+}
+
+fn default_tries() -> usize {
+    StallParams::default().tries
 }
 
 impl Default for StallParams {
@@ -78,9 +94,13 @@ impl Default for StallParams {
             escape_steps: 8,
             lookahead: 4,
             plain_hold: 0,
+            tries: TRIES,
         }
     }
 }
+
+/// The default of [`StallParams::tries`].
+const TRIES: usize = 0;
 
 /// The field values of the last steps, and the escape in progress.
 ///
@@ -103,6 +123,10 @@ pub struct StallDetector {
     history: VecDeque<f64>,
     escape_left: usize,
     stalls: u32,
+    /// Escapes in a row that ended stalled.
+    failed: usize,
+    /// No escapes until a window shows progress ([`StallParams::tries`]).
+    suspended: bool,
 }
 
 impl StallDetector {
@@ -119,6 +143,8 @@ impl StallDetector {
             history: VecDeque::with_capacity(params.window + 1),
             escape_left: 0,
             stalls: 0,
+            failed: 0,
+            suspended: false,
         }
     }
 
@@ -139,12 +165,26 @@ impl StallDetector {
         if self.history.len() > w + 1 {
             self.history.pop_front();
         }
-        let stalled = self.history.len() == w + 1
+        let full = self.history.len() == w + 1;
+        let stalled = full
             && self.history.front().copied().unwrap_or(f64::NAN) - h
                 < self.params.progress * w as f64;
+        if full && !stalled {
+            // Progress: escapes are allowed, and none has failed.
+            self.failed = 0;
+            self.suspended = false;
+        }
         if stalled && self.escape_left == 0 {
             self.stalls += 1;
-            if self.params.escape {
+            let tries = self.params.tries;
+            if self.params.escape && !self.suspended && tries > 0 && self.failed >= tries {
+                self.suspended = true;
+            }
+            if self.params.escape && !self.suspended {
+                // A stall right at an escape's end: that escape failed
+                // (the history restarts at each escape's start, so no
+                // earlier stall can be seen).
+                self.failed += 1;
                 self.escape_left = self.params.escape_steps;
                 // Measure the escape's own progress afresh.
                 self.history.clear();
@@ -152,6 +192,24 @@ impl StallDetector {
             }
         }
         stalled
+    }
+
+    /// Whether escapes are suspended ([`StallParams::tries`] escapes in a
+    /// row ended stalled, and no window has shown progress since).
+    ///
+    /// ```
+    /// use ladder::search::stall::{StallDetector, StallParams};
+    /// let mut d = StallDetector::new(StallParams { tries: 2, ..StallParams::default() });
+    /// // No progress at all: two escapes of 8 steps, then none.
+    /// let escaped = (0..60).filter(|_| { d.observe(5.0); d.escaping() }).count();
+    /// assert_eq!(escaped, 16);
+    /// assert!(d.suspended());
+    /// // Progress again: escapes are allowed again.
+    /// (0..9).for_each(|t| { d.observe(5.0 - t as f64); });
+    /// assert!(!d.suspended());
+    /// ```
+    pub fn suspended(&self) -> bool {
+        self.suspended
     }
 
     /// Whether an escape is under way; consumes one of its steps.
