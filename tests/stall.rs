@@ -29,11 +29,13 @@ fn run_with(name: &str, stall: StallParams, step_limit: u64) -> (Option<u64>, f6
     (sum.outcome.finish_time(), share)
 }
 
-/// The default pair with `plain_hold` set on the door scene: finish time
-/// and stalled share.
+/// The default pair with `plain_hold` set on the door scene, escapes never
+/// stopped (`tries` 0, as `plain_hold` was measured; with the default 4
+/// both holds pass the door at 1288): finish time and stalled share.
 fn run(hold: usize) -> (u64, f64) {
     let stall = StallParams {
         plain_hold: hold,
+        tries: 0,
         ..StallParams::default()
     };
     let (finish, share) = run_with("door-jam", stall, 4000);
@@ -42,7 +44,7 @@ fn run(hold: usize) -> (u64, f64) {
 
 /// At the door post the along-path reading promises a way through the post
 /// and the pair jams (1324 steps, 11 % of them stalled, with `plain_hold`
-/// 0, the default); read at the nodes for 32 steps after each stall, it
+/// 0, the default, and `tries` 0); read at the nodes for 32 steps after each stall, it
 /// passes sooner (1232, 6 %). (Not the default: slightly worse on scenes
 /// without such jams, see `StallParams::plain_hold`.)
 #[test]
@@ -59,13 +61,14 @@ fn reading_at_the_nodes_after_a_stall_gets_the_pair_through_a_door_sooner() {
 }
 
 /// Wedged with robot A on a triangle and the ladder on a rectangle's
-/// corner (seeded scene 513 of `unseen5`), escapes that never stop drive a
-/// 2-cycle: the pair is still there at the step limit, almost every step
-/// stalled. Stopping them after 2 that end stalled (`tries` 2) leaves the
-/// planner's learning to get the pair out, and it reaches (993 steps in
-/// `ctg_study`).
+/// corner (seeded scene 513 of `unseen5`), escapes that never stop
+/// (`tries` 0) drive a 2-cycle: the pair is still there at the step limit,
+/// almost every step stalled. Stopping them after 4 in a row that end
+/// stalled (the default) leaves the planner's learning to get the pair
+/// out, and it reaches (1005 steps, 5.2 % stalled, in `ctg_study`).
 #[test]
 fn escapes_stop_after_failing_in_a_row_and_the_wedged_pair_gets_out() {
+    assert_eq!(StallParams::default().tries, 4);
     let never = StallParams {
         tries: 0,
         ..StallParams::default()
@@ -76,14 +79,10 @@ fn escapes_stop_after_failing_in_a_row_and_the_wedged_pair_gets_out() {
         "tries 0: {cycle:?}, {:.1} % stalled",
         100.0 * cycle_share
     );
-    let two = StallParams {
-        tries: 2,
-        ..StallParams::default()
-    };
-    let (out, share) = run_with("escape-cycle", two, 1500);
+    let (out, share) = run_with("escape-cycle", StallParams::default(), 1500);
     assert!(
-        out.is_some_and(|t| t < 1100) && share < 0.05,
-        "tries 2: {out:?}, {:.1} % stalled",
+        out.is_some_and(|t| t < 1100) && share < 0.1,
+        "tries 4: {out:?}, {:.1} % stalled",
         100.0 * share
     );
 }

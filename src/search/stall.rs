@@ -72,7 +72,14 @@ pub struct StallParams {
     /// (a robot at one obstacle, the ladder on the corner of another) the
     /// node chosen from one state leads to a second state whose node leads
     /// back, and escapes in a row drive that 2-cycle for the rest of the run
-    /// (seeded scene 513 of `unseen5`, docs/search.md).
+    /// (seeded scene 513 of `unseen5`, docs/search.md). 4 was chosen among
+    /// 0, 2 and 4 on the calibration set (`ctg_study --scenes tune`: the
+    /// same finishes with each, fig8 479, fig8-rotate 476) and the seeded
+    /// sets `unseen` to `unseen3` (geometric mean of the finish over the
+    /// field's start value 1.0202 against 1.0206 with 0 and 1.0212 with 2;
+    /// 4 of 90 runs change), and measured on `unseen4` (unchanged) and
+    /// `unseen5` (rand-513 reaches at 1005 steps instead of the step limit,
+    /// rand-519 675 instead of 703, the others unchanged).
     #[serde(default = "default_tries")]
     pub tries: usize,
 }
@@ -99,8 +106,8 @@ impl Default for StallParams {
     }
 }
 
-/// The default of [`StallParams::tries`].
-const TRIES: usize = 0;
+/// The default of [`StallParams::tries`] (see there why 4).
+const TRIES: usize = 4;
 
 /// The field values of the last steps, and the escape in progress.
 ///
