@@ -529,3 +529,58 @@ fn a_search_robot_rebuilds_for_a_changed_workspace_and_only_then() {
     assert!(walled.world.check_step(&inst.pair, &s, &after).is_none());
     assert!(a.preparation_ms() > prep, "rebuilt for the new world");
 }
+
+/// The centralized planner, too, plans for the workspace as it is: a wall
+/// put across the step it just planned is respected in the steps that
+/// follow.
+#[test]
+fn a_central_planner_follows_a_changed_workspace() {
+    use ladder::policy::Policy;
+    use ladder::world::Obstacle;
+    let inst = file::named("fig8").unwrap().instance;
+    let s = inst.start;
+    let (mut a, mut b) = central_pair(SearchConfig::default(), [1.0, 1.0]);
+    let va = a.decide(&inst.observe(Side::A, &s, 0));
+    let vb = b.decide(&inst.observe(Side::B, &s, 0));
+    let next = PairState::new(s.pos[0] + va, s.pos[1] + vb);
+    // A wall 0.4 ahead of a robot's disk, across its step: of the robot
+    // whose wall leaves the ladder free.
+    let walled = [(1, vb), (0, va)]
+        .into_iter()
+        .map(|(i, v)| {
+            let (p, r) = (s.pos[i], inst.pair.robots[i].radius);
+            let d = v.normalize();
+            let n = Vector::new(-d.y, d.x);
+            let near = p + d * (r + 0.4);
+            let far = near + d * 20.0;
+            let mut walled = inst.clone();
+            walled.world.obstacles.push(
+                Obstacle::convex_hull(&[
+                    near - n * 30.0,
+                    near + n * 30.0,
+                    far + n * 30.0,
+                    far - n * 30.0,
+                ])
+                .unwrap(),
+            );
+            walled
+        })
+        .find(|w| w.world.check_state(&inst.pair, &s).is_none())
+        .expect("a wall beside the ladder");
+    assert!(walled.world.check_step(&inst.pair, &s, &next).is_some());
+    // The next 40 steps in the walled world: none collides.
+    let mut s = s;
+    for t in 1..=40 {
+        let wa = a.decide(&walled.observe(Side::A, &s, t));
+        let wb = b.decide(&walled.observe(Side::B, &s, t));
+        let after = PairState::new(
+            ladder::sim::step_robot(s.pos[0], wa, inst.goal.pos[0]),
+            ladder::sim::step_robot(s.pos[1], wb, inst.goal.pos[1]),
+        );
+        assert!(
+            walled.world.check_step(&inst.pair, &s, &after).is_none(),
+            "step {t}"
+        );
+        s = after;
+    }
+}

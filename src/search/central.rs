@@ -23,6 +23,9 @@ pub struct CentralHandle {
 
 /// Two handles on one planner that knows both true speeds: the first robot
 /// to ask at a step plans the pair action, the other executes its half.
+/// A changed workspace rebuilds the planner's model, heuristic and
+/// learning, as for a search robot ([`super::SearchPolicy`], "A changing
+/// workspace").
 pub fn central_pair(config: SearchConfig, speeds: [f64; 2]) -> (CentralHandle, CentralHandle) {
     let shared = Arc::new(Mutex::new(Central {
         config,
@@ -58,6 +61,13 @@ impl Policy for CentralHandle {
                     max_speed: self.speeds[i],
                 });
                 let config = &c.config;
+                // A changed workspace: built again for it (as a search robot does).
+                if c.mind
+                    .as_mut()
+                    .is_some_and(|m| !m.keep_for_world(obs.world))
+                {
+                    c.mind = None;
+                }
                 let mind = c.mind.get_or_insert_with(|| {
                     build_mind(
                         config,

@@ -678,21 +678,32 @@ impl SearchPolicy {
     /// contents) keep them; the model then takes the observed list, so the
     /// next comparison is one word again.
     fn follow_world(&mut self, world: &crate::world::World) {
-        let Some(mind) = &mut self.mind else {
-            return;
-        };
-        let w = &mind.model.world;
+        if self.mind.as_mut().is_some_and(|m| !m.keep_for_world(world)) {
+            self.mind = None;
+            self.detector.forget();
+        }
+    }
+}
+
+impl Mind {
+    /// Whether this mind may plan in `world`: built for the same
+    /// workspace (the same obstacle list by its stamp, or equal obstacles
+    /// in another list, which the model then takes so that the next
+    /// comparison is one word; the same bounds and check parameters).
+    /// `false`: the workspace changed, and the mind must be built again.
+    pub(super) fn keep_for_world(&mut self, world: &crate::world::World) -> bool {
+        let w = &self.model.world;
         if w.obstacles.stamp() == world.obstacles.stamp()
             && w.bounds == world.bounds
             && w.check == world.check
         {
-            return;
+            return true;
         }
         if w == world {
-            mind.model.world = world.clone();
+            self.model.world = world.clone();
+            true
         } else {
-            self.mind = None;
-            self.detector.forget();
+            false
         }
     }
 }
