@@ -483,6 +483,27 @@ fn tba_robots_take_the_corridor_without_a_collision() {
     validate(&inst, &trace);
 }
 
+/// `inst` with a wall 60 wide and 20 deep 0.4 ahead of robot `i`'s disk at
+/// the start, across its step `v`.
+fn with_wall_ahead(inst: &Instance, i: usize, v: Vector) -> Instance {
+    let (p, r) = (inst.start.pos[i], inst.pair.robots[i].radius);
+    let d = v.normalize();
+    let n = Vector::new(-d.y, d.x);
+    let near = p + d * (r + 0.4);
+    let far = near + d * 20.0;
+    let mut walled = inst.clone();
+    walled.world.obstacles.push(
+        ladder::world::Obstacle::convex_hull(&[
+            near - n * 30.0,
+            near + n * 30.0,
+            far + n * 30.0,
+            far - n * 30.0,
+        ])
+        .unwrap(),
+    );
+    walled
+}
+
 /// A search robot whose workspace changes between two decisions (a wall
 /// put right across the step it just planned) plans for the world as it is
 /// at the next decision, and keeps what it built when only the list, not
@@ -490,7 +511,7 @@ fn tba_robots_take_the_corridor_without_a_collision() {
 #[test]
 fn a_search_robot_rebuilds_for_a_changed_workspace_and_only_then() {
     use ladder::policy::Policy;
-    use ladder::world::{Obstacle, Obstacles};
+    use ladder::world::Obstacles;
     let inst = file::named("fig8").unwrap().instance;
     let s = inst.start;
     let mut a = SearchPolicy::new(SearchConfig::default(), 1.0);
@@ -506,21 +527,7 @@ fn a_search_robot_rebuilds_for_a_changed_workspace_and_only_then() {
     // A wall 0.4 ahead of robot B's disk (in front), across its planned step.
     let planned = a.last_plan().expect("a plan");
     let next = PairState::new(s.pos[0] + planned[0], s.pos[1] + planned[1]);
-    let (p, r) = (s.pos[1], inst.pair.robots[1].radius);
-    let d = planned[1].normalize();
-    let n = Vector::new(-d.y, d.x);
-    let near = p + d * (r + 0.4);
-    let far = near + d * 20.0;
-    let mut walled = inst.clone();
-    walled.world.obstacles.push(
-        Obstacle::convex_hull(&[
-            near - n * 30.0,
-            near + n * 30.0,
-            far + n * 30.0,
-            far - n * 30.0,
-        ])
-        .unwrap(),
-    );
+    let walled = with_wall_ahead(&inst, 1, planned[1]);
     assert!(walled.world.check_state(&inst.pair, &s).is_none());
     assert!(walled.world.check_step(&inst.pair, &s, &next).is_some());
     a.decide(&walled.observe(Side::A, &s, 0));
@@ -536,7 +543,6 @@ fn a_search_robot_rebuilds_for_a_changed_workspace_and_only_then() {
 #[test]
 fn a_central_planner_follows_a_changed_workspace() {
     use ladder::policy::Policy;
-    use ladder::world::Obstacle;
     let inst = file::named("fig8").unwrap().instance;
     let s = inst.start;
     let (mut a, mut b) = central_pair(SearchConfig::default(), [1.0, 1.0]);
@@ -547,24 +553,7 @@ fn a_central_planner_follows_a_changed_workspace() {
     // whose wall leaves the ladder free.
     let walled = [(1, vb), (0, va)]
         .into_iter()
-        .map(|(i, v)| {
-            let (p, r) = (s.pos[i], inst.pair.robots[i].radius);
-            let d = v.normalize();
-            let n = Vector::new(-d.y, d.x);
-            let near = p + d * (r + 0.4);
-            let far = near + d * 20.0;
-            let mut walled = inst.clone();
-            walled.world.obstacles.push(
-                Obstacle::convex_hull(&[
-                    near - n * 30.0,
-                    near + n * 30.0,
-                    far + n * 30.0,
-                    far - n * 30.0,
-                ])
-                .unwrap(),
-            );
-            walled
-        })
+        .map(|(i, v)| with_wall_ahead(&inst, i, v))
         .find(|w| w.world.check_state(&inst.pair, &s).is_none())
         .expect("a wall beside the ladder");
     assert!(walled.world.check_step(&inst.pair, &s, &next).is_some());
