@@ -54,7 +54,7 @@
 //! The figures are in docs/search.md ("Mixed pairs").
 
 use ladder::model::{PairState, Side, Vector};
-use ladder::policy::{Alg1, Alg1Params, CLAMP_SLACK, Observation, Policy};
+use ladder::policy::{Alg1, Alg1Params, Observation, Policy, clamp_length};
 use ladder::scenario::file;
 use ladder::search::stall::{StallParams, instrument, stalled_steps};
 use ladder::search::{SearchConfig, SearchPolicy};
@@ -154,10 +154,7 @@ fn step(inst: &Instance, sim: &SimConfig, s: &PairState, v: Vector, t: u64) -> O
     if !vb.iter().all(|c| c.is_finite()) {
         vb = Vector::zeros();
     }
-    let vmax = inst.pair.robots[1].max_speed;
-    if vb.norm() > vmax * (1.0 + CLAMP_SLACK) {
-        vb *= vmax / vb.norm();
-    }
+    let vb = clamp_length(vb, inst.pair.robots[1].max_speed);
     let mut next = *s;
     next.pos[0] = step_robot(s.pos[0], v, inst.goal.pos[0]);
     next.pos[1] = step_robot(s.pos[1], vb, inst.goal.pos[1]);
