@@ -342,6 +342,9 @@ pub struct AStar<D: Domain> {
     index: FastMap<D::Key, NodeId>,
     heap: OpenList,
     succ: Vec<Successor<D::State, D::Action>>,
+    /// The successors' keys when the domain gives them
+    /// ([`Domain::successors_keyed`]).
+    succ_keys: Vec<D::Key>,
     edges: Vec<(NodeId, f64)>,
     weight: f64,
     depth_limit: u32,
@@ -379,6 +382,7 @@ impl<D: Domain> AStar<D> {
             index: FastMap::default(),
             heap: OpenList::default(),
             succ: Vec::new(),
+            succ_keys: Vec::new(),
             edges: Vec::new(),
             weight: 1.0,
             depth_limit: u32::MAX,
@@ -775,12 +779,30 @@ impl<D: Domain> AStar<D> {
             (node.g, node.h, node.depth + 1)
         };
         self.succ.clear();
-        d.successors(&self.nodes[id].state, &mut self.succ);
+        self.succ_keys.clear();
+        let keyed = d.successors_keyed(&self.nodes[id].state, &mut self.succ, &mut self.succ_keys);
+        debug_assert!(
+            !keyed || self.succ_keys.len() == self.succ.len(),
+            "Domain::successors_keyed gave {} keys for {} successors",
+            self.succ_keys.len(),
+            self.succ.len()
+        );
         let edges_start = self.edges.len() as u32;
+        let mut keys = self.succ_keys.drain(..);
         for s in self.succ.drain(..) {
             self.stats.generated += 1;
             let g = g0 + s.cost;
-            match self.index.entry(d.key(&s.state)) {
+            let key = match keys.next() {
+                Some(k) if keyed => {
+                    debug_assert!(
+                        k == d.key(&s.state),
+                        "Domain::successors_keyed gave a key other than Domain::key's"
+                    );
+                    k
+                }
+                _ => d.key(&s.state),
+            };
+            match self.index.entry(key) {
                 MapEntry::Occupied(e) => {
                     let j = *e.get();
                     if self.record_edges {

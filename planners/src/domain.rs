@@ -73,4 +73,46 @@ pub trait Domain {
 
     /// Whether `s` satisfies the goal.
     fn is_goal(&self, s: &Self::State) -> bool;
+
+    /// [`Domain::successors`], and the successors' keys where the domain
+    /// has them at hand. Appends the successors of `s` to `out` exactly as
+    /// [`Domain::successors`] does; a domain that can give their keys more
+    /// cheaply than [`Domain::key`] one by one (for example from a memo of
+    /// its successor lists, where the keys were computed once) also appends
+    /// `key(&out[i].state)` for each to `keys`, in the same order, and
+    /// returns `true`. The caller clears both buffers. The default calls
+    /// [`Domain::successors`], leaves `keys` empty and returns `false`: the
+    /// engine then calls [`Domain::key`] on each successor. The A* engine
+    /// ([`crate::AStar`], and so every planner built on it) calls this;
+    /// debug builds check that the keys given are those of
+    /// [`Domain::key`].
+    ///
+    /// ```
+    /// use planners::{Domain, Successor};
+    /// struct Line;
+    /// impl Domain for Line {
+    ///     type State = i64;
+    ///     type Key = i64;
+    ///     type Action = i64;
+    ///     fn key(&self, s: &i64) -> i64 { *s }
+    ///     fn successors(&self, s: &i64, out: &mut Vec<Successor<i64, i64>>) {
+    ///         out.push(Successor { state: s + 1, action: 1, cost: 1.0 });
+    ///     }
+    ///     fn is_goal(&self, s: &i64) -> bool { *s == 5 }
+    /// }
+    /// let (mut out, mut keys) = (Vec::new(), Vec::new());
+    /// // The default gives no keys: the caller computes them.
+    /// assert!(!Line.successors_keyed(&0, &mut out, &mut keys));
+    /// assert_eq!((out.len(), keys.len()), (1, 0));
+    /// ```
+    fn successors_keyed(
+        &self,
+        s: &Self::State,
+        out: &mut Vec<Successor<Self::State, Self::Action>>,
+        keys: &mut Vec<Self::Key>,
+    ) -> bool {
+        let _ = keys;
+        self.successors(s, out);
+        false
+    }
 }

@@ -280,7 +280,13 @@ struct SuccessorSignature {
     clearance: Option<std::sync::Arc<super::clearance::ClearanceGrid>>,
 }
 
-type SuccessorList = Vec<Successor<PairState, PairAction>>;
+/// A memoized successor list and the successors' keys
+/// ([`LadderModel::state_key`], computed once when the list was made).
+#[derive(Debug, Default)]
+struct SuccessorList {
+    succ: Vec<Successor<PairState, PairAction>>,
+    keys: Vec<StateKey>,
+}
 
 #[derive(Debug, Default)]
 struct SuccessorInner {
@@ -341,7 +347,7 @@ impl SuccessorInner {
         }
         if self.slots.is_empty() {
             self.slots
-                .resize_with(SUCCESSOR_SLOTS, || (EMPTY, Vec::new()));
+                .resize_with(SUCCESSOR_SLOTS, || (EMPTY, SuccessorList::default()));
         }
     }
 }
@@ -525,6 +531,33 @@ impl Domain for LadderModel {
     }
 
     fn successors(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
+        self.memoized(s, |list| out.extend_from_slice(&list.succ));
+    }
+
+    fn is_goal(&self, s: &PairState) -> bool {
+        self.at_goal(s)
+    }
+
+    /// The memoized list and its keys: on a hit no key is computed again.
+    fn successors_keyed(
+        &self,
+        s: &PairState,
+        out: &mut Vec<Successor<PairState, PairAction>>,
+        keys: &mut Vec<StateKey>,
+    ) -> bool {
+        self.memoized(s, |list| {
+            out.extend_from_slice(&list.succ);
+            keys.extend_from_slice(&list.keys);
+        });
+        true
+    }
+}
+
+impl LadderModel {
+    /// Gives the successor list of `s` (with the successors' keys) to
+    /// `read`: from the memo ([`SuccessorMemo`]) if it holds `s`,
+    /// otherwise generated, keyed and memoized first.
+    fn memoized(&self, s: &PairState, read: impl FnOnce(&SuccessorList)) {
         let bits = [
             s.pos[0].x.to_bits(),
             s.pos[0].y.to_bits(),
@@ -536,19 +569,17 @@ impl Domain for LadderModel {
         let grid_ok = memo.grid_ok;
         let k = SuccessorInner::slot(&bits);
         let (b, list) = &mut memo.slots[k];
-        if *b == bits && bits != EMPTY {
-            out.extend_from_slice(list);
-            return;
+        if *b != bits || bits == EMPTY {
+            list.succ.clear();
+            ACTIONS.with_borrow_mut(|actions| {
+                self.successors_with(s, actions, &mut list.succ, grid_ok)
+            });
+            list.keys.clear();
+            list.keys
+                .extend(list.succ.iter().map(|x| self.state_key(&x.state)));
+            *b = bits;
         }
-        let start = out.len();
-        ACTIONS.with_borrow_mut(|actions| self.successors_with(s, actions, out, grid_ok));
-        *b = bits;
-        list.clear();
-        list.extend_from_slice(&out[start..]);
-    }
-
-    fn is_goal(&self, s: &PairState) -> bool {
-        self.at_goal(s)
+        read(list);
     }
 }
 
@@ -724,7 +755,7 @@ mod tests {
             states.extend(out.iter().map(|x| x.state));
         }
         let check = |m: &LadderModel, states: &[PairState]| {
-            let (mut a, mut b) = (Vec::new(), Vec::new());
+            let (mut a, mut b, mut keys) = (Vec::new(), Vec::new(), Vec::new());
             let mut nonempty = 0;
             for _ in 0..2 {
                 for s in states {
@@ -740,6 +771,15 @@ mod tests {
                     m.successors_fresh(s, &mut b);
                     assert_eq!(bits_of(&a[1..]), bits_of(&b), "{s:?}");
                     nonempty += usize::from(!b.is_empty());
+                    // With the keys: the same list, and each successor's
+                    // key as computed.
+                    a.clear();
+                    keys.clear();
+                    assert!(m.successors_keyed(s, &mut a, &mut keys));
+                    assert_eq!(bits_of(&a), bits_of(&b), "{s:?}");
+                    let want: Vec<super::StateKey> =
+                        b.iter().map(|x| m.state_key(&x.state)).collect();
+                    assert_eq!(keys, want, "{s:?}");
                 }
             }
             assert!(nonempty > states.len() / 2, "{nonempty}");
@@ -753,6 +793,9 @@ mod tests {
         m.params.actions.turn_levels = vec![0.0, 1.0];
         check(&m, &states);
         m.params.offset_margin = 3.0;
+        check(&m, &states);
+        // The keys' quantization changes the keys, not the lists.
+        m.params.key.angle_deg *= 2.0;
         check(&m, &states);
         m.clearance = None;
         check(&m, &states);
