@@ -554,6 +554,81 @@ const XY_MOVES_32: [(i64, i64); 32] = [
     (-2, -3),
 ];
 
+/// A candidate of [`CtgField::estimate_along`]'s reading: a reached
+/// node's anchor (or the node), its value and configuration.
+#[derive(Debug, Clone, Copy, Default)]
+struct AlongCand {
+    slot: u32,
+    value: f64,
+    mt: Point,
+    ut: Vector,
+    /// The angle in angle steps from the lattice's first (with the
+    /// representative's offset).
+    steps: f64,
+}
+
+/// The candidates of the first ring (the 8 nodes around a state) are at
+/// most 8.
+const ALONG_FIRST: usize = 8;
+
+/// Cells held by an [`AlongCache`] (a power of two).
+const ALONG_SLOTS: usize = 512;
+
+/// One cell's candidates in an [`AlongCache`].
+#[derive(Debug, Clone, Copy, Default)]
+struct AlongEntry {
+    cell: (i64, i64, i64),
+    filled: bool,
+    n: u8,
+    cands: [AlongCand; ALONG_FIRST],
+}
+
+/// A cache of [`CtgField::estimate_along_cached`]'s candidates by lattice
+/// cell: a state's estimate reads the anchors of the 8 lattice nodes around
+/// it, and the states a search reads cluster in few cells, so the
+/// candidates (deduplicated, with their values and configurations: loads
+/// scattered over the field's tables) are gathered once per cell and kept,
+/// direct-mapped, 512 cells. The estimate computed from them is the same,
+/// bit for bit. A cache belongs to one field: its owner clears it
+/// ([`AlongCache::clear`]) when the field it reads changes
+/// ([`super::heuristic::PairHeuristic`]'s memo does, with its estimates).
+///
+/// ```
+/// use ladder::search::ctg::AlongCache;
+/// let mut cache = AlongCache::default();
+/// cache.clear();
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct AlongCache {
+    slots: Vec<AlongEntry>,
+}
+
+impl AlongCache {
+    /// Drops every cell.
+    pub fn clear(&mut self) {
+        self.slots.clear();
+    }
+
+    /// The entry for `cell` (emptied if it held another cell).
+    #[inline]
+    fn entry(&mut self, cell: (i64, i64, i64)) -> &mut AlongEntry {
+        if self.slots.is_empty() {
+            self.slots.resize(ALONG_SLOTS, AlongEntry::default());
+        }
+        let h = (cell.0 as u64)
+            .wrapping_mul(0x9e37_79b9_7f4a_7c15)
+            .rotate_left(21)
+            ^ (cell.1 as u64).wrapping_mul(0xc2b2_ae3d_27d4_eb4f)
+            ^ (cell.2 as u64).wrapping_mul(0x1656_67b1_9e37_79f9);
+        let e = &mut self.slots[((h ^ (h >> 29)) as usize) & (ALONG_SLOTS - 1)];
+        if e.cell != cell {
+            e.cell = cell;
+            e.filled = false;
+        }
+        e
+    }
+}
+
 fn unit(theta: f64) -> Vector {
     Vector::new(theta.cos(), theta.sin())
 }
@@ -1496,100 +1571,183 @@ impl CtgField {
     /// [`CtgField::estimate_along`] and the slot whose configuration
     /// achieves it.
     fn along_best(&self, s: &PairState) -> Option<(f64, usize)> {
+        self.along_best_in(s, None)
+    }
+
+    /// [`CtgField::estimate_along`] with a cache of the candidates of the
+    /// lattice cells it reads ([`AlongCache`]; the same value as without).
+    /// The cache must be used with this field only (its owner clears it
+    /// when the field changes, see [`AlongCache`]).
+    ///
+    /// ```
+    /// use ladder::search::ctg::{AlongCache, CtgField, CtgParams};
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
+    /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
+    /// let mut cache = AlongCache::default();
+    /// let h = f.estimate_along_cached(&inst.start, &mut cache);
+    /// assert_eq!(h.to_bits(), f.estimate_along(&inst.start).to_bits());
+    /// // Read again from the cache: the same bits.
+    /// assert_eq!(f.estimate_along_cached(&inst.start, &mut cache).to_bits(), h.to_bits());
+    /// ```
+    pub fn estimate_along_cached(&self, s: &PairState, cache: &mut AlongCache) -> f64 {
+        self.along_best_in(s, Some(cache)).map_or_else(
+            || {
+                let ab = s.pos[1] - s.pos[0];
+                self.outside(nalgebra::center(&s.pos[0], &s.pos[1]), ab.y.atan2(ab.x))
+            },
+            |b| b.0,
+        )
+    }
+
+    /// The candidates of [`CtgField::along_best`] among the nodes
+    /// `x0 + lo ..= x0 + hi` (and so on) into `out`: the anchors of the
+    /// reached nodes (a node itself only without an anchor), each once, in
+    /// the order met, with their values and configurations. Returns how
+    /// many.
+    fn near_candidates(
+        &self,
+        (x0, y0, a0): (i64, i64, i64),
+        (lo, hi): (i64, i64),
+        out: &mut [AlongCand],
+    ) -> usize {
+        let mut cands = [0u32; 64];
+        let mut n = 0;
+        self.for_each_near(x0, y0, a0, lo, hi, |i| {
+            if !self.value[i].is_finite() {
+                return;
+            }
+            let c = match self.anchor.get(i) {
+                Some(&a) if a != NONE => a,
+                _ => i as u32,
+            };
+            if !cands[..n].contains(&c) {
+                cands[n] = c;
+                n += 1;
+            }
+        });
+        for (k, &c) in cands[..n].iter().enumerate() {
+            // A candidate's configuration, as the anchors' own formula (its
+            // angle offset added in angle steps before the scaling).
+            let c = c as usize;
+            let (cx, cy, ca) = self.coords(c);
+            let o = self.rep[c];
+            let mut mt = Point::new(
+                self.origin.x + cx as f64 * self.cell,
+                self.origin.y + cy as f64 * self.cell,
+            );
+            let ut = if o == [0; 3] {
+                self.units[ca]
+            } else {
+                mt.x += f64::from(o[0]) / 254.0 * self.cell;
+                mt.y += f64::from(o[1]) / 254.0 * self.cell;
+                let t = self.theta0 + (ca as f64 + f64::from(o[2]) / 254.0) * self.dtheta;
+                unit(t) * self.half
+            };
+            out[k] = AlongCand {
+                slot: c as u32,
+                value: f64::from(self.value[c]),
+                mt,
+                ut,
+                steps: ca as f64 + f64::from(o[2]) / 254.0,
+            };
+        }
+        n
+    }
+
+    /// [`CtgField::along_best`], the candidates of its first ring read from
+    /// `cache` if given (and kept there).
+    fn along_best_in(&self, s: &PairState, cache: Option<&mut AlongCache>) -> Option<(f64, usize)> {
         let m = nalgebra::center(&s.pos[0], &s.pos[1]);
         let ab = s.pos[1] - s.pos[0];
         let theta = ab.y.atan2(ab.x);
         let fx = ((m.x - self.origin.x) / self.cell).clamp(0.0, (self.nx - 1) as f64);
         let fy = ((m.y - self.origin.y) / self.cell).clamp(0.0, (self.ny - 1) as f64);
         let fa = rem_euclid_near(angle_diff(self.theta0, theta) / self.dtheta, self.na as f64);
-        let (x0, y0, a0) = (fx.floor() as i64, fy.floor() as i64, fa.floor() as i64);
+        let at = (fx.floor() as i64, fy.floor() as i64, fa.floor() as i64);
         // Candidates: the anchors of the reached nodes around s (a node is
         // a candidate itself only without an anchor: otherwise its anchor
         // is at least as good, by the triangle inequality of the times).
         // The straight motion from s to an anchor is not tested: next to an
         // obstacle it may cut the corner, which makes a depression at
         // contact (docs/search.md, rand-113).
-        let mut cands = [0u32; 64];
-        for (lo, hi) in [(0, 1), (-1, 2)] {
-            let mut n = 0;
-            self.for_each_near(x0, y0, a0, lo, hi, |i| {
-                if !self.value[i].is_finite() {
-                    return;
+        // The first ring: the 8 nodes around s.
+        match cache {
+            Some(cache) => {
+                let e = cache.entry(at);
+                if !e.filled {
+                    e.n = self.near_candidates(at, (0, 1), &mut e.cands) as u8;
+                    e.filled = true;
                 }
-                let c = match self.anchor.get(i) {
-                    Some(&a) if a != NONE => a,
-                    _ => i as u32,
-                };
-                if !cands[..n].contains(&c) {
-                    cands[n] = c;
-                    n += 1;
+                if e.n > 0 {
+                    let first = &e.cands[..usize::from(e.n)];
+                    return Some(self.best_candidate(s, m, theta, fa, first));
                 }
-            });
-            if n == 0 {
+            }
+            None => {
+                let mut near = [AlongCand::default(); ALONG_FIRST];
+                let n = self.near_candidates(at, (0, 1), &mut near);
+                if n > 0 {
+                    return Some(self.best_candidate(s, m, theta, fa, &near[..n]));
+                }
+            }
+        }
+        // None of them reached: the 64 nodes around.
+        let mut wide = [AlongCand::default(); 64];
+        let n = self.near_candidates(at, (-1, 2), &mut wide);
+        (n > 0).then(|| self.best_candidate(s, m, theta, fa, &wide[..n]))
+    }
+
+    /// The least `value + time to it` from `s` (midpoint `m`, direction
+    /// `theta`, angle steps `fa` from the lattice's first) over `cands`,
+    /// and its slot; the first of equals.
+    fn best_candidate(
+        &self,
+        s: &PairState,
+        m: Point,
+        theta: f64,
+        fa: f64,
+        cands: &[AlongCand],
+    ) -> (f64, usize) {
+        let mut best = (f64::INFINITY, cands[0].slot as usize);
+        // The ladder's unit vector, for the pieces of a long turn only.
+        let mut uq = None;
+        for cand in cands {
+            let v = cand.value;
+            // `v + chord_time` is at least `v` and at least `v` plus
+            // either robot's time (the sum grows with its term), so a
+            // candidate that one of these already puts at or above the
+            // best is skipped before the other square root: the same
+            // candidates are kept as by the whole `chord >= best`.
+            if v >= best.0 {
                 continue;
             }
-            // A candidate's configuration, as the anchors' own formula
-            // (its angle offset added in angle steps before the scaling).
-            let target = |c: usize| {
-                let (cx, cy, ca) = self.coords(c);
-                let o = self.rep[c];
-                let mut mt = Point::new(
-                    self.origin.x + cx as f64 * self.cell,
-                    self.origin.y + cy as f64 * self.cell,
-                );
-                let ut = if o == [0; 3] {
-                    self.units[ca]
-                } else {
-                    mt.x += f64::from(o[0]) / 254.0 * self.cell;
-                    mt.y += f64::from(o[1]) / 254.0 * self.cell;
-                    let t = self.theta0 + (ca as f64 + f64::from(o[2]) / 254.0) * self.dtheta;
-                    unit(t) * self.half
-                };
-                (mt, ut, ca as f64 + f64::from(o[2]) / 254.0)
-            };
-            let mut best = (f64::INFINITY, cands[0] as usize);
-            // The ladder's unit vector, for the pieces of a long turn only.
-            let mut uq = None;
-            for &c in &cands[..n] {
-                let c = c as usize;
-                let v = f64::from(self.value[c]);
-                // `v + chord_time` is at least `v` and at least `v` plus
-                // either robot's time (the sum grows with its term), so a
-                // candidate that one of these already puts at or above the
-                // best is skipped before the other square root: the same
-                // candidates are kept as by the whole `chord >= best`.
-                if v >= best.0 {
-                    continue;
-                }
-                let (mt, ut, steps) = target(c);
-                let ta = (mt - ut - s.pos[0]).norm() / self.speeds[0];
-                if v + ta >= best.0 {
-                    continue;
-                }
-                let chord = v + ta.max((mt + ut - s.pos[1]).norm() / self.speeds[1]);
-                if chord >= best.0 {
-                    continue;
-                }
-                // The turn to it in angle steps decides the pieces.
-                let na = self.na as f64;
-                let mut steps = rem_euclid_near(steps - fa, na);
-                if steps > na / 2.0 {
-                    steps -= na;
-                }
-                let t = if steps.abs() <= 4.0 {
-                    chord
-                } else {
-                    let uq = *uq
-                        .get_or_insert_with(|| Vector::new(theta.cos(), theta.sin()) * self.half);
-                    v + self.time_pieces(s, m, uq, mt, ut, steps * self.dtheta)
-                };
-                if t < best.0 {
-                    best = (t, c);
-                }
+            let (mt, ut) = (cand.mt, cand.ut);
+            let ta = (mt - ut - s.pos[0]).norm() / self.speeds[0];
+            if v + ta >= best.0 {
+                continue;
             }
-            return Some(best);
+            let chord = v + ta.max((mt + ut - s.pos[1]).norm() / self.speeds[1]);
+            if chord >= best.0 {
+                continue;
+            }
+            // The turn to it in angle steps decides the pieces.
+            let na = self.na as f64;
+            let mut steps = rem_euclid_near(cand.steps - fa, na);
+            if steps > na / 2.0 {
+                steps -= na;
+            }
+            let t = if steps.abs() <= 4.0 {
+                chord
+            } else {
+                let uq =
+                    *uq.get_or_insert_with(|| Vector::new(theta.cos(), theta.sin()) * self.half);
+                v + self.time_pieces(s, m, uq, mt, ut, steps * self.dtheta)
+            };
+            if t < best.0 {
+                best = (t, cand.slot as usize);
+            }
         }
-        None
+        best
     }
 
     /// The time both robots need from their positions in `s` to the rigid
@@ -3003,6 +3161,7 @@ mod read_tests {
             let inst = crate::scenario::file::named(name).unwrap().instance;
             let p = CtgParams::default();
             let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &p);
+            let mut cache = AlongCache::default();
             let (lo, hi) = (
                 f.origin,
                 f.origin + Vector::new(f.nx as f64, f.ny as f64) * f.cell,
@@ -3018,6 +3177,23 @@ mod read_tests {
                     a.map(|x| (x.0.to_bits(), x.1)),
                     b.map(|x| (x.0.to_bits(), x.1))
                 );
+                // Through the cache of cells: the state, then states near
+                // it (mostly in the same cells, read from the cache; the
+                // random states between them replace its entries).
+                for k in 0..4 {
+                    let j = Vector::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+                    let s2 = if k == 0 {
+                        s
+                    } else {
+                        PairState::new(s.pos[0] + j, s.pos[1] + j * 0.5)
+                    };
+                    let c = f.along_best_in(&s2, Some(&mut cache));
+                    let r = along_best_reference(&f, &s2);
+                    assert_eq!(
+                        c.map(|x| (x.0.to_bits(), x.1)),
+                        r.map(|x| (x.0.to_bits(), x.1))
+                    );
+                }
                 if let Some((_, c)) = a {
                     let fa = (angle_diff(f.theta0, t) / f.dtheta).rem_euclid(f.na as f64);
                     let (_, _, ca) = f.coords(c);

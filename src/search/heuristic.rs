@@ -832,6 +832,9 @@ struct MemoInner {
     signature: Option<MemoSignature>,
     /// `(state bits, estimate)`; a slot whose state is NaN bits is empty.
     slots: Vec<([u64; 4], f64)>,
+    /// The field's candidates by lattice cell, for the estimates missed
+    /// (cleared with the slots: it belongs to the signature's field).
+    along: super::ctg::AlongCache,
 }
 
 /// The bits of an empty slot (a NaN no robot centre has).
@@ -843,6 +846,7 @@ impl Default for EstimateMemo {
             inner: std::cell::RefCell::new(MemoInner {
                 signature: None,
                 slots: Vec::new(),
+                along: Default::default(),
             }),
         }
     }
@@ -902,6 +906,7 @@ impl MemoInner {
             });
             self.slots.clear();
             self.slots.resize(MEMO_SLOTS, (EMPTY, 0.0));
+            self.along.clear();
         }
     }
 }
@@ -1000,14 +1005,24 @@ impl PairHeuristic {
     }
 
     /// The estimate, computed (not memoized).
+    #[cfg(test)]
     fn estimate_uncached(&self, s: &PairState) -> f64 {
+        self.estimate_with(s, None)
+    }
+
+    /// [`Self::estimate_uncached`], the field read through `along` if given
+    /// (the same value: [`super::ctg::CtgField::estimate_along_cached`]).
+    fn estimate_with(&self, s: &PairState, along: Option<&mut super::ctg::AlongCache>) -> f64 {
         if let Some(f) = &self.field {
             // The field is the time of a rigid motion on the lattice, above
             // the admissible bound wherever interpolation is not what
             // decides: the bound (and its tie-break) is consulted only
             // within `FIELD_NEAR` cells' time of the goal.
             let h = if self.along {
-                f.estimate_along(s)
+                match along {
+                    Some(cache) => f.estimate_along_cached(s, cache),
+                    None => f.estimate_along(s),
+                }
             } else {
                 let d = (s.pos[1] - s.pos[0]).norm();
                 f.estimate(s)
@@ -1048,16 +1063,14 @@ impl planners::Heuristic<PairState> for PairHeuristic {
             s.pos[1].y.to_bits(),
         ];
         let k = MemoInner::slot(&bits);
-        {
-            let mut m = self.memo.inner.borrow_mut();
-            m.check(self);
-            let (b, h) = m.slots[k];
-            if same_words(&b, &bits) && !same_words(&bits, &EMPTY) {
-                return h;
-            }
+        let mut m = self.memo.inner.borrow_mut();
+        m.check(self);
+        let (b, h) = m.slots[k];
+        if same_words(&b, &bits) && !same_words(&bits, &EMPTY) {
+            return h;
         }
-        let h = self.estimate_uncached(s);
-        self.memo.inner.borrow_mut().slots[k] = (bits, h);
+        let h = self.estimate_with(s, Some(&mut m.along));
+        m.slots[k] = (bits, h);
         h
     }
 }
