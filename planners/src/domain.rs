@@ -74,11 +74,16 @@ pub trait Domain {
     /// Whether `s` satisfies the goal.
     fn is_goal(&self, s: &Self::State) -> bool;
 
-    /// [`Domain::successors`], and the successors' keys where the domain
-    /// has them at hand. Appends the successors of `s` to `out` exactly as
-    /// [`Domain::successors`] does; a domain that can give their keys more
-    /// cheaply than [`Domain::key`] one by one (for example from a memo of
-    /// its successor lists, where the keys were computed once) also appends
+    /// [`Domain::successors`] for the A* engine, and the successors' keys
+    /// where the domain has them at hand. Appends the successors of `s` to
+    /// `out` as [`Domain::successors`] does, in its order, except that it
+    /// may leave out a successor whose key an earlier successor of the
+    /// list has, at no lower cost: the engine would ignore it (it reaches
+    /// the node of the earlier one from the same parent at no lower cost;
+    /// only the count of generated states and a repeated recorded edge
+    /// would differ). A domain that can give the keys more cheaply than
+    /// [`Domain::key`] one by one (for example from a memo of its
+    /// successor lists, where the keys were computed once) also appends
     /// `key(&out[i].state)` for each to `keys`, in the same order, and
     /// returns `true`. The caller clears both buffers. The default calls
     /// [`Domain::successors`], leaves `keys` empty and returns `false`: the

@@ -280,11 +280,18 @@ struct SuccessorSignature {
     clearance: Option<std::sync::Arc<super::clearance::ClearanceGrid>>,
 }
 
-/// A memoized successor list and the successors' keys
-/// ([`LadderModel::state_key`], computed once when the list was made).
+/// The memoized successor lists of one state, each made when first asked
+/// for (the buffers are kept when the slot takes another state).
 #[derive(Debug, Default)]
 struct SuccessorList {
-    succ: Vec<Successor<PairState, PairAction>>,
+    /// Whether `full` is the state's [`Domain::successors`] list.
+    full_made: bool,
+    full: Vec<Successor<PairState, PairAction>>,
+    /// Whether `keyed` and `keys` are the state's
+    /// [`Domain::successors_keyed`] list (the first successor of each key)
+    /// and its keys ([`LadderModel::state_key`], computed once).
+    keyed_made: bool,
+    keyed: Vec<Successor<PairState, PairAction>>,
     keys: Vec<StateKey>,
 }
 
@@ -531,22 +538,41 @@ impl Domain for LadderModel {
     }
 
     fn successors(&self, s: &PairState, out: &mut Vec<Successor<PairState, PairAction>>) {
-        self.memoized(s, |list| out.extend_from_slice(&list.succ));
+        self.memoized(s, |list, grid_ok| {
+            if !list.full_made {
+                list.full.clear();
+                ACTIONS.with_borrow_mut(|actions| {
+                    self.successors_with(s, actions, &mut list.full, grid_ok)
+                });
+                list.full_made = true;
+            }
+            out.extend_from_slice(&list.full);
+        });
     }
 
     fn is_goal(&self, s: &PairState) -> bool {
         self.at_goal(s)
     }
 
-    /// The memoized list and its keys: on a hit no key is computed again.
+    /// The successors whose keys no earlier successor has, and their keys
+    /// (see [`LadderModel::successors_unique`]), memoized: on a hit no key
+    /// is computed again.
     fn successors_keyed(
         &self,
         s: &PairState,
         out: &mut Vec<Successor<PairState, PairAction>>,
         keys: &mut Vec<StateKey>,
     ) -> bool {
-        self.memoized(s, |list| {
-            out.extend_from_slice(&list.succ);
+        self.memoized(s, |list, grid_ok| {
+            if !list.keyed_made {
+                list.keyed.clear();
+                list.keys.clear();
+                ACTIONS.with_borrow_mut(|actions| {
+                    self.successors_unique(s, actions, &mut list.keyed, &mut list.keys, grid_ok)
+                });
+                list.keyed_made = true;
+            }
+            out.extend_from_slice(&list.keyed);
             keys.extend_from_slice(&list.keys);
         });
         true
@@ -554,10 +580,10 @@ impl Domain for LadderModel {
 }
 
 impl LadderModel {
-    /// Gives the successor list of `s` (with the successors' keys) to
-    /// `read`: from the memo ([`SuccessorMemo`]) if it holds `s`,
-    /// otherwise generated, keyed and memoized first.
-    fn memoized(&self, s: &PairState, read: impl FnOnce(&SuccessorList)) {
+    /// Gives the memo's lists of `s` ([`SuccessorMemo`]; none made yet if
+    /// the slot held another state) and whether the clearance grid
+    /// describes the world to `read`.
+    fn memoized(&self, s: &PairState, read: impl FnOnce(&mut SuccessorList, bool)) {
         let bits = [
             s.pos[0].x.to_bits(),
             s.pos[0].y.to_bits(),
@@ -570,16 +596,11 @@ impl LadderModel {
         let k = SuccessorInner::slot(&bits);
         let (b, list) = &mut memo.slots[k];
         if *b != bits || bits == EMPTY {
-            list.succ.clear();
-            ACTIONS.with_borrow_mut(|actions| {
-                self.successors_with(s, actions, &mut list.succ, grid_ok)
-            });
-            list.keys.clear();
-            list.keys
-                .extend(list.succ.iter().map(|x| self.state_key(&x.state)));
             *b = bits;
+            list.full_made = false;
+            list.keyed_made = false;
         }
-        read(list);
+        read(list, grid_ok);
     }
 }
 
@@ -618,6 +639,63 @@ impl LadderModel {
         grid_ok: bool,
     ) {
         self.actions(s, actions);
+        let test = self.step_test(s, grid_ok);
+        for &a in actions.iter() {
+            let next = self.apply(s, &a);
+            // A self-loop is no successor: rejected before the step tests.
+            if next != *s && test.free(self, s, &next) {
+                out.push(Successor {
+                    state: next,
+                    action: a,
+                    cost: 1.0,
+                });
+            }
+        }
+    }
+
+    /// The successors of [`Self::successors_with`] less every one whose
+    /// key an earlier one has, into `out`, and their keys into `keys`: the
+    /// list of [`Domain::successors_keyed`]. Every step costs 1, so such a
+    /// successor reaches the node of the earlier one at the same cost from
+    /// the same parent, which the A* engine ignores (it updates a node only
+    /// for a lower cost); and it is not tested, which is most of the time a
+    /// successor costs (about a fifth of the successors on fig8 share an
+    /// earlier one's key). Which successors are kept, and in which order, is
+    /// as in the whole list: the first valid one of each key.
+    fn successors_unique(
+        &self,
+        s: &PairState,
+        actions: &mut Vec<PairAction>,
+        out: &mut Vec<Successor<PairState, PairAction>>,
+        keys: &mut Vec<StateKey>,
+        grid_ok: bool,
+    ) {
+        self.actions(s, actions);
+        let test = self.step_test(s, grid_ok);
+        let mut seen = KeySet::new();
+        for &a in actions.iter() {
+            let next = self.apply(s, &a);
+            if next == *s {
+                continue;
+            }
+            let key = self.state_key(&next);
+            if seen.contains(&key, keys) || !test.free(self, s, &next) {
+                continue;
+            }
+            seen.insert(&key, keys.len());
+            keys.push(key);
+            out.push(Successor {
+                state: next,
+                action: a,
+                cost: 1.0,
+            });
+        }
+    }
+
+    /// What the step test from `s` needs, computed once for all its
+    /// successors: the clearance grid's certificate (if the grid is used:
+    /// `grid_ok`) and the offset limit.
+    fn step_test(&self, s: &PairState, grid_ok: bool) -> StepTest {
         // The largest displacement of a ladder point in one step bounds
         // what the certificate must prove.
         let vmax = self.pair.robots[0]
@@ -635,41 +713,93 @@ impl LadderModel {
         });
         let limit =
             self.pair.robots[0].radius.min(self.pair.robots[1].radius) - self.params.offset_margin;
-        for &a in actions.iter() {
-            let next = self.apply(s, &a);
-            // A self-loop is no successor: rejected before the step tests.
-            if next == *s {
-                continue;
+        StepTest { cert, limit }
+    }
+}
+
+/// The step test of one state's successors ([`LadderModel::step_test`]).
+struct StepTest {
+    cert: Option<super::clearance::StepCertificate>,
+    limit: f64,
+}
+
+impl StepTest {
+    /// Whether the step from `s` to `next` is valid in `m`: the
+    /// certificate, then the exact test; [`LadderModel::valid`] without a
+    /// grid.
+    #[inline]
+    fn free(&self, m: &LadderModel, s: &PairState, next: &PairState) -> bool {
+        match &self.cert {
+            Some(c) => {
+                next.offset(m.pair.ladder_length) <= self.limit
+                    && (c.certifies(s, next, m.pair.ladder_length)
+                        || m.clearance
+                            .as_ref()
+                            .and_then(|g| {
+                                g.geometry()
+                                    .step_free(&m.pair, s, next, m.world.check.substeps)
+                            })
+                            .unwrap_or_else(|| m.world.check_step(&m.pair, s, next).is_none()))
             }
-            let valid = match &cert {
-                Some(c) => {
-                    next.offset(self.pair.ladder_length) <= limit
-                        && (c.certifies(s, &next, self.pair.ladder_length)
-                            || self
-                                .clearance
-                                .as_ref()
-                                .and_then(|g| {
-                                    g.geometry().step_free(
-                                        &self.pair,
-                                        s,
-                                        &next,
-                                        self.world.check.substeps,
-                                    )
-                                })
-                                .unwrap_or_else(|| {
-                                    self.world.check_step(&self.pair, s, &next).is_none()
-                                }))
-                }
-                None => self.valid(s, &next),
-            };
-            if valid {
-                out.push(Successor {
-                    state: next,
-                    action: a,
-                    cost: 1.0,
-                });
+            None => m.valid(s, next),
+        }
+    }
+}
+
+/// A small set of state keys by their place in a list of keys: open
+/// addressing over 256 slots (an expansion has about 90 successors; a
+/// longer list is searched linearly past 192 keys).
+struct KeySet {
+    slots: [u8; 256],
+    len: usize,
+}
+
+impl KeySet {
+    fn new() -> Self {
+        KeySet {
+            slots: [u8::MAX; 256],
+            len: 0,
+        }
+    }
+
+    #[inline]
+    fn slot(key: &StateKey) -> usize {
+        let mut h = (key.0 as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        h = (h.rotate_left(17) ^ key.1 as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        h = (h.rotate_left(17) ^ key.2 as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        h = (h.rotate_left(17) ^ key.3 as u64 ^ u64::from(key.4))
+            .wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        (h >> 56) as usize
+    }
+
+    /// Whether `key` is among `keys` (the list this set indexes).
+    #[inline]
+    fn contains(&self, key: &StateKey, keys: &[StateKey]) -> bool {
+        if self.len >= 192 {
+            return keys.contains(key);
+        }
+        let mut i = Self::slot(key);
+        loop {
+            match self.slots[i] {
+                u8::MAX => return false,
+                j if keys[usize::from(j)] == *key => return true,
+                _ => i = (i + 1) & 255,
             }
         }
+    }
+
+    /// Notes that `keys[at]` is `key` (not yet in the set).
+    #[inline]
+    fn insert(&mut self, key: &StateKey, at: usize) {
+        self.len += 1;
+        if at >= 192 {
+            return;
+        }
+        let mut i = Self::slot(key);
+        while self.slots[i] != u8::MAX {
+            i = (i + 1) & 255;
+        }
+        self.slots[i] = at as u8;
     }
 }
 
@@ -756,7 +886,7 @@ mod tests {
         }
         let check = |m: &LadderModel, states: &[PairState]| {
             let (mut a, mut b, mut keys) = (Vec::new(), Vec::new(), Vec::new());
-            let mut nonempty = 0;
+            let (mut nonempty, mut dropped) = (0, 0);
             for _ in 0..2 {
                 for s in states {
                     // Appended after what the buffer holds, as the planners' buffers.
@@ -771,18 +901,29 @@ mod tests {
                     m.successors_fresh(s, &mut b);
                     assert_eq!(bits_of(&a[1..]), bits_of(&b), "{s:?}");
                     nonempty += usize::from(!b.is_empty());
-                    // With the keys: the same list, and each successor's
-                    // key as computed.
+                    // With the keys: the first successor of each key of
+                    // the whole list, in its order, and their keys as
+                    // computed.
                     a.clear();
                     keys.clear();
                     assert!(m.successors_keyed(s, &mut a, &mut keys));
-                    assert_eq!(bits_of(&a), bits_of(&b), "{s:?}");
-                    let want: Vec<super::StateKey> =
-                        b.iter().map(|x| m.state_key(&x.state)).collect();
-                    assert_eq!(keys, want, "{s:?}");
+                    let mut want_keys: Vec<super::StateKey> = Vec::new();
+                    let mut want = Vec::new();
+                    for x in &b {
+                        let k = m.state_key(&x.state);
+                        if !want_keys.contains(&k) {
+                            want_keys.push(k);
+                            want.push(x.clone());
+                        }
+                    }
+                    assert_eq!(bits_of(&a), bits_of(&want), "{s:?}");
+                    assert_eq!(keys, want_keys, "{s:?}");
+                    dropped += b.len() - want.len();
                 }
             }
             assert!(nonempty > states.len() / 2, "{nonempty}");
+            // Successors sharing an earlier one's key are among them.
+            assert!(dropped > states.len(), "{dropped}");
         };
         check(&m, &states);
         // The fields are public: a change of any drops what was memoized.
