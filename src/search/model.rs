@@ -236,9 +236,12 @@ const EMPTY: [u64; 4] = [u64::MAX; 4];
 /// its `&mut` paths (push, extend, an obstacle by index) takes a stamp no
 /// list has had, as does every new list, so an equal stamp means the same
 /// obstacles: an edit in place, a world replaced or appended to all drop
-/// the memo by themselves. At most 1,024 lists (about 6 kB each with the
-/// default 90 actions). A cloned memo is empty; one memo is never shared
-/// between threads (it is a `RefCell`).
+/// the memo by themselves. At most 1,024 states, each with up to two
+/// lists made when first asked for: [`Domain::successors`]'s (about 6 kB
+/// with the default 90 actions) and [`Domain::successors_keyed`]'s (the
+/// first successor of each key, with the keys: about 8 kB). A cloned memo
+/// is empty; one memo is never shared between threads (it is a
+/// `RefCell`).
 ///
 /// ```
 /// use ladder::search::SuccessorMemo;
@@ -980,6 +983,83 @@ mod tests {
     /// before the edit: the grid no longer describes the world, so it
     /// proves nothing and every successor is tested exactly (the guide's
     /// descent velocities are still offered, as proposals the test judges).
+    /// The model with `Domain::successors_keyed`'s default: the engine
+    /// gets the whole list and keys every successor itself.
+    struct WholeList<'a>(&'a LadderModel);
+
+    impl planners::Domain for WholeList<'_> {
+        type State = PairState;
+        type Key = super::StateKey;
+        type Action = PairAction;
+        fn key(&self, s: &PairState) -> super::StateKey {
+            self.0.state_key(s)
+        }
+        fn successors(
+            &self,
+            s: &PairState,
+            out: &mut Vec<planners::Successor<PairState, PairAction>>,
+        ) {
+            self.0.successors_fresh(s, out);
+        }
+        fn is_goal(&self, s: &PairState) -> bool {
+            self.0.at_goal(s)
+        }
+    }
+
+    /// LSS-LRTA* over the keyed list (keys from the memo, successors that
+    /// share an earlier one's key left out) makes the same moves, and
+    /// learns the same values, as over the whole list keyed by the engine.
+    #[test]
+    fn the_keyed_list_gives_the_searches_of_the_whole_list() {
+        let (inst, h, m) = fig8_model(true);
+        let (a, la) = lss_run(&m, &m, &inst.start, &h);
+        let (b, lb) = lss_run(&WholeList(&m), &m, &inst.start, &h);
+        assert_eq!(a, b);
+        assert!(la.len() > 100, "{}", la.len());
+        assert_eq!(la, lb);
+    }
+
+    /// 120 moves of LSS-LRTA* (16 expansions) over `d` from `start`, the
+    /// moves applied by `m`: the actions' bits, and the learned values'
+    /// bits at the states reached and at their successors.
+    fn lss_run<D>(
+        d: &D,
+        m: &LadderModel,
+        start: &PairState,
+        h: &crate::search::PairHeuristic,
+    ) -> (Vec<[u64; 4]>, Vec<(super::StateKey, u64)>)
+    where
+        D: planners::Domain<State = PairState, Key = super::StateKey, Action = PairAction>,
+    {
+        use planners::{Domain, Expansions, Heuristic, LssLrta, RealTimePlanner};
+        let mut planner = LssLrta::new(16);
+        let mut s = *start;
+        let (mut moves, mut seen) = (Vec::new(), Vec::new());
+        for _ in 0..120 {
+            let plan = planner.next_action(d, &s, h, &mut Expansions(16));
+            let a = plan.actions[0];
+            seen.push(s);
+            let mut out = Vec::new();
+            m.successors_fresh(&s, &mut out);
+            seen.extend(out.iter().map(|x| x.state));
+            s = m.apply(&s, &a);
+            moves.push([a[0].x, a[0].y, a[1].x, a[1].y].map(f64::to_bits));
+        }
+        let values = planner.learner().values();
+        let mut learned: Vec<(super::StateKey, u64)> = seen
+            .iter()
+            .map(|x| {
+                let k = d.key(x);
+                (k, values.value(&k, h.estimate(x)).to_bits())
+            })
+            .collect();
+        learned.sort();
+        learned.dedup();
+        assert!(values.len() > 50, "{}", values.len());
+        learned.push(((values.len() as i64, 0, 0, 0, false), 0));
+        (moves, learned)
+    }
+
     #[test]
     fn an_obstacle_edited_between_moves_is_respected_with_a_stale_grid() {
         edited_between_moves(true);
