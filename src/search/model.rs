@@ -1031,7 +1031,7 @@ mod tests {
     where
         D: planners::Domain<State = PairState, Key = super::StateKey, Action = PairAction>,
     {
-        use planners::{Domain, Expansions, Heuristic, LssLrta, RealTimePlanner};
+        use planners::{Expansions, Heuristic, LssLrta, RealTimePlanner};
         let mut planner = LssLrta::new(16);
         let mut s = *start;
         let (mut moves, mut seen) = (Vec::new(), Vec::new());
