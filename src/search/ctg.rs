@@ -390,6 +390,9 @@ pub struct CtgField {
     /// valid node outside a focused build's band, whose value is
     /// [`Focus::outside`]).
     reach: Vec<f32>,
+    /// This field's identity for [`AlongCache`] (a process-wide count; a
+    /// clone, the same values, keeps it).
+    id: u64,
     grid: std::sync::Arc<ClearanceGrid>,
     /// The focus of a focused build (see [`CtgParams::focus`]), with its
     /// band's bound set; `None` for a whole build.
@@ -574,6 +577,9 @@ const ALONG_FIRST: usize = 8;
 /// Cells held by an [`AlongCache`] (a power of two).
 const ALONG_SLOTS: usize = 512;
 
+/// The next [`CtgField`]'s identity (from 1: an empty cache has read none).
+static FIELD_IDS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+
 /// One cell's candidates in an [`AlongCache`].
 #[derive(Debug, Clone, Copy, Default)]
 struct AlongEntry {
@@ -589,9 +595,10 @@ struct AlongEntry {
 /// candidates (deduplicated, with their values and configurations: loads
 /// scattered over the field's tables) are gathered once per cell and kept,
 /// direct-mapped, 512 cells. The estimate computed from them is the same,
-/// bit for bit. A cache belongs to one field: its owner clears it
-/// ([`AlongCache::clear`]) when the field it reads changes
-/// ([`super::heuristic::PairHeuristic`]'s memo does, with its estimates).
+/// bit for bit. A cache holds one field's cells: read with another field
+/// (a [`CtgField`] is never changed once built; each has its own
+/// identity), it drops them first. [`super::heuristic::PairHeuristic`]'s
+/// estimate memo keeps one, cleared with its estimates.
 ///
 /// ```
 /// use ladder::search::ctg::AlongCache;
@@ -601,12 +608,34 @@ struct AlongEntry {
 #[derive(Debug, Clone, Default)]
 pub struct AlongCache {
     slots: Vec<AlongEntry>,
+    /// The identity of the field whose cells it holds (0: none).
+    field: u64,
 }
 
 impl AlongCache {
     /// Drops every cell.
+    ///
+    /// ```
+    /// use ladder::search::ctg::{AlongCache, CtgField, CtgParams};
+    /// let inst = ladder::scenario::file::named("fig8").unwrap().instance;
+    /// let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, None, &CtgParams::default());
+    /// let mut cache = AlongCache::default();
+    /// let h = f.estimate_along_cached(&inst.start, &mut cache);
+    /// cache.clear();
+    /// assert_eq!(f.estimate_along_cached(&inst.start, &mut cache).to_bits(), h.to_bits());
+    /// ```
     pub fn clear(&mut self) {
         self.slots.clear();
+        self.field = 0;
+    }
+
+    /// Holds cells of field `id` only: drops the others' first.
+    #[inline]
+    fn for_field(&mut self, id: u64) {
+        if self.field != id {
+            self.clear();
+            self.field = id;
+        }
     }
 
     /// The entry for `cell` (emptied if it held another cell).
@@ -925,6 +954,7 @@ impl CtgField {
             rep: Vec::new(),
             anchor: Vec::new(),
             reach: Vec::new(),
+            id: FIELD_IDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             grid: grid.clone(),
             focus: None,
             stats: CtgStats {
@@ -1576,8 +1606,7 @@ impl CtgField {
 
     /// [`CtgField::estimate_along`] with a cache of the candidates of the
     /// lattice cells it reads ([`AlongCache`]; the same value as without).
-    /// The cache must be used with this field only (its owner clears it
-    /// when the field changes, see [`AlongCache`]).
+    /// A cache filled by another field is emptied first.
     ///
     /// ```
     /// use ladder::search::ctg::{AlongCache, CtgField, CtgParams};
@@ -1673,6 +1702,7 @@ impl CtgField {
         // The first ring: the 8 nodes around s.
         match cache {
             Some(cache) => {
+                cache.for_field(self.id);
                 let e = cache.entry(at);
                 if !e.filled {
                     e.n = self.near_candidates(at, (0, 1), &mut e.cands) as u8;
@@ -3157,11 +3187,13 @@ mod read_tests {
     fn along_best_equals_the_reference() {
         let mut rng = ChaCha8Rng::seed_from_u64(11);
         let mut pieces = 0;
+        // One cache for both fields: the second reads it filled by the
+        // first (which it must not use).
+        let mut cache = AlongCache::default();
         for name in ["fig8", "den312d-room"] {
             let inst = crate::scenario::file::named(name).unwrap().instance;
             let p = CtgParams::default();
             let f = CtgField::new(&inst.pair, &inst.world, &inst.goal, Some(&inst.start), &p);
-            let mut cache = AlongCache::default();
             let (lo, hi) = (
                 f.origin,
                 f.origin + Vector::new(f.nx as f64, f.ny as f64) * f.cell,
