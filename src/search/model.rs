@@ -751,17 +751,15 @@ impl StepTest {
 
 /// A small set of state keys by their place in a list of keys: open
 /// addressing over 256 slots (an expansion has about 90 successors; a
-/// longer list is searched linearly past 192 keys).
+/// list of 192 keys or more is searched linearly).
 struct KeySet {
     slots: [u8; 256],
-    len: usize,
 }
 
 impl KeySet {
     fn new() -> Self {
         KeySet {
             slots: [u8::MAX; 256],
-            len: 0,
         }
     }
 
@@ -778,7 +776,7 @@ impl KeySet {
     /// Whether `key` is among `keys` (the list this set indexes).
     #[inline]
     fn contains(&self, key: &StateKey, keys: &[StateKey]) -> bool {
-        if self.len >= 192 {
+        if keys.len() >= 192 {
             return keys.contains(key);
         }
         let mut i = Self::slot(key);
@@ -794,7 +792,6 @@ impl KeySet {
     /// Notes that `keys[at]` is `key` (not yet in the set).
     #[inline]
     fn insert(&mut self, key: &StateKey, at: usize) {
-        self.len += 1;
         if at >= 192 {
             return;
         }
@@ -979,10 +976,6 @@ mod tests {
         edited_between_moves(false);
     }
 
-    /// The same with the guide and the clearance grid, built from the world
-    /// before the edit: the grid no longer describes the world, so it
-    /// proves nothing and every successor is tested exactly (the guide's
-    /// descent velocities are still offered, as proposals the test judges).
     /// The model with `Domain::successors_keyed`'s default: the engine
     /// gets the whole list and keys every successor itself.
     struct WholeList<'a>(&'a LadderModel);
@@ -1012,22 +1005,25 @@ mod tests {
     #[test]
     fn the_keyed_list_gives_the_searches_of_the_whole_list() {
         let (inst, h, m) = fig8_model(true);
-        let (a, la) = lss_run(&m, &m, &inst.start, &h);
-        let (b, lb) = lss_run(&WholeList(&m), &m, &inst.start, &h);
+        let (a, la, na) = lss_run(&m, &m, &inst.start, &h);
+        let (b, lb, nb) = lss_run(&WholeList(&m), &m, &inst.start, &h);
         assert_eq!(a, b);
         assert!(la.len() > 100, "{}", la.len());
         assert_eq!(la, lb);
+        assert!(na > 50, "{na}");
+        assert_eq!(na, nb);
     }
 
     /// 120 moves of LSS-LRTA* (16 expansions) over `d` from `start`, the
-    /// moves applied by `m`: the actions' bits, and the learned values'
-    /// bits at the states reached and at their successors.
+    /// moves applied by `m`: the actions' bits, the learned values' bits at
+    /// the states reached and at their successors, and how many values
+    /// were learned.
     fn lss_run<D>(
         d: &D,
         m: &LadderModel,
         start: &PairState,
         h: &crate::search::PairHeuristic,
-    ) -> (Vec<[u64; 4]>, Vec<(super::StateKey, u64)>)
+    ) -> (Vec<[u64; 4]>, Vec<(super::StateKey, u64)>, usize)
     where
         D: planners::Domain<State = PairState, Key = super::StateKey, Action = PairAction>,
     {
@@ -1055,11 +1051,13 @@ mod tests {
             .collect();
         learned.sort();
         learned.dedup();
-        assert!(values.len() > 50, "{}", values.len());
-        learned.push(((values.len() as i64, 0, 0, 0, false), 0));
-        (moves, learned)
+        (moves, learned, values.len())
     }
 
+    /// The same with the guide and the clearance grid, built from the world
+    /// before the edit: the grid no longer describes the world, so it
+    /// proves nothing and every successor is tested exactly (the guide's
+    /// descent velocities are still offered, as proposals the test judges).
     #[test]
     fn an_obstacle_edited_between_moves_is_respected_with_a_stale_grid() {
         edited_between_moves(true);
