@@ -1553,7 +1553,13 @@ impl CtgField {
     /// assert!((h - 200f64.hypot(30.0)).abs() < 0.5, "{h}");
     /// ```
     pub fn estimate_along(&self, s: &PairState) -> f64 {
-        self.along_best(s).map_or_else(
+        self.along_value(s, None)
+    }
+
+    /// [`CtgField::estimate_along`], read through `cache` if given; where
+    /// no node near `s` is reached, the value outside the reached nodes.
+    fn along_value(&self, s: &PairState, cache: Option<&mut AlongCache>) -> f64 {
+        self.along_best_in(s, cache).map_or_else(
             || {
                 let ab = s.pos[1] - s.pos[0];
                 self.outside(nalgebra::center(&s.pos[0], &s.pos[1]), ab.y.atan2(ab.x))
@@ -1619,13 +1625,7 @@ impl CtgField {
     /// assert_eq!(f.estimate_along_cached(&inst.start, &mut cache).to_bits(), h.to_bits());
     /// ```
     pub fn estimate_along_cached(&self, s: &PairState, cache: &mut AlongCache) -> f64 {
-        self.along_best_in(s, Some(cache)).map_or_else(
-            || {
-                let ab = s.pos[1] - s.pos[0];
-                self.outside(nalgebra::center(&s.pos[0], &s.pos[1]), ab.y.atan2(ab.x))
-            },
-            |b| b.0,
-        )
+        self.along_value(s, Some(cache))
     }
 
     /// The candidates of [`CtgField::along_best`] among the nodes
